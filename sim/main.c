@@ -1,0 +1,252 @@
+/* mpusim: run an ATmega328P firmware at 16 MHz under simavr with a virtual
+ * MPU-6050 on its TWI bus. Command line and run loop. */
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sim_avr.h>
+#include <sim_elf.h>
+#include <sim_io.h>
+#include <sim_cycle_timers.h>
+#include <avr_uart.h>
+#include "scenario.h"
+#include "trace.h"
+#include "vmpu6050.h"
+
+enum { EXIT_OK = 0, EXIT_CRASH = 1, EXIT_USAGE = 2, EXIT_SCENARIO = 3 };
+
+static const char usage_text[] =
+"usage: mpusim [options] FIRMWARE.elf\n"
+"Run an ATmega328P firmware (16 MHz) with a virtual MPU-6050 on TWI.\n"
+"  --scenario FILE    motion and sensor script (default: still, flat, no noise)\n"
+"  --seconds S        simulated time limit, decimal allowed (default 10)\n"
+"  --truth FILE.csv   true motion at every sample-clock tick\n"
+"  --samples FILE.csv raw counts produced at every tick while awake\n"
+"  --markers FILE.csv every firmware write to GPIOR0 as cycle,value\n"
+"  --seed N           noise seed, overrides the scenario's '#! seed'\n"
+"  --addr 0x68|0x69   I2C address of the part (AD0 pin), default 0x68\n"
+"  --load             print 'load: cycles= asleep= awake= samples=' on stderr\n"
+"  --vcd FILE.vcd     TWI messages and INT pin as a VCD trace\n"
+"  --help             this text\n"
+"UART0 output goes to stdout byte for byte.\n"
+"exit status: 0 time limit reached or firmware stopped (cli; sleep),\n"
+"             1 firmware crashed, 2 usage/argument error or unreadable ELF,\n"
+"             3 scenario error (reported as FILE:LINE: message)\n";
+
+static void usage_error(const char *fmt, const char *arg)
+{
+	fprintf(stderr, "mpusim: ");
+	fprintf(stderr, fmt, arg);
+	fprintf(stderr, "\n%s", usage_text);
+	exit(EXIT_USAGE);
+}
+
+/* ---- simavr hooks ------------------------------------------------------- */
+
+static uint64_t asleep_cycles;
+
+static void sleep_hook(avr_t *avr, avr_cycle_count_t how_long)
+{
+	/* Replaces the wall-clock pacing. The core then advances avr->cycle by
+	 * 1 + how_long (sim_avr.c, avr_callback_run_raw). */
+	(void)avr;
+	asleep_cycles += how_long + 1;
+}
+
+static void uart_hook(struct avr_irq_t *irq, uint32_t value, void *param)
+{
+	(void)irq;
+	(void)param;
+	putchar((int)(value & 0xFF));
+}
+
+static void gpior0_write(avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param)
+{
+	avr->data[addr] = v;
+	trace_marker(param, avr->cycle, v);
+}
+
+static avr_cycle_count_t end_timer(avr_t *avr, avr_cycle_count_t when, void *param)
+{
+	/* Nothing to do: it wakes a sleeping core at the time limit. */
+	(void)avr;
+	(void)when;
+	(void)param;
+	return 0;
+}
+
+static void quiet_logger(avr_t *avr, const int level, const char *fmt, va_list ap)
+{
+	/* Errors and warnings on stderr, never on stdout (stdout is the UART). */
+	if (level > (avr ? avr->log : LOG_WARNING) || level > LOG_WARNING)
+		return;
+	vfprintf(stderr, fmt, ap);
+}
+
+int main(int argc, char **argv)
+{
+	const char *scenario_path = NULL, *truth = NULL, *samples = NULL,
+		   *markers = NULL, *vcd = NULL, *elf = NULL;
+	double seconds = 10.0;
+	uint64_t seed = 0;
+	int have_seed = 0, load = 0;
+	uint8_t addr7 = 0x68;
+
+	for (int i = 1; i < argc; i++) {
+		const char *a = argv[i];
+		if (!strcmp(a, "--help") || !strcmp(a, "-h")) {
+			fputs(usage_text, stderr);
+			return EXIT_OK;
+		}
+		if (!strcmp(a, "--load")) {
+			load = 1;
+			continue;
+		}
+		if (a[0] == '-' && a[1] == '-') {
+			static const char *const with_value[] = {
+				"--scenario", "--seconds", "--truth", "--seed", "--addr",
+				"--markers", "--samples", "--vcd", NULL
+			};
+			int known = 0;
+			for (int k = 0; with_value[k]; k++)
+				if (!strcmp(a, with_value[k]))
+					known = 1;
+			if (!known)
+				usage_error("unknown option '%s'", a);
+			if (i + 1 >= argc)
+				usage_error("option '%s' needs a value", a);
+			const char *v = argv[++i];
+			if (!strcmp(a, "--scenario")) {
+				scenario_path = v;
+			} else if (!strcmp(a, "--seconds")) {
+				if (parse_double(v, &seconds) || !(seconds > 0) || seconds > 1e6)
+					usage_error("--seconds: '%s' is not a time in seconds (0 < S <= 1e6)", v);
+			} else if (!strcmp(a, "--truth")) {
+				truth = v;
+			} else if (!strcmp(a, "--samples")) {
+				samples = v;
+			} else if (!strcmp(a, "--markers")) {
+				markers = v;
+			} else if (!strcmp(a, "--vcd")) {
+				vcd = v;
+			} else if (!strcmp(a, "--seed")) {
+				if (parse_u64(v, &seed))
+					usage_error("--seed: '%s' is not an unsigned integer", v);
+				have_seed = 1;
+			} else if (!strcmp(a, "--addr")) {
+				uint64_t ad;
+				if (parse_u64(v, &ad) || (ad != 0x68 && ad != 0x69))
+					usage_error("--addr: '%s' is not 0x68 or 0x69", v);
+				addr7 = (uint8_t)ad;
+			}
+			continue;
+		}
+		if (a[0] == '-' && a[1] != '\0')
+			usage_error("unknown option '%s'", a);
+		if (elf)
+			usage_error("more than one firmware given ('%s')", a);
+		elf = a;
+	}
+	if (!elf)
+		usage_error("%s", "no firmware ELF given");
+
+	scenario_t sc;
+	if (scenario_path) {
+		char err[512];
+		if (scenario_load(&sc, scenario_path, err, sizeof(err))) {
+			fprintf(stderr, "mpusim: %s\n", err);
+			return EXIT_SCENARIO;
+		}
+	} else {
+		/* Still and flat: one keyframe at t = 0, identity, no noise. */
+		scenario_default(&sc);
+		sc.kf = calloc(1, sizeof(keyframe_t));
+		if (!sc.kf)
+			return EXIT_USAGE;
+		sc.nkf = 1;
+	}
+	if (have_seed)
+		sc.seed = seed;
+
+	FILE *probe = fopen(elf, "rb");
+	if (!probe) {
+		fprintf(stderr, "mpusim: cannot open firmware %s: %s\n", elf, strerror(errno));
+		return EXIT_USAGE;
+	}
+	fclose(probe);
+
+	avr_global_logger_set(quiet_logger);
+	elf_firmware_t fw;
+	memset(&fw, 0, sizeof(fw));
+	if (elf_read_firmware(elf, &fw) != 0 || fw.flashsize == 0) {
+		fprintf(stderr, "mpusim: %s is not a readable AVR ELF firmware\n", elf);
+		return EXIT_USAGE;
+	}
+	/* Always an ATmega328P at 16 MHz, whatever an .mmcu section says; the
+	 * section's trace and console requests are ignored too. */
+	fw.frequency = (uint32_t)VMPU_CPU_HZ;
+	fw.tracecount = 0;
+	fw.command_register_addr = 0;
+	fw.console_register_addr = 0;
+	avr_t *avr = avr_make_mcu_by_name("atmega328p");
+	if (!avr) {
+		fprintf(stderr, "mpusim: simavr has no atmega328p core\n");
+		return EXIT_USAGE;
+	}
+	avr_init(avr);
+	avr->frequency = (uint32_t)VMPU_CPU_HZ;
+	avr_load_firmware(avr, &fw);
+	avr->frequency = (uint32_t)VMPU_CPU_HZ;
+	avr->sleep = sleep_hook;
+
+	trace_t tr;
+	if (trace_open(&tr, truth, samples, markers, vcd)) {
+		trace_close(&tr);
+		return EXIT_USAGE;
+	}
+
+	uint32_t flags = 0;
+	avr_ioctl(avr, AVR_IOCTL_UART_GET_FLAGS('0'), &flags);
+	flags &= ~AVR_UART_FLAG_STDIO;
+	avr_ioctl(avr, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
+	avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT),
+				uart_hook, NULL);
+	avr_register_io_write(avr, 0x3E /* GPIOR0, data address */, gpior0_write, &tr);
+
+	static vmpu_t mpu;
+	if (vmpu_init(&mpu, avr, &sc, addr7, &tr, sc.seed)) {
+		fprintf(stderr, "mpusim: out of memory\n");
+		return EXIT_USAGE;
+	}
+
+	uint64_t limit = (uint64_t)(seconds * (double)VMPU_CPU_HZ + 0.5);
+	avr_cycle_timer_register(avr, limit, end_timer, NULL);
+
+	int state = cpu_Running;
+	while (avr->cycle < limit) {
+		state = avr_run(avr);
+		if (state == cpu_Done || state == cpu_Crashed)
+			break;
+	}
+	fflush(stdout);
+
+	int rc = EXIT_OK;
+	if (state == cpu_Crashed) {
+		fprintf(stderr, "mpusim: firmware crashed at cycle %llu (PC 0x%04x)\n",
+			(unsigned long long)avr->cycle, (unsigned)avr->pc);
+		rc = EXIT_CRASH;
+	}
+	if (load) {
+		uint64_t total = avr->cycle;
+		uint64_t asleep = asleep_cycles > total ? total : asleep_cycles;
+		fprintf(stderr, "load: cycles=%llu asleep=%llu awake=%llu samples=%llu\n",
+			(unsigned long long)total, (unsigned long long)asleep,
+			(unsigned long long)(total - asleep), (unsigned long long)mpu.samples);
+	}
+	if (trace_close(&tr) && rc == EXIT_OK)
+		rc = EXIT_USAGE;
+	if (fflush(stdout) != 0 && rc == EXIT_OK)
+		rc = EXIT_USAGE;
+	scenario_free(&sc);
+	return rc;
+}
