@@ -1,0 +1,621 @@
+// MPU-6050 driver: see mpu6050.h. RM = Register Map rev 4.2, PS = Product
+// Specification rev 3.4.
+#include "mpu6050gravity/mpu6050.h"
+
+#include <avr/io.h>
+#include <avr/pgmspace.h>
+#include <util/delay.h>
+
+namespace {
+
+// PWR_MGMT_1 (RM 4.28).
+const uint8_t kDeviceReset = 0x80;
+const uint8_t kSleep = 0x40;
+const uint8_t kPwrMgmt1AfterReset = 0x40;   // RM 3: reset value, asleep
+// SIGNAL_PATH_RESET (RM 4.26): gyro, accel and temperature paths.
+const uint8_t kSignalPathResetAll = 0x07;
+// USER_CTRL (RM 4.27).
+const uint8_t kUserCtrlFifoEn = 0x40;
+const uint8_t kUserCtrlFifoReset = 0x04;
+// INT_PIN_CFG (RM 4.15): INT_LEVEL 0 (active high), INT_OPEN 0 (push-pull),
+// LATCH_INT_EN 0 (50 us pulse), INT_RD_CLEAR 0 (cleared by reading INT_STATUS).
+const uint8_t kIntPinCfg = 0x00;
+const uint8_t kIntEnableDataReady = 0x01;   // INT_ENABLE.DATA_RDY_EN (RM 4.16)
+
+// DEVICE_RESET needs about 100 ms before the part answers normally (RM 4.28
+// note, PS 6.1); the gyro needs about 30 ms to start after wake-up (PS 6.1).
+const uint16_t kResetWait_ms = 100;
+const uint16_t kGyroStartup_ms = 30;
+
+// Gyro LSB per deg/s times 10, by FS_SEL (RM 4.19): 131, 65.5, 32.8, 16.4.
+const uint16_t kGyroLsbX10[4] PROGMEM = {1310u, 655u, 328u, 164u};
+
+const char kNameOk[] PROGMEM = "Ok";
+const char kNameNoData[] PROGMEM = "NoData";
+const char kNameNoAck[] PROGMEM = "NoAck";
+const char kNameBadWhoAmI[] PROGMEM = "BadWhoAmI";
+const char kNameResetFailed[] PROGMEM = "ResetFailed";
+const char kNameDataNack[] PROGMEM = "DataNack";
+const char kNameBusError[] PROGMEM = "BusError";
+const char kNameTimeout[] PROGMEM = "Timeout";
+const char kNameBusy[] PROGMEM = "Busy";
+const char kNameNotReady[] PROGMEM = "NotReady";
+const char kNameBadArgument[] PROGMEM = "BadArgument";
+const char kNameCalibrationMismatch[] PROGMEM = "CalibrationMismatch";
+const char kNameInterruptsOff[] PROGMEM = "InterruptsOff";
+const char kNameUnknown[] PROGMEM = "Unknown";
+const char *const kNames[] PROGMEM = {
+    kNameOk, kNameNoData, kNameNoAck, kNameBadWhoAmI, kNameResetFailed, kNameDataNack,
+    kNameBusError, kNameTimeout, kNameBusy, kNameNotReady, kNameBadArgument,
+    kNameCalibrationMismatch, kNameInterruptsOff};
+
+inline uint8_t rangeIndex(uint8_t bits) { return static_cast<uint8_t>((bits >> 3) & 3u); }
+
+// num / den rounded to nearest, halves away from zero; den > 0.
+int32_t divRound(int32_t num, uint32_t den)
+{
+    if (num >= 0) {
+        return static_cast<int32_t>((static_cast<uint32_t>(num) + den / 2u) / den);
+    }
+    const uint32_t mag = static_cast<uint32_t>(0) - static_cast<uint32_t>(num);
+    return -static_cast<int32_t>((mag + den / 2u) / den);
+}
+
+int16_t saturate16(int32_t v)
+{
+    if (v > 32767) return 32767;
+    if (v < -32768) return -32768;
+    return static_cast<int16_t>(v);
+}
+
+bool idAccepted(uint8_t id, uint8_t acceptIds)
+{
+    if (id == MPU6050_WHO_AM_I_GENUINE) return true;
+    if (id == 0x70) return (acceptIds & MPU6050_ACCEPT_ID_0x70) != 0;
+    if (id == 0x72) return (acceptIds & MPU6050_ACCEPT_ID_0x72) != 0;
+    if (id == 0x98) return (acceptIds & MPU6050_ACCEPT_ID_0x98) != 0;
+    return false;
+}
+
+void enableAvrInterrupt(bool on)
+{
+#if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
+    // Arduino pin 2 = PE4 = INT4; rising edge: EICRB ISC41:ISC40 = 3.
+    if (on) {
+        DDRE &= static_cast<uint8_t>(~_BV(PE4));
+        EICRB |= _BV(ISC41) | _BV(ISC40);
+        EIFR = _BV(INTF4);
+        EIMSK |= _BV(INT4);
+    } else {
+        EIMSK &= static_cast<uint8_t>(~_BV(INT4));
+    }
+#else
+    // Arduino pin 2 = PD2 = INT0; rising edge: EICRA ISC01:ISC00 = 3
+    // (ATmega328P 13.2.1). Never left in low-level mode.
+    if (on) {
+        DDRD &= static_cast<uint8_t>(~_BV(PD2));
+        EICRA |= _BV(ISC01) | _BV(ISC00);
+        EIFR = _BV(INTF0);
+        EIMSK |= _BV(INT0);
+    } else {
+        EIMSK &= static_cast<uint8_t>(~_BV(INT0));
+    }
+#endif
+}
+
+}  // namespace
+
+const char *mpuStatusName(MpuStatus status)
+{
+    const uint8_t i = static_cast<uint8_t>(status);
+    if (i >= sizeof(kNames) / sizeof(kNames[0])) return kNameUnknown;
+    return reinterpret_cast<const char *>(pgm_read_word(&kNames[i]));
+}
+
+MPU6050Device::MPU6050Device()
+    : address_(MPU6050_ADDRESS_AD0_LOW), whoAmI_(0), lastRegValue_(0), ready_(false),
+      lastTwi_(TwiStatus::Ok), accelRange_(MpuAccelRange::G2), gyroRange_(MpuGyroRange::Dps250),
+      dlpf_(0), divider_(0), pwrMgmt1_(kPwrMgmt1AfterReset), fifoFrame_(0),
+      fifoOverflowSeen_(false), pollTimeout_(2000), calibration_(), last_(), intMode_(0),
+      readPending_(false), sampleReady_(false), asyncError_(TwiStatus::Ok), drdyCount_(0),
+      overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0), burst_(),
+      latest_()
+{
+    calibration_.accelRange = MpuAccelRange::G2;
+    calibration_.gyroRange = MpuGyroRange::Dps250;
+}
+
+MpuStatus MPU6050Device::fromTwi(TwiStatus st)
+{
+    lastTwi_ = st;
+    switch (st) {
+    case TwiStatus::Ok: return MpuStatus::Ok;
+    case TwiStatus::AddressNack: return MpuStatus::NoAck;
+    case TwiStatus::DataNack: return MpuStatus::DataNack;
+    case TwiStatus::Timeout: return MpuStatus::Timeout;
+    case TwiStatus::Busy: return MpuStatus::Busy;
+    case TwiStatus::InterruptsOff: return MpuStatus::InterruptsOff;
+    case TwiStatus::NotStarted: return MpuStatus::NotReady;
+    case TwiStatus::BadArgument: return MpuStatus::BadArgument;
+    default: return MpuStatus::BusError;   // BusError, ArbitrationLost, UnexpectedState, Pending
+    }
+}
+
+MpuStatus MPU6050Device::begin(uint8_t address, uint8_t acceptIds)
+{
+    Mpu6050Config c;
+    c.address = address;
+    c.acceptIds = acceptIds;
+    return begin(c);
+}
+
+MpuStatus MPU6050Device::begin(const Mpu6050Config &config)
+{
+    ready_ = false;
+    whoAmI_ = 0;
+    if ((config.address != MPU6050_ADDRESS_AD0_LOW && config.address != MPU6050_ADDRESS_AD0_HIGH) ||
+        config.dlpf > 6) {
+        return MpuStatus::BadArgument;
+    }
+    if (intMode_ != 0) {
+        intMode_ = 0;
+        enableAvrInterrupt(false);
+    }
+    twiAbort();   // nothing of a previous life may still be on the bus
+    twiBegin(config.busClock, config.internalPullups);
+    address_ = config.address;
+    fifoFrame_ = 0;
+    fifoOverflowSeen_ = false;
+
+    // RM 4.28: DEVICE_RESET restores every register default; the part then
+    // sleeps (PWR_MGMT_1 = 0x40).
+    MpuStatus st = fromTwi(twiWriteByte(address_, MPU6050_REG_PWR_MGMT_1, kDeviceReset));
+    if (st != MpuStatus::Ok) return st;
+    _delay_ms(kResetWait_ms);
+    uint8_t v = 0;
+    st = fromTwi(twiReadByte(address_, MPU6050_REG_PWR_MGMT_1, v));
+    if (st != MpuStatus::Ok) return st;
+    if (v != kPwrMgmt1AfterReset) {
+        lastRegValue_ = v;
+        return MpuStatus::ResetFailed;
+    }
+    st = fromTwi(twiReadByte(address_, MPU6050_REG_WHO_AM_I, v));
+    if (st != MpuStatus::Ok) return st;
+    whoAmI_ = v;
+    if (!idAccepted(v, config.acceptIds)) return MpuStatus::BadWhoAmI;
+    pwrMgmt1_ = kPwrMgmt1AfterReset;
+    ready_ = true;   // the bus works and the part is ours: setters allowed from here
+    return configure(config);
+}
+
+MpuStatus MPU6050Device::configure(const Mpu6050Config &config)
+{
+    // Clock source while still asleep (RM 4.28: PLL recommended).
+    MpuStatus st = setClockSource(config.clock);
+    if (st != MpuStatus::Ok) return st;
+    st = writeRegister(MPU6050_REG_SIGNAL_PATH_RESET, kSignalPathResetAll);
+    if (st != MpuStatus::Ok) return st;
+    st = setSampleRateDivider(config.sampleRateDivider);
+    if (st != MpuStatus::Ok) return st;
+    st = setDlpf(config.dlpf);
+    if (st != MpuStatus::Ok) return st;
+    st = setGyroRange(config.gyroRange);
+    if (st != MpuStatus::Ok) return st;
+    st = setAccelRange(config.accelRange);
+    if (st != MpuStatus::Ok) return st;
+    st = writeRegister(MPU6050_REG_INT_PIN_CFG, kIntPinCfg);
+    if (st != MpuStatus::Ok) return st;
+    st = writeRegister(MPU6050_REG_INT_ENABLE, 0);
+    if (st != MpuStatus::Ok) return st;
+    // Wake last, so the first sample uses the final configuration.
+    st = setSleep(false);
+    if (st != MpuStatus::Ok) return st;
+    _delay_ms(kGyroStartup_ms);
+    return MpuStatus::Ok;
+}
+
+MpuStatus MPU6050Device::readRegister(uint8_t reg, uint8_t &value)
+{
+    if (!ready_) return MpuStatus::NotReady;
+    return fromTwi(twiReadByte(address_, reg, value));
+}
+
+MpuStatus MPU6050Device::writeRegister(uint8_t reg, uint8_t value)
+{
+    if (!ready_) return MpuStatus::NotReady;
+    return fromTwi(twiWriteByte(address_, reg, value));
+}
+
+MpuStatus MPU6050Device::readRegisters(uint8_t reg, uint8_t *buffer, uint8_t length)
+{
+    if (!ready_) return MpuStatus::NotReady;
+    return fromTwi(twiRead(address_, reg, buffer, length));
+}
+
+MpuStatus MPU6050Device::setAccelRange(MpuAccelRange range)
+{
+    // ACCEL_CONFIG (RM 4.5): self-test bits 0, AFS_SEL in [4:3].
+    const MpuStatus st = writeRegister(MPU6050_REG_ACCEL_CONFIG, static_cast<uint8_t>(range) & 0x18u);
+    if (st == MpuStatus::Ok) accelRange_ = range;
+    return st;
+}
+
+MpuStatus MPU6050Device::setGyroRange(MpuGyroRange range)
+{
+    // GYRO_CONFIG (RM 4.4): self-test bits 0, FS_SEL in [4:3].
+    const MpuStatus st = writeRegister(MPU6050_REG_GYRO_CONFIG, static_cast<uint8_t>(range) & 0x18u);
+    if (st == MpuStatus::Ok) gyroRange_ = range;
+    return st;
+}
+
+MpuStatus MPU6050Device::setDlpf(uint8_t config)
+{
+    if (!ready_) return MpuStatus::NotReady;
+    if (config > 6) return MpuStatus::BadArgument;   // RM 4.3: 7 is reserved
+    // CONFIG (RM 4.3): EXT_SYNC_SET 0 (no FSYNC), DLPF_CFG in [2:0].
+    const MpuStatus st = writeRegister(MPU6050_REG_CONFIG, config);
+    if (st == MpuStatus::Ok) dlpf_ = config;
+    return st;
+}
+
+MpuStatus MPU6050Device::setSampleRateDivider(uint8_t divider)
+{
+    const MpuStatus st = writeRegister(MPU6050_REG_SMPLRT_DIV, divider);
+    if (st == MpuStatus::Ok) divider_ = divider;
+    return st;
+}
+
+MpuStatus MPU6050Device::setClockSource(MpuClock clock)
+{
+    const uint8_t c = static_cast<uint8_t>(clock);
+    if (c == 6 || c > 7) return MpuStatus::BadArgument;   // RM 4.28: 6 reserved
+    const uint8_t v = static_cast<uint8_t>((pwrMgmt1_ & kSleep) | c);
+    const MpuStatus st = writeRegister(MPU6050_REG_PWR_MGMT_1, v);
+    if (st == MpuStatus::Ok) pwrMgmt1_ = v;
+    return st;
+}
+
+MpuStatus MPU6050Device::setSleep(bool asleep)
+{
+    const uint8_t v = static_cast<uint8_t>(asleep ? (pwrMgmt1_ | kSleep) : (pwrMgmt1_ & ~kSleep));
+    const MpuStatus st = writeRegister(MPU6050_REG_PWR_MGMT_1, v);
+    if (st == MpuStatus::Ok) pwrMgmt1_ = v;
+    return st;
+}
+
+uint32_t MPU6050Device::samplePeriod_us() const
+{
+    // RM 4.2: sample rate = gyro output rate / (1 + SMPLRT_DIV); the gyro
+    // output rate is 8 kHz (125 us) with DLPF_CFG 0 or 7, else 1 kHz.
+    const uint32_t base = (dlpf_ == 0 || dlpf_ == 7) ? 125u : 1000u;
+    return base * (1u + static_cast<uint32_t>(divider_));
+}
+
+uint16_t MPU6050Device::accelLsbPerG() const
+{
+    return static_cast<uint16_t>(16384u >> rangeIndex(static_cast<uint8_t>(accelRange_)));
+}
+
+void MPU6050Device::decode(const uint8_t *b, Mpu6050Raw &out)
+{
+    // RM 4.17-4.19: every output is big-endian two's complement.
+    out.ax = static_cast<int16_t>((static_cast<uint16_t>(b[0]) << 8) | b[1]);
+    out.ay = static_cast<int16_t>((static_cast<uint16_t>(b[2]) << 8) | b[3]);
+    out.az = static_cast<int16_t>((static_cast<uint16_t>(b[4]) << 8) | b[5]);
+    out.temp = static_cast<int16_t>((static_cast<uint16_t>(b[6]) << 8) | b[7]);
+    out.gx = static_cast<int16_t>((static_cast<uint16_t>(b[8]) << 8) | b[9]);
+    out.gy = static_cast<int16_t>((static_cast<uint16_t>(b[10]) << 8) | b[11]);
+    out.gz = static_cast<int16_t>((static_cast<uint16_t>(b[12]) << 8) | b[13]);
+}
+
+MpuStatus MPU6050Device::readSample(Mpu6050Raw &out)
+{
+    if (!ready_) return MpuStatus::NotReady;
+    uint8_t b[14];
+    const MpuStatus st = fromTwi(twiRead(address_, MPU6050_REG_ACCEL_XOUT_H, b, sizeof b));
+    if (st != MpuStatus::Ok) return st;
+    decode(b, out);
+    last_ = out;
+    return MpuStatus::Ok;
+}
+
+MpuStatus MPU6050Device::readSampleCorrected(Mpu6050Raw &out)
+{
+    Mpu6050Raw s;
+    MpuStatus st = readSample(s);
+    if (st != MpuStatus::Ok) return st;
+    st = correct(s);
+    if (st != MpuStatus::Ok) return st;
+    out = s;
+    return MpuStatus::Ok;
+}
+
+MpuStatus MPU6050Device::readSampleIfReady(Mpu6050Raw &out)
+{
+    if (!ready_) return MpuStatus::NotReady;
+    uint8_t b[15];
+    const MpuStatus st = fromTwi(twiRead(address_, MPU6050_REG_INT_STATUS, b, sizeof b));
+    if (st != MpuStatus::Ok) return st;
+    if (b[0] & MPU6050_INT_FIFO_OFLOW) fifoOverflowSeen_ = true;
+    if (!(b[0] & MPU6050_INT_DATA_RDY)) return MpuStatus::NoData;
+    decode(b + 1, out);
+    last_ = out;
+    return MpuStatus::Ok;
+}
+
+MpuStatus MPU6050Device::correct(Mpu6050Raw &s) const
+{
+    if (calibration_.samples == 0) return MpuStatus::Ok;
+    if (calibration_.accelRange != accelRange_ || calibration_.gyroRange != gyroRange_) {
+        return MpuStatus::CalibrationMismatch;
+    }
+    s.ax = saturate16(static_cast<int32_t>(s.ax) - calibration_.accelOffset[0]);
+    s.ay = saturate16(static_cast<int32_t>(s.ay) - calibration_.accelOffset[1]);
+    s.az = saturate16(static_cast<int32_t>(s.az) - calibration_.accelOffset[2]);
+    s.gx = saturate16(static_cast<int32_t>(s.gx) - calibration_.gyroBias[0]);
+    s.gy = saturate16(static_cast<int32_t>(s.gy) - calibration_.gyroBias[1]);
+    s.gz = saturate16(static_cast<int32_t>(s.gz) - calibration_.gyroBias[2]);
+    return MpuStatus::Ok;
+}
+
+// ---- data-ready interrupt ------------------------------------------------
+
+MpuStatus MPU6050Device::enableDataReadyInterrupt(MpuIntMode mode)
+{
+    if (!ready_) return MpuStatus::NotReady;
+    MpuStatus st = writeRegister(MPU6050_REG_INT_PIN_CFG, kIntPinCfg);
+    if (st != MpuStatus::Ok) return st;
+    st = writeRegister(MPU6050_REG_INT_ENABLE, kIntEnableDataReady);
+    if (st != MpuStatus::Ok) return st;
+    const uint8_t sreg = SREG;
+    cli();
+    drdyCount_ = 0;
+    overrunCount_ = 0;
+    droppedCount_ = 0;
+    completedCount_ = 0;
+    errorCount_ = 0;
+    readPending_ = false;
+    sampleReady_ = false;
+    asyncError_ = TwiStatus::Ok;
+    intMode_ = static_cast<uint8_t>(1u + static_cast<uint8_t>(mode));
+    enableAvrInterrupt(true);
+    SREG = sreg;
+    return MpuStatus::Ok;
+}
+
+MpuStatus MPU6050Device::disableDataReadyInterrupt()
+{
+    if (!ready_) return MpuStatus::NotReady;
+    const uint8_t sreg = SREG;
+    cli();
+    enableAvrInterrupt(false);
+    intMode_ = 0;
+    SREG = sreg;
+    // Let a burst still in flight end before the register write.
+    return writeRegister(MPU6050_REG_INT_ENABLE, 0);
+}
+
+void MPU6050Device::handleDataReady()
+{
+    drdyCount_ = static_cast<uint16_t>(drdyCount_ + 1u);
+    if (intMode_ != 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return;
+    if (readPending_) {
+        overrunCount_ = static_cast<uint16_t>(overrunCount_ + 1u);
+        return;
+    }
+    const TwiStatus st = twiStartRead(address_, MPU6050_REG_ACCEL_XOUT_H, burst_, sizeof burst_,
+                                      &MPU6050Device::burstDone, this);
+    if (st == TwiStatus::Ok) {
+        readPending_ = true;
+    } else {
+        // Busy: a blocking call of the main loop holds the bus. The sample
+        // is not read: counted, not lost silently.
+        overrunCount_ = static_cast<uint16_t>(overrunCount_ + 1u);
+    }
+}
+
+void MPU6050Device::burstDone(TwiStatus result, void *context)
+{
+    MPU6050Device *d = static_cast<MPU6050Device *>(context);
+    d->readPending_ = false;
+    if (result == TwiStatus::Ok) {
+        if (d->sampleReady_) d->droppedCount_ = static_cast<uint16_t>(d->droppedCount_ + 1u);
+        decode(d->burst_, d->latest_);
+        d->sampleReady_ = true;
+        d->completedCount_ = static_cast<uint16_t>(d->completedCount_ + 1u);
+    } else {
+        d->asyncError_ = result;
+        d->errorCount_ = static_cast<uint16_t>(d->errorCount_ + 1u);
+    }
+}
+
+MpuStatus MPU6050Device::pollSample(Mpu6050Raw &out)
+{
+    if (!ready_) return MpuStatus::NotReady;
+    if (readPending_) twiCheckTimeout(pollTimeout_);   // may end it with Timeout
+    const uint8_t sreg = SREG;
+    cli();
+    const TwiStatus err = asyncError_;
+    if (err != TwiStatus::Ok) {
+        asyncError_ = TwiStatus::Ok;
+        SREG = sreg;
+        return fromTwi(err);
+    }
+    if (!sampleReady_) {
+        SREG = sreg;
+        return MpuStatus::NoData;
+    }
+    const Mpu6050Raw copy = latest_;
+    sampleReady_ = false;
+    SREG = sreg;
+    out = copy;
+    last_ = copy;
+    return MpuStatus::Ok;
+}
+
+namespace {
+uint16_t readCounter(const volatile uint16_t &c)
+{
+    const uint8_t sreg = SREG;
+    cli();
+    const uint16_t v = c;
+    SREG = sreg;
+    return v;
+}
+}  // namespace
+
+uint16_t MPU6050Device::dataReadyCount() const { return readCounter(drdyCount_); }
+uint16_t MPU6050Device::overrunCount() const { return readCounter(overrunCount_); }
+uint16_t MPU6050Device::droppedCount() const { return readCounter(droppedCount_); }
+uint16_t MPU6050Device::completedCount() const { return readCounter(completedCount_); }
+uint16_t MPU6050Device::errorCount() const { return readCounter(errorCount_); }
+
+// ---- FIFO ------------------------------------------------------------------
+
+MpuStatus MPU6050Device::fifoBegin(uint8_t sources)
+{
+    if (!ready_) return MpuStatus::NotReady;
+    // Slave FIFOs (bits 2..0) are not supported: an external sensor bus is
+    // not driven by this driver.
+    if (sources & 0x07u) return MpuStatus::BadArgument;
+    MpuStatus st = writeRegister(MPU6050_REG_USER_CTRL, 0);
+    if (st != MpuStatus::Ok) return st;
+    st = writeRegister(MPU6050_REG_FIFO_EN, sources);
+    if (st != MpuStatus::Ok) return st;
+    uint8_t frame = 0;
+    if (sources & MPU6050_FIFO_ACCEL) frame = static_cast<uint8_t>(frame + 6u);
+    if (sources & MPU6050_FIFO_TEMP) frame = static_cast<uint8_t>(frame + 2u);
+    if (sources & MPU6050_FIFO_GYRO_X) frame = static_cast<uint8_t>(frame + 2u);
+    if (sources & MPU6050_FIFO_GYRO_Y) frame = static_cast<uint8_t>(frame + 2u);
+    if (sources & MPU6050_FIFO_GYRO_Z) frame = static_cast<uint8_t>(frame + 2u);
+    fifoFrame_ = frame;
+    // A stale overflow flag belongs to the old contents.
+    uint8_t status = 0;
+    st = readRegister(MPU6050_REG_INT_STATUS, status);
+    if (st != MpuStatus::Ok) return st;
+    fifoOverflowSeen_ = false;
+    st = writeRegister(MPU6050_REG_USER_CTRL, kUserCtrlFifoReset);
+    if (st != MpuStatus::Ok) return st;
+    return writeRegister(MPU6050_REG_USER_CTRL, kUserCtrlFifoEn);
+}
+
+MpuStatus MPU6050Device::fifoStop()
+{
+    MpuStatus st = writeRegister(MPU6050_REG_USER_CTRL, 0);
+    if (st != MpuStatus::Ok) return st;
+    st = writeRegister(MPU6050_REG_FIFO_EN, 0);
+    if (st == MpuStatus::Ok) fifoFrame_ = 0;
+    return st;
+}
+
+MpuStatus MPU6050Device::fifoReset()
+{
+    // RM 4.27: FIFO_RESET clears the FIFO (and clears itself); FIFO_EN kept.
+    return writeRegister(MPU6050_REG_USER_CTRL,
+                         static_cast<uint8_t>((fifoFrame_ ? kUserCtrlFifoEn : 0u) | kUserCtrlFifoReset));
+}
+
+MpuStatus MPU6050Device::readFifoCount(uint16_t &bytes)
+{
+    uint8_t b[2];
+    const MpuStatus st = readRegisters(MPU6050_REG_FIFO_COUNTH, b, 2);
+    if (st == MpuStatus::Ok) bytes = static_cast<uint16_t>((static_cast<uint16_t>(b[0]) << 8) | b[1]);
+    return st;
+}
+
+MpuStatus MPU6050Device::readFifo(uint8_t *buffer, uint8_t length)
+{
+    if (buffer == nullptr || length == 0) return MpuStatus::BadArgument;
+    // RM 4.32: FIFO_R_W does not auto-increment; a burst pops length bytes.
+    return readRegisters(MPU6050_REG_FIFO_R_W, buffer, length);
+}
+
+MpuStatus MPU6050Device::readFifoOverflow(bool &overflow)
+{
+    uint8_t status = 0;
+    const MpuStatus st = readRegister(MPU6050_REG_INT_STATUS, status);
+    if (st != MpuStatus::Ok) return st;
+    overflow = fifoOverflowSeen_ || (status & MPU6050_INT_FIFO_OFLOW) != 0;
+    fifoOverflowSeen_ = false;
+    return MpuStatus::Ok;
+}
+
+// ---- calibration -------------------------------------------------------
+
+MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, MpuAxis up)
+{
+    if (!ready_) return MpuStatus::NotReady;
+    if (samples == 0) return MpuStatus::BadArgument;
+    if (intMode_ == 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return MpuStatus::Busy;
+    int32_t sum[6] = {0, 0, 0, 0, 0, 0};
+    // Each wait for a new sample is bounded by two sample periods, polled
+    // every 50 us (plus the poll's own bus time).
+    const uint32_t maxPolls = samplePeriod_us() / 25u + 2u;
+    // Drop a sample that may predate the call (DATA_RDY may be stale).
+    Mpu6050Raw s;
+    MpuStatus st = readSampleIfReady(s);
+    if (st != MpuStatus::Ok && st != MpuStatus::NoData) return st;
+    for (uint16_t n = 0; n < samples; ++n) {
+        uint32_t polls = 0;
+        for (;;) {
+            st = readSampleIfReady(s);
+            if (st == MpuStatus::Ok) break;
+            if (st != MpuStatus::NoData) return st;
+            if (++polls > maxPolls) return MpuStatus::Timeout;
+            _delay_us(50);
+        }
+        sum[0] += s.ax;
+        sum[1] += s.ay;
+        sum[2] += s.az;
+        sum[3] += s.gx;
+        sum[4] += s.gy;
+        sum[5] += s.gz;
+    }
+    int32_t gravity[3] = {0, 0, 0};
+    const int32_t g = accelLsbPerG();
+    switch (up) {
+    case MpuAxis::XPlus: gravity[0] = g; break;
+    case MpuAxis::XMinus: gravity[0] = -g; break;
+    case MpuAxis::YPlus: gravity[1] = g; break;
+    case MpuAxis::YMinus: gravity[1] = -g; break;
+    case MpuAxis::ZPlus: gravity[2] = g; break;
+    case MpuAxis::ZMinus: gravity[2] = -g; break;
+    }
+    Mpu6050Calibration c;
+    for (uint8_t i = 0; i < 3; ++i) {
+        c.accelOffset[i] = saturate16(divRound(sum[i], samples) - gravity[i]);
+        c.gyroBias[i] = saturate16(divRound(sum[3 + i], samples));
+    }
+    c.accelRange = accelRange_;
+    c.gyroRange = gyroRange_;
+    c.samples = samples;
+    calibration_ = c;
+    out = c;
+    return MpuStatus::Ok;
+}
+
+// ---- conversions -----------------------------------------------------------
+
+int16_t MPU6050Device::accel_mg(int16_t counts, MpuAccelRange range)
+{
+    // mg = counts * 1000 / (16384 >> n) = counts * 125 * 2^n / 2048 (RM 4.17).
+    // |counts * 125 * 8| <= 32,768,000: fits int32. Result within +-16000.
+    const uint8_t n = rangeIndex(static_cast<uint8_t>(range));
+    const int32_t num = static_cast<int32_t>(counts) * 125 * (static_cast<int32_t>(1) << n);
+    if (num >= 0) return static_cast<int16_t>((num + 1024) >> 11);
+    return static_cast<int16_t>(-((-num + 1024) >> 11));
+}
+
+int32_t MPU6050Device::gyro_cdps(int16_t counts, MpuGyroRange range)
+{
+    // centi-deg/s = counts * 100 / LSB = counts * 1000 / (10 LSB) (RM 4.19).
+    const uint16_t den = pgm_read_word(&kGyroLsbX10[rangeIndex(static_cast<uint8_t>(range))]);
+    return divRound(static_cast<int32_t>(counts) * 1000, den);
+}
+
+int16_t MPU6050Device::temp_cdegC(int16_t raw)
+{
+    // RM 4.18: T = raw / 340 + 36.53 degC; in centi-degC
+    // raw * 100 / 340 + 3653 = (5 raw + 3653 * 17) / 17.
+    return static_cast<int16_t>(divRound(static_cast<int32_t>(raw) * 5 + 62101, 17u));
+}

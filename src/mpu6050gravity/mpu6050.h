@@ -1,0 +1,351 @@
+// InvenSense MPU-6050 driver on the interrupt-driven TWI master.
+//
+// Sources: MPU-6000/MPU-6050 Product Specification rev 3.4 (PS) and
+// Register Map and Descriptions RM-MPU-6000A-00 rev 4.2 (RM); register
+// numbers below are the RM's.
+//
+// Raw counts are stored as the part gives them (int16, big-endian on the
+// bus); conversion to units is separate, integer-only and rounded to the
+// nearest value, halves away from zero.
+//
+// Typical use (blocking):
+//     MPU6050Device imu;
+//     if (imu.begin() != MpuStatus::Ok) { ...imu.whoAmI()... }
+//     Mpu6050Raw s;
+//     if (imu.readSample(s) == MpuStatus::Ok) { int16_t z = imu.accelZ_mg(); }
+// Interrupt-driven (INT pin on Arduino pin 2):
+//     MPU6050_DATA_READY_ISR(imu)          // once, at file scope
+//     imu.enableDataReadyInterrupt(MpuIntMode::AutoRead);
+//     loop: if (imu.pollSample(s) == MpuStatus::Ok) { ... }
+#ifndef MPU6050GRAVITY_MPU6050_H
+#define MPU6050GRAVITY_MPU6050_H
+
+#include <stdint.h>
+#include <avr/interrupt.h>
+
+#include "mpu6050gravity/twi_master.h"
+
+// 7-bit bus addresses (PS 9.2): AD0 low / high.
+#define MPU6050_ADDRESS_AD0_LOW 0x68
+#define MPU6050_ADDRESS_AD0_HIGH 0x69
+
+// Register addresses (RM chapter 3, register map table).
+enum Mpu6050Register : uint8_t {
+    MPU6050_REG_SMPLRT_DIV = 0x19,
+    MPU6050_REG_CONFIG = 0x1A,
+    MPU6050_REG_GYRO_CONFIG = 0x1B,
+    MPU6050_REG_ACCEL_CONFIG = 0x1C,
+    MPU6050_REG_FIFO_EN = 0x23,
+    MPU6050_REG_INT_PIN_CFG = 0x37,
+    MPU6050_REG_INT_ENABLE = 0x38,
+    MPU6050_REG_INT_STATUS = 0x3A,
+    MPU6050_REG_ACCEL_XOUT_H = 0x3B,
+    MPU6050_REG_TEMP_OUT_H = 0x41,
+    MPU6050_REG_GYRO_XOUT_H = 0x43,
+    MPU6050_REG_SIGNAL_PATH_RESET = 0x68,
+    MPU6050_REG_USER_CTRL = 0x6A,
+    MPU6050_REG_PWR_MGMT_1 = 0x6B,
+    MPU6050_REG_PWR_MGMT_2 = 0x6C,
+    MPU6050_REG_FIFO_COUNTH = 0x72,
+    MPU6050_REG_FIFO_R_W = 0x74,
+    MPU6050_REG_WHO_AM_I = 0x75
+};
+
+// WHO_AM_I of a genuine MPU-6050 (RM 4.32).
+#define MPU6050_WHO_AM_I_GENUINE 0x68
+// Opt-in bits for begin()'s acceptIds: also accept these clone/relative IDs.
+#define MPU6050_ACCEPT_ID_0x70 0x01   // MPU-6500 and clones
+#define MPU6050_ACCEPT_ID_0x72 0x02
+#define MPU6050_ACCEPT_ID_0x98 0x04
+#define MPU6050_ACCEPT_ANY_CLONE 0x07
+
+// FIFO_EN sources (RM 4.7); FIFO frames hold them in register order.
+#define MPU6050_FIFO_TEMP 0x80
+#define MPU6050_FIFO_GYRO_X 0x40
+#define MPU6050_FIFO_GYRO_Y 0x20
+#define MPU6050_FIFO_GYRO_Z 0x10
+#define MPU6050_FIFO_ACCEL 0x08
+#define MPU6050_FIFO_GYRO (MPU6050_FIFO_GYRO_X | MPU6050_FIFO_GYRO_Y | MPU6050_FIFO_GYRO_Z)
+#define MPU6050_FIFO_CAPACITY 1024u
+
+// INT_STATUS bits (RM 4.17).
+#define MPU6050_INT_DATA_RDY 0x01
+#define MPU6050_INT_FIFO_OFLOW 0x10
+
+// Every driver call ends with one of these.
+enum class MpuStatus : uint8_t {
+    Ok = 0,
+    NoData,               // not an error: no new sample since the last one taken
+    NoAck,                // no device acknowledged the address (nothing there, or wrong AD0)
+    BadWhoAmI,            // WHO_AM_I not accepted; whoAmI() returns the value read
+    ResetFailed,          // PWR_MGMT_1 was not 0x40 after DEVICE_RESET; lastRegisterValue() has it
+    DataNack,             // the device refused a register or data byte
+    BusError,             // TWI bus error, arbitration lost or unexpected TWI state
+                          // (lastTwiStatus() / twiLastHardwareStatus() say which)
+    Timeout,              // a transaction did not finish within its bound
+    Busy,                 // the bus is busy with another transaction; nothing was done
+    NotReady,             // begin() has not succeeded yet
+    BadArgument,          // a parameter out of its documented range; nothing was written
+    CalibrationMismatch,  // the calibration was taken at other full-scale ranges
+    InterruptsOff         // a blocking call with global interrupts disabled
+};
+
+// Name of a status ("Ok", "NoAck", ...), a string in flash (PROGMEM) for
+// printing with e.g. Serial.print((const __FlashStringHelper *)p).
+const char *mpuStatusName(MpuStatus status);
+
+// ACCEL_CONFIG.AFS_SEL[4:3] bit patterns (RM 4.5); LSB per g: 16384 >> index.
+enum class MpuAccelRange : uint8_t { G2 = 0x00, G4 = 0x08, G8 = 0x10, G16 = 0x18 };
+// GYRO_CONFIG.FS_SEL[4:3] bit patterns (RM 4.4); LSB per deg/s: 131, 65.5, 32.8, 16.4.
+enum class MpuGyroRange : uint8_t { Dps250 = 0x00, Dps500 = 0x08, Dps1000 = 0x10, Dps2000 = 0x18 };
+// PWR_MGMT_1.CLKSEL[2:0] (RM 4.28). PllGyroX is the recommended source.
+enum class MpuClock : uint8_t {
+    Internal8MHz = 0, PllGyroX = 1, PllGyroY = 2, PllGyroZ = 3,
+    PllExt32k = 4, PllExt19M = 5, Stopped = 7
+};
+
+// What handleDataReady() does on each data-ready interrupt.
+enum class MpuIntMode : uint8_t {
+    CountOnly = 0,   // count it (dataReadyCount()); the main loop reads as it likes
+    AutoRead = 1     // count it and start the non-blocking 14-byte burst read
+};
+
+// The axis that points up at rest, for calibrate().
+enum class MpuAxis : uint8_t { XPlus, XMinus, YPlus, YMinus, ZPlus, ZMinus };
+
+// One sampling instant, 0x3B..0x48 (RM 4.17-4.19): raw counts.
+struct Mpu6050Raw {
+    int16_t ax, ay, az;   // accelerometer, LSB per g by the accel range
+    int16_t temp;         // temperature, T[degC] = temp / 340 + 36.53
+    int16_t gx, gy, gz;   // gyroscope, LSB per deg/s by the gyro range
+};
+
+// At-rest calibration, in counts at the ranges it was taken at. Save and
+// restore it as a whole (e.g. to EEPROM). samples == 0 means "none".
+struct Mpu6050Calibration {
+    int16_t accelOffset[3];   // mean - expected gravity (+-1 g on the up axis), X, Y, Z
+    int16_t gyroBias[3];      // mean at rest, X, Y, Z
+    MpuAccelRange accelRange;
+    MpuGyroRange gyroRange;
+    uint16_t samples;         // number of samples averaged (0: no calibration)
+};
+
+// Settings for begin(). The defaults: 0x68, genuine ID only, +-2 g,
+// +-250 deg/s, DLPF 3 (44 Hz accel / 42 Hz gyro), divider 9 (100 Hz),
+// PLL clock from the X gyro, TWI at 400 kHz, internal pull-ups off.
+struct Mpu6050Config {
+    uint8_t address;
+    uint8_t acceptIds;            // MPU6050_ACCEPT_ID_* bits
+    MpuAccelRange accelRange;
+    MpuGyroRange gyroRange;
+    uint8_t dlpf;                 // 0..6
+    uint8_t sampleRateDivider;    // 0..255
+    MpuClock clock;
+    TwiClock busClock;
+    bool internalPullups;
+    Mpu6050Config()
+        : address(MPU6050_ADDRESS_AD0_LOW), acceptIds(0), accelRange(MpuAccelRange::G2),
+          gyroRange(MpuGyroRange::Dps250), dlpf(3), sampleRateDivider(9),
+          clock(MpuClock::PllGyroX), busClock(TwiClock::Fast400kHz), internalPullups(false) {}
+};
+
+class MPU6050Device {
+public:
+    MPU6050Device();
+
+    // Start the TWI master and bring the part up (RM 4.28, PS 9):
+    // DEVICE_RESET, wait 100 ms, check PWR_MGMT_1 == 0x40, WHO_AM_I,
+    // clock source, SIGNAL_PATH_RESET, SMPLRT_DIV, CONFIG (DLPF), ranges,
+    // interrupts off, then clear SLEEP (wake last) and wait 30 ms for the
+    // gyro to start (PS 6.1 start-up time).
+    // Returns Ok, NoAck (nothing at the address: returns after the first
+    // transaction, within twiTimeoutBound_us(1)), BadWhoAmI (whoAmI() has
+    // the value), ResetFailed, BadArgument (dlpf > 6, address not 0x68/0x69),
+    // DataNack, BusError, Timeout, InterruptsOff (global interrupts must be
+    // on). Takes about 130 ms when the part answers.
+    MpuStatus begin(uint8_t address = MPU6050_ADDRESS_AD0_LOW, uint8_t acceptIds = 0);
+    MpuStatus begin(const Mpu6050Config &config);
+
+    // WHO_AM_I as read by the last begin() (0 before; also set on BadWhoAmI).
+    uint8_t whoAmI() const { return whoAmI_; }
+    uint8_t address() const { return address_; }
+    bool ready() const { return ready_; }
+    // Register value behind the last ResetFailed.
+    uint8_t lastRegisterValue() const { return lastRegValue_; }
+    // TWI status behind the last bus-level error (DataNack, BusError, ...).
+    TwiStatus lastTwiStatus() const { return lastTwi_; }
+
+    // Settings: each writes its register and is stored only when the write
+    // succeeded. Return Ok, NotReady, BadArgument, or a bus error.
+    MpuStatus setAccelRange(MpuAccelRange range);
+    MpuStatus setGyroRange(MpuGyroRange range);
+    MpuStatus setDlpf(uint8_t config);                 // CONFIG.DLPF_CFG 0..6 (7 reserved: BadArgument)
+    MpuStatus setSampleRateDivider(uint8_t divider);   // SMPLRT_DIV 0..255
+    MpuStatus setClockSource(MpuClock clock);          // keeps SLEEP as it is
+    MpuStatus setSleep(bool asleep);                   // PWR_MGMT_1.SLEEP
+    MpuAccelRange accelRange() const { return accelRange_; }
+    MpuGyroRange gyroRange() const { return gyroRange_; }
+    uint8_t dlpf() const { return dlpf_; }
+    uint8_t sampleRateDivider() const { return divider_; }
+
+    // Sample period in microseconds (RM 4.2): the gyro output rate is
+    // 8 kHz with DLPF 0 (and 7), 1 kHz with DLPF 1..6; the sample rate is
+    // that divided by 1 + SMPLRT_DIV. Range 125 us (DLPF 0, divider 0) to
+    // 256000 us (DLPF 1..6, divider 255). Exact (an integer in every case).
+    uint32_t samplePeriod_us() const;
+    // LSB per g of the current accel range: 16384, 8192, 4096, 2048.
+    uint16_t accelLsbPerG() const;
+
+    // Blocking 14-byte burst read of 0x3B..0x48: one TWI transaction, so one
+    // sampling instant (RM 3: the user-facing registers are updated only
+    // while the bus is idle). Stores it for the unit getters. Returns Ok,
+    // NotReady, Busy (auto-read in flight), or a bus error.
+    MpuStatus readSample(Mpu6050Raw &out);
+    // Same, minus the calibration (correct()): Ok or CalibrationMismatch too.
+    MpuStatus readSampleCorrected(Mpu6050Raw &out);
+    // 15-byte burst from INT_STATUS (0x3A): Ok with a sample when
+    // DATA_RDY_INT was set, NoData (out untouched) when it was not. Reading
+    // INT_STATUS clears it; a FIFO overflow flag seen here is kept for
+    // readFifoOverflow(), not lost.
+    MpuStatus readSampleIfReady(Mpu6050Raw &out);
+    // Subtract the calibration from a raw sample, saturating at the int16
+    // limits. Ok (also when there is no calibration: samples == 0), or
+    // CalibrationMismatch (sample untouched) when the current ranges differ
+    // from those of the calibration.
+    MpuStatus correct(Mpu6050Raw &sample) const;
+
+    // Register access (blocking). Ok, NotReady, BadArgument (null buffer),
+    // or a bus error.
+    MpuStatus readRegister(uint8_t reg, uint8_t &value);
+    MpuStatus writeRegister(uint8_t reg, uint8_t value);
+    MpuStatus readRegisters(uint8_t reg, uint8_t *buffer, uint8_t length);
+
+    // ---- data-ready interrupt (RM 4.15 INT_PIN_CFG, 4.16 INT_ENABLE) ----
+    // INT_PIN_CFG = 0x00: active high, push-pull, 50 us pulse, status
+    // cleared only by reading INT_STATUS. A pulse (not a latched level) so
+    // one missed read never stops later interrupts, and a rising edge per
+    // sample; INT_STATUS is left to be read on purpose so a FIFO overflow
+    // flag is not cleared by the data reads. INT_ENABLE = DATA_RDY_EN.
+    // AVR side: INT0 on PD2 (UNO pin 2), rising edge (EICRA ISC01:0 = 3),
+    // never the low-level reset mode; on the ATmega2560 pin 2 is INT4
+    // (EICRB ISC41:0 = 3). The vector is yours to define, once, with
+    // MPU6050_DATA_READY_ISR(device), or call handleDataReady() from your
+    // own handler (e.g. attachInterrupt(digitalPinToInterrupt(2), f, RISING)).
+    // Resets the counters. Ok, NotReady, or a bus error.
+    MpuStatus enableDataReadyInterrupt(MpuIntMode mode);
+    // INT_ENABLE = 0 and the AVR interrupt masked. Ok, NotReady, bus error.
+    MpuStatus disableDataReadyInterrupt();
+    // Call from the INT pin's interrupt only: counts, and in AutoRead mode
+    // starts the burst read (or counts an overrun if one is still running
+    // or the bus is busy).
+    void handleDataReady();
+    // Main-loop side of AutoRead: Ok with the newest sample (stored for the
+    // getters too), NoData when no new sample completed, or the error of a
+    // failed burst read (Timeout, BusError, DataNack, NoAck), reported once.
+    // While a read is pending each call counts one check for the time-out:
+    // after setPollTimeout() checks (default 2000) it is aborted (Timeout).
+    MpuStatus pollSample(Mpu6050Raw &out);
+    void setPollTimeout(uint16_t maxChecks) { pollTimeout_ = maxChecks; }
+    // Counters since enableDataReadyInterrupt() (wrap at 65536):
+    uint16_t dataReadyCount() const;   // interrupts seen
+    uint16_t overrunCount() const;     // interrupts that found a read still pending / the bus busy: sample not read
+    uint16_t droppedCount() const;     // completed samples replaced before pollSample() took them
+    uint16_t completedCount() const;   // burst reads completed Ok
+    uint16_t errorCount() const;       // burst reads that ended in error
+
+    // ---- FIFO (RM 4.7 FIFO_EN, 4.27 USER_CTRL, 4.30-4.31) ----
+    // Select the sources (MPU6050_FIFO_* bits; others: BadArgument), reset
+    // the FIFO and enable it. Frame size: fifoFrameSize() bytes per sample.
+    MpuStatus fifoBegin(uint8_t sources);
+    MpuStatus fifoStop();                          // USER_CTRL.FIFO_EN = 0, FIFO_EN = 0
+    MpuStatus fifoReset();                         // empty it, keep it running
+    MpuStatus readFifoCount(uint16_t &bytes);      // FIFO_COUNTH/L: 0..1024
+    MpuStatus readFifo(uint8_t *buffer, uint8_t length);   // pop length bytes from FIFO_R_W
+    // Reads INT_STATUS (clearing it): overflow = FIFO_OFLOW_INT, or an
+    // overflow seen earlier by readSampleIfReady()/calibrate().
+    MpuStatus readFifoOverflow(bool &overflow);
+    uint8_t fifoFrameSize() const { return fifoFrame_; }
+
+    // ---- calibration ----
+    // At rest: average `samples` new samples (1..65535; 0 is BadArgument),
+    // each taken when DATA_RDY_INT is set (readSampleIfReady, waiting at
+    // most two sample periods for each: Timeout otherwise). gyroBias =
+    // mean; accelOffset = mean - (+-LSB per g on the `up` axis, 0 on the
+    // others). int32 sums, means rounded half away from zero. Stored in
+    // the device as well (setCalibration) when Ok. Busy if AutoRead is on.
+    MpuStatus calibrate(uint16_t samples, Mpu6050Calibration &out, MpuAxis up = MpuAxis::ZPlus);
+    void setCalibration(const Mpu6050Calibration &calibration) { calibration_ = calibration; }
+    const Mpu6050Calibration &calibration() const { return calibration_; }
+
+    // ---- units, from the last sample read (readSample*, pollSample) ----
+    const Mpu6050Raw &lastSample() const { return last_; }
+    int16_t accelX_mg() const { return accel_mg(last_.ax, accelRange_); }
+    int16_t accelY_mg() const { return accel_mg(last_.ay, accelRange_); }
+    int16_t accelZ_mg() const { return accel_mg(last_.az, accelRange_); }
+    int32_t gyroX_cdps() const { return gyro_cdps(last_.gx, gyroRange_); }
+    int32_t gyroY_cdps() const { return gyro_cdps(last_.gy, gyroRange_); }
+    int32_t gyroZ_cdps() const { return gyro_cdps(last_.gz, gyroRange_); }
+    int16_t temperature_cdegC() const { return temp_cdegC(last_.temp); }
+
+    // Conversions, exact rational values rounded to nearest, halves away
+    // from zero:
+    // counts * 1000 / (16384 >> range index) mg: -16000..16000 at +-16 g.
+    static int16_t accel_mg(int16_t counts, MpuAccelRange range);
+    // counts * 100 / (131, 65.5, 32.8, 16.4) centi-deg/s: up to
+    // +-199805 at +-2000 deg/s (hence int32). About 600 cycles (a division).
+    static int32_t gyro_cdps(int16_t counts, MpuGyroRange range);
+    // (raw / 340 + 36.53) degC in centi-degC = (5 raw + 62101) / 17:
+    // -5985..13290 (never a tie: 17 is odd).
+    static int16_t temp_cdegC(int16_t raw);
+
+    // Big-endian decode of the 14 bytes at 0x3B..0x48.
+    static void decode(const uint8_t *bytes, Mpu6050Raw &out);
+
+private:
+    static void burstDone(TwiStatus result, void *context);
+    MpuStatus fromTwi(TwiStatus st);
+    MpuStatus configure(const Mpu6050Config &config);
+
+    uint8_t address_;
+    uint8_t whoAmI_;
+    uint8_t lastRegValue_;
+    bool ready_;
+    TwiStatus lastTwi_;
+    MpuAccelRange accelRange_;
+    MpuGyroRange gyroRange_;
+    uint8_t dlpf_;
+    uint8_t divider_;
+    uint8_t pwrMgmt1_;
+    uint8_t fifoFrame_;
+    bool fifoOverflowSeen_;
+    uint16_t pollTimeout_;
+    Mpu6050Calibration calibration_;
+    Mpu6050Raw last_;
+
+    // Interrupt path (shared with the ISRs).
+    volatile uint8_t intMode_;        // 0: off, 1 + MpuIntMode
+    volatile bool readPending_;
+    volatile bool sampleReady_;
+    volatile TwiStatus asyncError_;   // Ok: none
+    volatile uint16_t drdyCount_;
+    volatile uint16_t overrunCount_;
+    volatile uint16_t droppedCount_;
+    volatile uint16_t completedCount_;
+    volatile uint16_t errorCount_;
+    uint8_t burst_[14];
+    Mpu6050Raw latest_;
+};
+
+// The INT pin's vector: INT0 on the UNO (PD2), INT4 on the Mega (PE4); both
+// are Arduino pin 2.
+#if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
+#define MPU6050_INT_vect INT4_vect
+#else
+#define MPU6050_INT_vect INT0_vect
+#endif
+
+// Define the data-ready interrupt handler for one device, at file scope.
+#define MPU6050_DATA_READY_ISR(device) \
+    ISR(MPU6050_INT_vect) { (device).handleDataReady(); }
+
+#endif
