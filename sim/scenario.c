@@ -339,6 +339,8 @@ int scenario_load(scenario_t *sc, const char *path, char *err, size_t errlen)
 		goto bad;
 	}
 	if (!have_header) {
+		if (r.line == 0)
+			r.line = 1;     /* an empty file: point at its first line */
 		fail(&r, "missing header line (t,roll,pitch,yaw,ax,ay,az)");
 		goto bad;
 	}
