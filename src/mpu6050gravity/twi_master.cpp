@@ -74,10 +74,11 @@ static_assert(F_CPU != 16000000UL || (twbrFor(400000UL) == 12u && twbrFor(100000
               "TWBR must be 12 (400 kHz) and 72 (100 kHz) at 16 MHz");
 
 // One poll of the blocking wait: 4 us of CPU cycles, minus the loop's own
-// cost (about 8 cycles: volatile load, compare, 16-bit decrement, branches;
-// measured in test/driver/test_timeout.py through the time-out bound).
+// cost (12 cycles with avr-gcc 5.4 -Os: volatile load and test, two 16-bit
+// tests/decrements, branches; the delay loop rounds to 3-cycle steps).
+// test/driver/test_timeout.py checks the wait against the bound in cycles.
 const uint16_t kPollUs = 4;
-const uint32_t kPollCycles = (F_CPU / 1000000UL) * kPollUs - 8u;
+const uint32_t kPollCycles = (F_CPU / 1000000UL) * kPollUs - 12u;
 
 // Reset the TWI unit: TWEN = 0 aborts any transfer and releases SDA/SCL
 // (22.9.2), then enable it again, idle, interrupt off.

@@ -106,9 +106,12 @@ TwiStatus twiAbort();
 uint8_t twiLastHardwareStatus();
 
 // Blocking register write/read: start, then wait for the end with a bounded
-// busy-wait of twiTimeoutBound_us(length) microseconds at most (counted in
-// CPU cycles from F_CPU, not a timer), waiting first (within the same
-// bound) for a running transaction to end. Needs global interrupts enabled
+// busy-wait of twiTimeoutBound_us(length) microseconds (polls of 4 us counted
+// in CPU cycles from F_CPU, not a timer; time spent in interrupt handlers
+// comes on top: a 14-byte read at 400 kHz whose interrupt never comes
+// returns Timeout after 1390 us for its 1310 us bound, measured in the
+// simulator), waiting first (within the same bound) for a running
+// transaction to end. Needs global interrupts enabled
 // (returns InterruptsOff without touching the bus otherwise). Returns Ok or
 // the transaction's error (AddressNack, DataNack, BusError, ArbitrationLost,
 // Timeout, UnexpectedState), Busy when another transaction did not end
