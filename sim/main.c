@@ -9,6 +9,8 @@
 #include <sim_io.h>
 #include <sim_cycle_timers.h>
 #include <avr_uart.h>
+#include <avr_twi.h>
+#include <i2c_eeprom.h>
 #include "scenario.h"
 #include "trace.h"
 #include "vmpu6050.h"
@@ -218,6 +220,13 @@ int main(int argc, char **argv)
 		fprintf(stderr, "mpusim: out of memory\n");
 		return EXIT_USAGE;
 	}
+
+	/* A second device on the bus, for bus-sharing tests: simavr's generic
+	 * I2C EEPROM, 256 bytes at 0x50 (SLA 0xA0/0xA1; mask 0x01 matches only
+	 * the R/W bit, so it answers nothing else). Erased to 0xFF. */
+	static i2c_eeprom_t eeprom;
+	i2c_eeprom_init(avr, &eeprom, 0xA0, 0x01, NULL, 256);
+	i2c_eeprom_attach(avr, &eeprom, AVR_IOCTL_TWI_GETIRQ(0));
 
 	uint64_t limit = (uint64_t)(seconds * (double)VMPU_CPU_HZ + 0.5);
 	avr_cycle_timer_register(avr, limit, end_timer, NULL);

@@ -420,9 +420,10 @@ static void make_sample(vmpu_t *m, uint64_t when, const truth_t *tr)
 
 	double t = tr->t, arg;
 	if (fault_active(m, FAULT_SATURATE, t, NULL)) {
+		/* Stuck at positive full scale on all six axes. */
 		for (int i = 0; i < 7; i++)
 			if (i != 3)
-				c[i] = c[i] >= 0 ? 32767 : -32768;
+				c[i] = 32767;
 	}
 	if (fault_active(m, FAULT_SPIKES, t, &arg)) {
 		double p = arg * (double)sample_period(m) / (double)VMPU_CPU_HZ;
