@@ -203,9 +203,19 @@ TwiStatus blocking(uint8_t address, uint8_t reg, uint8_t *buffer, uint8_t length
 
 }  // namespace
 
+// Cycle measurement (test/firmware/drv_isrcycles.cpp, built by
+// mk/driver.mk with -DTWI_ISR_MARKERS): GPIOR0 = 0xE1 on entry to the
+// handler body, 0xE0 on leaving it. Off in the library.
+#ifdef TWI_ISR_MARKERS
+#define TWI_MARK(v) (GPIOR0 = (v))
+#else
+#define TWI_MARK(v) ((void)0)
+#endif
+
 // The state machine. One call per TWINT (datasheet 22.6: the application
 // reads TWSR, writes TWDR/TWCR, and clears TWINT to start the next step).
-ISR(TWI_vect)
+namespace {
+inline __attribute__((always_inline)) void twiStep()
 {
     const uint8_t st = TWSR & 0xF8;
     switch (s.phase) {
@@ -311,6 +321,14 @@ ISR(TWI_vect)
     } else {
         abortTransfer(TwiStatus::UnexpectedState, st);
     }
+}
+}  // namespace
+
+ISR(TWI_vect)
+{
+    TWI_MARK(0xE1);
+    twiStep();
+    TWI_MARK(0xE0);
 }
 
 void twiBegin(TwiClock clock, bool internalPullups)
