@@ -45,14 +45,14 @@ int trace_open(trace_t *tr, const char *truth, const char *samples,
 		fputs("$comment mpusim: TWI messages and INT pin $end\n"
 		      "$timescale 1ns $end\n$scope module mpu6050 $end\n", tr->vcd);
 		for (int i = 0; i < VCD_NSIG; i++)
-			fprintf(tr->vcd, "$var wire %d %c %s $end\n", vcd_sig[i].bits, '!' + i,
+			fprintf(tr->vcd, "$var wire %d %c %s $end\n", vcd_sig[i].bits, 'A' + i,
 				vcd_sig[i].name);
 		fputs("$upscope $end\n$enddefinitions $end\n#0\n$dumpvars\n", tr->vcd);
 		for (int i = 0; i < VCD_NSIG; i++) {
 			if (vcd_sig[i].bits == 1)
-				fprintf(tr->vcd, "0%c\n", '!' + i);
+				fprintf(tr->vcd, "0%c\n", 'A' + i);
 			else
-				fprintf(tr->vcd, "b0 %c\n", '!' + i);
+				fprintf(tr->vcd, "b0 %c\n", 'A' + i);
 		}
 		fputs("$end\n", tr->vcd);
 		tr->vcd_have_time = 1;
@@ -113,12 +113,12 @@ void trace_vcd(trace_t *tr, uint64_t cycle, int sig, uint32_t value)
 		tr->vcd_last = ns;
 	}
 	if (vcd_sig[sig].bits == 1) {
-		fprintf(tr->vcd, "%c%c\n", value ? '1' : '0', '!' + sig);
+		fprintf(tr->vcd, "%c%c\n", value ? '1' : '0', 'A' + sig);
 	} else {
 		char b[9];
 		for (int i = 0; i < 8; i++)
 			b[i] = (value >> (7 - i)) & 1 ? '1' : '0';
 		b[8] = 0;
-		fprintf(tr->vcd, "b%s %c\n", b, '!' + sig);
+		fprintf(tr->vcd, "b%s %c\n", b, 'A' + sig);
 	}
 }

@@ -94,7 +94,7 @@ text = open(vcd).read() if os.path.exists(vcd) else ""
 ok_head = "$enddefinitions" in text and "$timescale 1ns $end" in text and "mpu_int" in text
 # The first TWI message of the sketch is the probe of 0x68: SLA+W = 0xD0.
 check("--vcd writes a VCD with TWI and INT signals", rc == 0 and ok_head, "rc=%d head=%r" % (rc, text[:200]))
-check("--vcd logs the SLA+W byte 0xD0", "b11010000 $" in text, "no b11010000 in the VCD")
+check("--vcd logs the SLA+W byte 0xD0", "b11010000 D\n" in text, "no b11010000 in the VCD")
 times = [int(l[1:]) for l in text.splitlines() if l.startswith("#")]
 check("--vcd timestamps increase", times == sorted(times) and len(times) > 100, "%d stamps" % len(times))
 finish()
