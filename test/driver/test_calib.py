@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+"""At-rest calibration recovers the scenario's biases within the noise of the mean.
+
+Scenario: still and flat, datasheet noise, accel bias (0.02, -0.03, 0.05) g,
+gyro bias (1.2, -0.7, 0.4) deg/s. Expected offsets in counts: bias * 16384
+LSB/g and bias * 131 LSB/(deg/s). Tolerance: 4 standard deviations of a
+256-sample mean of white noise at the product specification's densities
+(accel 400 ug/sqrt(Hz), gyro 0.005 deg/s/sqrt(Hz)) over the DLPF 1 noise
+bandwidth (184 / 188 Hz * pi / 2), plus 1 count of rounding. Corrected means
+(64 samples) must sit at (0, 0, 1 g) and (0, 0, 0); a range change makes the
+correction refuse with CalibrationMismatch; calibrate(0) is BadArgument.
+"""
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
+from testlib import check, finish, mpusim, tmp, kv_lines  # noqa: E402
+
+AB = (0.02, -0.03, 0.05)
+GB = (1.2, -0.7, 0.4)
+sc = tmp("drv_calib.csv")
+with open(sc, "w") as f:
+    f.write("#! noise datasheet\n#! seed 7\n#! accel_bias_g %g %g %g\n#! gyro_bias_dps %g %g %g\n"
+            "t,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n" % (AB + GB))
+rc, out, err = mpusim("drv_calib.elf", "--scenario", sc, "--seconds", "5")
+check("calib_ran", rc == 0 and "done=1" in out, "rc=%d out=%r err=%r" % (rc, out[-300:], err[-300:]))
+d = {}
+for line in kv_lines(out):
+    d.update(line)
+
+sig_a = 400e-6 * math.sqrt(184 * math.pi / 2) * 16384      # counts rms per sample
+sig_g = 0.005 * math.sqrt(188 * math.pi / 2) * 131
+tol_a256 = 4 * sig_a / math.sqrt(256) + 1
+tol_g256 = 4 * sig_g / math.sqrt(256) + 1
+tol_a64 = 4 * sig_a / math.sqrt(64) + 1
+tol_g64 = 4 * sig_g / math.sqrt(64) + 1
+
+check("calib_status", d.get("cal") == "Ok" and d.get("n") == "256", "cal=%s n=%s" % (d.get("cal"), d.get("n")))
+for i, b in enumerate(AB):
+    want = b * 16384
+    got = int(d.get("ao%d" % i, 99999))
+    check("calib_accel_offset_%s" % "xyz"[i], abs(got - want) <= tol_a256,
+          "offset %d counts, bias %.2f counts, tolerance %.1f" % (got, want, tol_a256))
+for i, b in enumerate(GB):
+    want = b * 131
+    got = int(d.get("gb%d" % i, 99999))
+    check("calib_gyro_bias_%s" % "xyz"[i], abs(got - want) <= tol_g256,
+          "bias %d counts, scenario %.2f counts, tolerance %.1f" % (got, want, tol_g256))
+
+check("calib_corrected_status", d.get("corr") == "Ok", "corr=%s" % d.get("corr"))
+for k, want, tol in (("cax", 0, tol_a64), ("cay", 0, tol_a64), ("caz", 16384, tol_a64),
+                     ("cgx", 0, tol_g64), ("cgy", 0, tol_g64), ("cgz", 0, tol_g64)):
+    got = int(d.get(k, 99999))
+    check("calib_corrected_%s" % k, abs(got - want) <= tol + tol_a256 * (k[1] == "a"),
+          "%s mean %d, expected %d within %.1f" % (k, got, want, tol))
+# The raw path keeps the bias: raw Z mean is 1 g + 0.05 g.
+got = int(d.get("raz", 0))
+check("calib_raw_keeps_bias", abs(got - 1.05 * 16384) <= tol_a64, "raw az mean %d, expected %.0f" % (got, 1.05 * 16384))
+check("calib_none_is_raw", d.get("none") == "Ok" and abs(int(d.get("naz", 0)) - 1.05 * 16384) <= 5 * sig_a,
+      "samples=0 calibration: %s az=%s (raw expected ~%.0f)" % (d.get("none"), d.get("naz"), 1.05 * 16384))
+check("calib_mismatch_refused", d.get("mismatch") == "CalibrationMismatch" and d.get("back") == "Ok",
+      "mismatch=%s back=%s" % (d.get("mismatch"), d.get("back")))
+check("calib_zero_samples_refused", d.get("zero") == "BadArgument", "zero=%s" % d.get("zero"))
+finish()

@@ -1,0 +1,97 @@
+// At-rest calibration at 1 kHz (DLPF 1, divider 0), +-2 g, +-250 deg/s:
+//  " cal=STATUS n= ao0= ao1= ao2= gb0= gb1= gb2="
+//  then the mean of 64 corrected samples: " corr=STATUS cax= cay= caz= cgx= cgy= cgz="
+//  and of 64 raw ones: " raw=STATUS rax= ... "
+//  then a range change: " mismatch=STATUS" (readSampleCorrected at +-4 g),
+//  and calibrate(0): " zero=STATUS"
+#include <avr/interrupt.h>
+
+#include "fw_support.h"
+#include "mpu6050gravity/mpu6050.h"
+
+static MPU6050Device imu;
+
+static void status(const char *key, MpuStatus st)
+{
+    fw_putc(' ');
+    fw_puts(key);
+    fw_putc('=');
+    fw_puts_P(mpuStatusName(st));
+}
+
+// Mean of 64 new samples, corrected or raw.
+static void mean64(const char *tag, bool corrected)
+{
+    int32_t sum[6] = {0, 0, 0, 0, 0, 0};
+    MpuStatus st = MpuStatus::Ok;
+    for (uint8_t n = 0; n < 64 && st == MpuStatus::Ok; ++n) {
+        Mpu6050Raw s;
+        uint16_t polls = 0;
+        do {
+            st = imu.readSampleIfReady(s);
+        } while (st == MpuStatus::NoData && ++polls < 2000);
+        if (st == MpuStatus::Ok && corrected) st = imu.correct(s);
+        sum[0] += s.ax;
+        sum[1] += s.ay;
+        sum[2] += s.az;
+        sum[3] += s.gx;
+        sum[4] += s.gy;
+        sum[5] += s.gz;
+    }
+    status(tag, st);
+    static const char *const k[2][6] = {{"cax", "cay", "caz", "cgx", "cgy", "cgz"},
+                                        {"rax", "ray", "raz", "rgx", "rgy", "rgz"}};
+    for (uint8_t i = 0; i < 6; ++i) fw_kv(k[corrected ? 0 : 1][i], (sum[i] + 32) >> 6);
+    fw_newline();
+}
+
+int main()
+{
+    fw_uart_begin(1000000);
+    sei();
+    Mpu6050Config c;
+    c.dlpf = 1;
+    c.sampleRateDivider = 0;
+    MpuStatus st = imu.begin(c);
+    status("begin", st);
+    fw_newline();
+    if (st != MpuStatus::Ok) fw_stop();
+
+    Mpu6050Calibration cal;
+    st = imu.calibrate(256, cal);
+    status("cal", st);
+    fw_kv("n", cal.samples);
+    fw_kv("ao0", cal.accelOffset[0]);
+    fw_kv("ao1", cal.accelOffset[1]);
+    fw_kv("ao2", cal.accelOffset[2]);
+    fw_kv("gb0", cal.gyroBias[0]);
+    fw_kv("gb1", cal.gyroBias[1]);
+    fw_kv("gb2", cal.gyroBias[2]);
+    fw_newline();
+    mean64("corr", true);
+    mean64("raw", false);
+
+    // Restore path: a saved copy set back gives the same correction.
+    Mpu6050Calibration none = cal;
+    none.samples = 0;
+    imu.setCalibration(none);
+    Mpu6050Raw s;
+    st = imu.readSampleCorrected(s);
+    status("none", st);
+    fw_kv("naz", s.az);
+    imu.setCalibration(cal);
+    fw_newline();
+
+    imu.setAccelRange(MpuAccelRange::G4);
+    st = imu.readSampleCorrected(s);
+    status("mismatch", st);
+    imu.setAccelRange(MpuAccelRange::G2);
+    st = imu.readSampleCorrected(s);
+    status("back", st);
+    st = imu.calibrate(0, cal);
+    status("zero", st);
+    fw_newline();
+    fw_puts("done=1");
+    fw_newline();
+    fw_stop();
+}
