@@ -97,4 +97,15 @@ check("--vcd writes a VCD with TWI and INT signals", rc == 0 and ok_head, "rc=%d
 check("--vcd logs the SLA+W byte 0xD0", "b11010000 D\n" in text, "no b11010000 in the VCD")
 times = [int(l[1:]) for l in text.splitlines() if l.startswith("#")]
 check("--vcd timestamps increase", times == sorted(times) and len(times) > 100, "%d stamps" % len(times))
+# INT pulses with LATCH_INT_EN = 0 last 50 us (RM 4.15): 50000 ns high.
+ev, t = [], 0
+for l in text.splitlines():
+    if l.startswith("#"):
+        t = int(l[1:])
+    elif l in ("1A", "0A"):
+        ev.append((t, l[0]))
+widths = [b[0] - a[0] for a, b in zip(ev, ev[1:]) if a[1] == "1" and b[1] == "0"]
+w50 = [w for w in widths if w == 50000]
+check("--vcd: data-ready pulses are 50 us wide", len(w50) > 500, "%d of %d pulses are 50 us: %s"
+      % (len(w50), len(widths), sorted(set(widths))[:6]))
 finish()

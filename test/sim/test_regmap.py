@@ -5,7 +5,7 @@ values come from the register map (reset values, bit meanings), the product
 specification (sensitivities) and the physics of the scenario."""
 import math
 from simtest import (SKETCH, ACCEL_LSB, GYRO_LSB, sim, scenario, counts, kv,
-                     line_with, check, finish)
+                     line_with, tmp, read_csv, check, finish)
 
 ELF = SKETCH("regmap")
 
@@ -104,6 +104,12 @@ check("FIFO with TEMP+XG+YG+ZG fills at 8 bytes x 100 Hz", abs(got - want) <= 8,
       "count=%d want %.0f +-8" % (got, want))
 check("FIFO_RESET empties the FIFO", kv(out, "fiforeset").get("count") == "0", line_with(out, "fiforeset"))
 check("reading an empty FIFO returns 0", kv(out, "fifoempty").get("byte") == "0", line_with(out, "fifoempty"))
+o = kv(out, "offset0")
+# Offsets: +2048 at the +-16 g scale = +1 g; -328 at 32.8 LSB/(deg/s) = -10 deg/s.
+check("accel user offset counts at the +-16 g scale", o.get("ax") == str(16384), str(o))
+check("gyro user offset counts at the +-1000 deg/s scale", o.get("gz") == str(counts(-10 * 131)), str(o))
+check("INT_RD_CLEAR: reading another register clears INT_STATUS", kv(out, "rdclear").get("status") == "0",
+      line_with(out, "rdclear"))
 s = kv(out, "sigreset0")
 check("SIGNAL_PATH_RESET clears the data registers",
       all(s.get(k) == "0" for k in ("ax", "ay", "az", "temp", "gx", "gy", "gz")), str(s))
@@ -143,4 +149,17 @@ check("--addr 0x69: the part ACKs 0x69 and not 0x68",
       and p.get("read69") == "1", str(p))
 check("--addr 0x69: WHO_AM_I still 0x68 (does not follow AD0)", kv(out, "id ").get("who") == "104",
       line_with(out, "id "))
+# ---- above 1 kHz the accelerometer sample repeats (RM 4.2) -----------------
+sc = scenario("regmap_noise.csv", "#! noise datasheet\n#! seed 3\nt,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n")
+sa = tmp("regmap_samples.csv")
+run_regmap("noisy", "--scenario", sc, "--samples", sa)
+S = read_csv(sa)
+fast = [(a, b) for a, b in zip(S, S[1:]) if abs(float(b["t"]) - float(a["t"]) - 1 / 8000) < 1e-9]
+ms = lambda r: int(round(float(r["t"]) * 16e6)) // 16000  # noqa: E731
+same_ms = [(a, b) for a, b in fast if ms(a) == ms(b)]
+check("at 8 kHz the accel sample repeats within each 1 ms", len(same_ms) > 500 and
+      all(a[k] == b[k] for a, b in same_ms for k in ("ax", "ay", "az")),
+      "%d pairs, %d differ" % (len(same_ms), sum(1 for a, b in same_ms if a["ax"] != b["ax"])))
+check("at 8 kHz the gyro changes every sample", sum(1 for a, b in fast if a["gx"] != b["gx"]) > 0.9 * len(fast),
+      "%d of %d" % (sum(1 for a, b in fast if a["gx"] != b["gx"]), len(fast)))
 finish()

@@ -207,6 +207,22 @@ void setup() {
   Serial.print(F("fiforeset count=")); Serial.println(fifoCount());
   Serial.print(F("fifoempty byte=")); Serial.println(rd1(0x74));
 
+  // User offsets: XA_OFFS = 2048 (1 g at the +-16 g scale), ZG_OFFS_USR =
+  // -328 (-10 deg/s at the +-1000 deg/s scale), read at +-2 g, +-250 deg/s.
+  wr(0x1C, 0); wr(0x1B, 0);
+  wr(0x06, 0x08); wr(0x07, 0x00);
+  wr(0x17, 0xFE); wr(0x18, 0xB8);
+  delay(15);                          // 100 Hz here: wait for a sample
+  printData("offset", 0);
+  wr(0x06, 0); wr(0x07, 0); wr(0x17, 0); wr(0x18, 0);
+
+  // INT_RD_CLEAR: any read clears INT_STATUS.
+  wr(0x37, 0x10);
+  delay(15);
+  rd1(0x75);
+  Serial.print(F("rdclear status=")); Serial.println(rd1(0x3A));
+  wr(0x37, 0x00);
+
   // Signal path reset clears the data registers.
   wr(0x6B, 0x41);                     // asleep again, so nothing refills them
   delay(2);
