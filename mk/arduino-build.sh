@@ -5,7 +5,9 @@
 # of library.properties, src/ and examples/), so the build sees exactly what a
 # user who installed the ZIP sees. The ELF lands in OUT_DIR/<sketch>.ino.elf.
 set -eu
-sketch_dir=$1; out=$2; fqbn=${3:-arduino:avr:uno}
+# arduino-builder leaves no ELF behind for a relative build path: make both
+# paths absolute.
+sketch_dir=$(realpath -m "$1"); out=$(realpath -m "$2"); fqbn=${3:-arduino:avr:uno}
 shift 3 2>/dev/null || shift $#
 root=$(cd "$(dirname "$0")/.." && pwd)
 libs="$root/build/arduino-libs"
