@@ -556,14 +556,14 @@ MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, Mp
     MpuStatus st = readSampleIfReady(s);
     if (st != MpuStatus::Ok && st != MpuStatus::NoData) return st;
     for (uint16_t n = 0; n < samples; ++n) {
-        uint32_t polls = 0;
-        for (;;) {
+        st = MpuStatus::NoData;
+        for (uint32_t polls = 0; polls <= maxPolls; ++polls) {
             st = readSampleIfReady(s);
-            if (st == MpuStatus::Ok) break;
-            if (st != MpuStatus::NoData) return st;
-            if (++polls > maxPolls) return MpuStatus::Timeout;
+            if (st != MpuStatus::NoData) break;
             _delay_us(50);
         }
+        if (st == MpuStatus::NoData) return MpuStatus::Timeout;
+        if (st != MpuStatus::Ok) return st;
         sum[0] += s.ax;
         sum[1] += s.ay;
         sum[2] += s.az;

@@ -18,7 +18,10 @@
 // the same code builds for the ATmega2560 (Arduino Mega: SDA pin 20, SCL 21;
 // UNO: SDA A4/PC4, SCL A5/PC5).
 //
-// Resources taken: the TWI unit and its interrupt vector TWI_vect. No timer.
+// Resources taken: the TWI unit and its interrupt vector TWI_vect (so it
+// cannot share a sketch with Arduino's Wire library, which defines the same
+// vector: the link fails with "multiple definition of __vector_24"). No timer.
+// RAM: 18 bytes of state.
 #ifndef MPU6050GRAVITY_TWI_MASTER_H
 #define MPU6050GRAVITY_TWI_MASTER_H
 
