@@ -1,0 +1,118 @@
+// Argument checks, set-up states, bus clock set-up, and "a setting is stored
+// only when its register write succeeded". One " name=VALUE" line per
+// check; driver statuses by name, TWI statuses by number (the first line
+// maps the names used).
+// The scenario makes the part vanish from 0.8 s to 1.2 s (fault absent):
+// the setters of the last block are called 0.6 s after the last begin(),
+// which ends at about 0.27 s (two successful begin() of 130 ms each).
+#include <avr/interrupt.h>
+
+#include "fw_support.h"
+#include "mpu6050gravity/mpu6050.h"
+
+static MPU6050Device imu;
+
+static void mst(const char *key, MpuStatus st)
+{
+    fw_puts(key);
+    fw_putc('=');
+    fw_puts_P(mpuStatusName(st));
+    fw_newline();
+}
+
+static void tst(const char *key, TwiStatus st)
+{
+    fw_puts(key);
+    fw_putc('=');
+    fw_put_u32((uint8_t)st);
+    fw_newline();
+}
+
+static void num(const char *key, int32_t v)
+{
+    fw_puts(key);
+    fw_putc('=');
+    fw_put_i32(v);
+    fw_newline();
+}
+
+int main()
+{
+    fw_uart_begin(1000000);
+    sei();
+    uint8_t b[4] = {0, 0, 0, 0};
+    Mpu6050Raw s;
+    fw_kv("Ok", (uint8_t)TwiStatus::Ok);
+    fw_kv("BadArgument", (uint8_t)TwiStatus::BadArgument);
+    fw_kv("NotStarted", (uint8_t)TwiStatus::NotStarted);
+    fw_newline();
+
+    // Before anything is started.
+    tst("twi_before_begin", twiStartRead(0x68, 0x75, b, 1));
+    tst("twi_blocking_before_begin", twiReadByte(0x68, 0x75, b[0]));
+    mst("setter_before_begin", imu.setAccelRange(MpuAccelRange::G4));
+    mst("read_before_begin", imu.readSample(s));
+    mst("poll_before_begin", imu.pollSample(s));
+
+    // Bus clock and pull-ups (datasheet 22.5.2: TWBR = (F_CPU/SCL - 16) / 2).
+    twiBegin(TwiClock::Standard100kHz, true);
+    num("twbr_100k", TWBR);
+    num("twps_100k", TWSR & 3);
+    num("pullups_on", (PORTC >> 4) & 3);
+    num("bound1_100k", twiTimeoutBound_us(1));
+    twiBegin(TwiClock::Fast400kHz, false);
+    num("twbr_400k", TWBR);
+    num("pullups_off", (PORTC >> 4) & 3);
+    num("bound1_400k", twiTimeoutBound_us(1));
+
+    // TWI argument checks.
+    tst("twi_read_len0", twiStartRead(0x68, 0x75, b, 0));
+    tst("twi_read_null", twiStartRead(0x68, 0x75, nullptr, 2));
+    tst("twi_write_null", twiStartWrite(0x68, 0x6B, nullptr, 1));
+    tst("twi_addr_128", twiStartRead(0x80, 0x75, b, 1));
+    tst("twi_write_len0_ok", twiWrite(0x68, 0x75, nullptr, 0));
+
+    // Driver argument checks.
+    mst("begin_addr_0x50", imu.begin(0x50, 0));
+    Mpu6050Config c;
+    c.dlpf = 7;
+    mst("begin_dlpf7", imu.begin(c));
+    mst("begin_100k", [] {
+        Mpu6050Config k;
+        k.busClock = TwiClock::Standard100kHz;
+        return imu.begin(k);
+    }());
+    num("twbr_after_begin_100k", TWBR);
+    mst("read_100k", imu.readSample(s));
+    num("az_100k", s.az);
+    mst("begin", imu.begin());
+    mst("dlpf7", imu.setDlpf(7));
+    num("dlpf_kept", imu.dlpf());
+    mst("clock6", imu.setClockSource(static_cast<MpuClock>(6)));
+    mst("fifo_slave_bits", imu.fifoBegin(0x01));
+    mst("fifo_read_null", imu.readFifo(nullptr, 4));
+    mst("poll_without_interrupt", imu.pollSample(s));
+
+    // Settings stored only after a successful write: the part is absent
+    // from 0.8 s to 1.2 s. Wait 0.6 s (Timer1, 16 us ticks), mark the time.
+    TCCR1A = 0;
+    TCCR1B = _BV(CS12);
+    TCNT1 = 0;
+    for (uint32_t g = 0; TCNT1 < 37500u && g < 8000000UL; ++g) {
+    }
+    fw_mark(1);
+    const uint32_t period = imu.samplePeriod_us();
+    mst("absent_accel", imu.setAccelRange(MpuAccelRange::G16));
+    mst("absent_gyro", imu.setGyroRange(MpuGyroRange::Dps2000));
+    mst("absent_dlpf", imu.setDlpf(0));
+    mst("absent_div", imu.setSampleRateDivider(0));
+    num("kept_accel", (uint8_t)imu.accelRange());
+    num("kept_gyro", (uint8_t)imu.gyroRange());
+    num("kept_dlpf", imu.dlpf());
+    num("kept_div", imu.sampleRateDivider());
+    num("kept_period", (int32_t)(imu.samplePeriod_us() == period ? period : 0));
+    num("kept_lsb", imu.accelLsbPerG());
+    fw_puts("done=1");
+    fw_newline();
+    fw_stop();
+}
