@@ -77,6 +77,19 @@ bool idAccepted(uint8_t id, uint8_t acceptIds)
     return false;
 }
 
+// Put the INT pin's external interrupt in rising-edge mode without
+// unmasking it. The reset default (ISCn1:0 = 0) is the low-level mode, which
+// simavr evaluates on every cycle (about 2.7 times slower runs) and which
+// would fire continuously on silicon once unmasked with the pin idle low.
+void selectRisingEdge()
+{
+#if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
+    EICRB |= _BV(ISC41) | _BV(ISC40);
+#else
+    EICRA |= _BV(ISC01) | _BV(ISC00);
+#endif
+}
+
 void enableAvrInterrupt(bool on)
 {
 #if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
@@ -162,6 +175,7 @@ MpuStatus MPU6050Device::begin(const Mpu6050Config &config)
         enableAvrInterrupt(false);
     }
     twiAbort();   // nothing of a previous life may still be on the bus
+    selectRisingEdge();
     twiBegin(config.busClock, config.internalPullups);
     address_ = config.address;
     fifoFrame_ = 0;

@@ -157,7 +157,9 @@ public:
     // DEVICE_RESET, wait 100 ms, check PWR_MGMT_1 == 0x40, WHO_AM_I,
     // clock source, SIGNAL_PATH_RESET, SMPLRT_DIV, CONFIG (DLPF), ranges,
     // interrupts off, then clear SLEEP (wake last) and wait 30 ms for the
-    // gyro to start (PS 6.1 start-up time).
+    // gyro to start (PS 6.1 start-up time). Also puts the AVR's INT pin
+    // interrupt (INT0, INT4 on the Mega) in rising-edge mode, still masked,
+    // so it never sits in the low-level reset mode.
     // Returns Ok, NoAck (nothing at the address: returns after the first
     // transaction, within twiTimeoutBound_us(1)), BadWhoAmI (whoAmI() has
     // the value), ResetFailed, BadArgument (dlpf > 6, address not 0x68/0x69),

@@ -5,7 +5,8 @@ Expected from the headers' contracts and the datasheet: TWBR = (F_CPU / SCL
 - 16) / 2 = 72 at 100 kHz and 12 at 400 kHz with TWPS = 0 (22.5.2); internal
 pull-ups = PORTC4/5 set (UNO SDA/SCL); time-out bound of a 1-byte transfer
 500 + 5 * 180 us at 100 kHz and 500 + 5 * 45 us at 400 kHz; every refused
-argument returns BadArgument; nothing works before begin (NotStarted /
+argument returns BadArgument; begin() leaves INT0 in rising-edge mode
+(EICRA ISC01:0 = 3, datasheet 13.2.1), masked; nothing works before begin (NotStarted /
 NotReady); with the part gone (scenario fault absent 0.8..1.2 s) every
 setter returns NoAck and the stored settings (begin() defaults: +-2 g,
 +-250 deg/s, DLPF 3, divider 9, period 10000 us) stay as they were.
@@ -53,6 +54,8 @@ expect = {
     "read_100k": "Ok",
     "az_100k": "16384",
     "begin": "Ok",
+    "eicra_after_begin": "3",
+    "eimsk_after_begin": "0",
     "dlpf7": "BadArgument",
     "dlpf_kept": "3",
     "clock6": "BadArgument",

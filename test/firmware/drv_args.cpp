@@ -86,6 +86,8 @@ int main()
     mst("read_100k", imu.readSample(s));
     num("az_100k", s.az);
     mst("begin", imu.begin());
+    num("eicra_after_begin", EICRA & 3);   // rising edge, not low level
+    num("eimsk_after_begin", EIMSK & 1);   // still masked
     mst("dlpf7", imu.setDlpf(7));
     num("dlpf_kept", imu.dlpf());
     mst("clock6", imu.setClockSource(static_cast<MpuClock>(6)));
