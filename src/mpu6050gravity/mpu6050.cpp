@@ -52,7 +52,7 @@ const char *const kNames[] PROGMEM = {
 inline uint8_t rangeIndex(uint8_t bits) { return static_cast<uint8_t>((bits >> 3) & 3u); }
 
 // num / den rounded to nearest, halves away from zero; den > 0.
-int32_t divRound(int32_t num, uint32_t den)
+__attribute__((noinline)) int32_t divRound(int32_t num, uint32_t den)
 {
     if (num >= 0) {
         return static_cast<int32_t>((static_cast<uint32_t>(num) + den / 2u) / den);
@@ -61,7 +61,9 @@ int32_t divRound(int32_t num, uint32_t den)
     return -static_cast<int32_t>((mag + den / 2u) / den);
 }
 
-int16_t saturate16(int32_t v)
+// Out of line: called six times per corrected sample, inlining it costs
+// about 400 bytes of flash for a few cycles.
+__attribute__((noinline)) int16_t saturate16(int32_t v)
 {
     if (v > 32767) return 32767;
     if (v < -32768) return -32768;
@@ -578,12 +580,8 @@ MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, Mp
         }
         if (st == MpuStatus::NoData) return MpuStatus::Timeout;
         if (st != MpuStatus::Ok) return st;
-        sum[0] += s.ax;
-        sum[1] += s.ay;
-        sum[2] += s.az;
-        sum[3] += s.gx;
-        sum[4] += s.gy;
-        sum[5] += s.gz;
+        const int16_t v[6] = {s.ax, s.ay, s.az, s.gx, s.gy, s.gz};
+        for (uint8_t i = 0; i < 6; ++i) sum[i] += v[i];
     }
     int32_t gravity[3] = {0, 0, 0};
     const int32_t g = accelLsbPerG();
