@@ -140,20 +140,30 @@ MPU6050Device::MPU6050Device()
     calibration_.gyroRange = MpuGyroRange::Dps250;
 }
 
+// TwiStatus -> MpuStatus, indexed by the TwiStatus value. A table in flash:
+// a switch here becomes a lookup table that avr-gcc places in RAM.
+const uint8_t kFromTwi[] PROGMEM = {
+    static_cast<uint8_t>(MpuStatus::Ok),              // Ok
+    static_cast<uint8_t>(MpuStatus::BusError),        // Pending: never a final result
+    static_cast<uint8_t>(MpuStatus::Busy),            // Busy
+    static_cast<uint8_t>(MpuStatus::NoAck),           // AddressNack
+    static_cast<uint8_t>(MpuStatus::DataNack),        // DataNack
+    static_cast<uint8_t>(MpuStatus::BusError),        // BusError
+    static_cast<uint8_t>(MpuStatus::BusError),        // ArbitrationLost
+    static_cast<uint8_t>(MpuStatus::Timeout),         // Timeout
+    static_cast<uint8_t>(MpuStatus::BadArgument),     // BadArgument
+    static_cast<uint8_t>(MpuStatus::NotReady),        // NotStarted
+    static_cast<uint8_t>(MpuStatus::InterruptsOff),   // InterruptsOff
+    static_cast<uint8_t>(MpuStatus::BusError)};       // UnexpectedState
+static_assert(sizeof kFromTwi == static_cast<uint8_t>(TwiStatus::UnexpectedState) + 1u,
+              "kFromTwi must list every TwiStatus in order");
+
 MpuStatus MPU6050Device::fromTwi(TwiStatus st)
 {
     lastTwi_ = st;
-    switch (st) {
-    case TwiStatus::Ok: return MpuStatus::Ok;
-    case TwiStatus::AddressNack: return MpuStatus::NoAck;
-    case TwiStatus::DataNack: return MpuStatus::DataNack;
-    case TwiStatus::Timeout: return MpuStatus::Timeout;
-    case TwiStatus::Busy: return MpuStatus::Busy;
-    case TwiStatus::InterruptsOff: return MpuStatus::InterruptsOff;
-    case TwiStatus::NotStarted: return MpuStatus::NotReady;
-    case TwiStatus::BadArgument: return MpuStatus::BadArgument;
-    default: return MpuStatus::BusError;   // BusError, ArbitrationLost, UnexpectedState, Pending
-    }
+    const uint8_t i = static_cast<uint8_t>(st);
+    if (i >= sizeof kFromTwi) return MpuStatus::BusError;
+    return static_cast<MpuStatus>(pgm_read_byte(&kFromTwi[i]));
 }
 
 MpuStatus MPU6050Device::begin(uint8_t address, uint8_t acceptIds)
