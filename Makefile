@@ -30,7 +30,7 @@ LIB_AVR      := $(BUILD)/avr/libmpu6050gravity.a
 
 # The pure math: no register, no interrupt. Built for the host as well, where
 # it gives bit-identical results (checked by the tests).
-HOST_LIB_NAMES := fixed_point compensation estimator integrator
+HOST_LIB_NAMES := fixed_point fixed_wide compensation estimator integrator
 HOST_LIB_SRCS  := $(wildcard $(addprefix $(LIB_DIR)/,$(addsuffix .cpp,$(HOST_LIB_NAMES))))
 HOST_LIB_OBJS  := $(patsubst src/%.cpp,$(BUILD)/host/%.o,$(HOST_LIB_SRCS))
 HOST_LIB       := $(BUILD)/host/libmpu6050gravity-math.a

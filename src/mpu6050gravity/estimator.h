@@ -1,0 +1,136 @@
+// Complementary-filter angle estimator, in fixed point.
+//
+// Angles: Z-Y-X Euler angles of the body (the MPU-6050's axes) in a world
+// frame with Z up: R = Rz(yaw) Ry(pitch) Rx(roll), body to world. The
+// compensation of Glebov-Avilov and Polevoda takes alpha = roll (about X) and
+// beta = -pitch (about Y, the paper's sign); alpha() and beta() give those.
+// Roll covers +-180 deg, pitch +-90 deg, yaw +-180 deg (integrated gyro,
+// relative to the start: an MPU-6050 has no magnetometer).
+//
+// Each sample:
+//  1. the gyro (minus its bias) is integrated through the Euler-angle
+//     kinematics, so a rotation about any axis at any attitude is followed
+//     (a plain per-axis sum is wrong as soon as two axes turn);
+//  2. roll and pitch are pulled toward the accelerometer's tilt with the gain
+//     k = T / (tau + T) (T the sample period, tau the time constant);
+//  3. unless the body is accelerating: the gravity-free acceleration of the
+//     previous sample, from the compensation module, is the test. Above the
+//     threshold the accelerometer is not used (rejection); after a time-out
+//     it is used again (recovery), so a long acceleration cannot leave the
+//     filter on the gyro alone for ever;
+//  4. while the sensor is still (gyro and linear acceleration small for a
+//     while) the gyro bias is tracked, so yaw drift at rest stays small.
+//
+// Settings are physical units (ms, mg, centi-deg/s) converted once in
+// begin(); update() does no division. State: 32-bit binary angles (2^32 per
+// turn: one unit is 8.4e-8 deg, so 1 kHz integration loses nothing), caller
+// owned; no static RAM.
+#ifndef MPU6050GRAVITY_ESTIMATOR_H
+#define MPU6050GRAVITY_ESTIMATOR_H
+
+#include <stdint.h>
+#include "fixed_point.h"
+#include "fixed_wide.h"
+
+// Flags of the estimate (bit set = condition holds for this sample).
+static const uint8_t EST_INITIALISING = 0x01;   // no attitude yet: call initFromAccel() or update()
+static const uint8_t EST_ACCEL_REJECTED = 0x02; // accelerometer not used (linear acceleration above threshold)
+static const uint8_t EST_RECOVERING = 0x04;     // rejection timed out: accelerometer used although accelerating
+static const uint8_t EST_GIMBAL = 0x08;         // |pitch| > 85 deg: roll and yaw are ill-defined
+static const uint8_t EST_STILL = 0x10;          // at rest (gyro bias is being tracked)
+static const uint8_t EST_GYRO_SATURATED = 0x20; // a gyro axis at full scale: the rate is unknown
+
+enum class EstStatus : uint8_t {
+    Ok = 0,
+    BadArgument   // a setting out of range; the estimator is unchanged
+};
+
+// Settings, in physical units. Defaults in brackets.
+struct EstimatorSettings {
+    uint32_t samplePeriod_us;      // from MPU6050Device::samplePeriod_us(), 125..256000 [1000]
+    uint16_t accelLsbPerG;         // 16384, 8192, 4096, 2048 [16384]
+    uint16_t gyroLsbPerDps_x10;    // 10 x LSB per deg/s: 1310, 655, 328, 164 [1310]
+    uint16_t timeConstant_ms;      // tau of the blend, 10..60000 [500]
+    uint16_t rejectThreshold_mg;   // accelerometer rejected above this linear acceleration; 0 = never [100]
+    uint16_t rejectTimeout_ms;     // recovery after rejecting this long [2000]
+    uint16_t stillGyro_cdps;       // still: |gyro - bias| below this on each axis [100 = 1 deg/s]
+    uint16_t stillAccel_mg;        // ... and linear acceleration below this [20]
+    uint16_t stillTime_ms;         // ... for this long [80]
+    uint16_t biasTimeConstant_s;   // bias tracking time constant while still; 0 = off [8]
+    EstimatorSettings()
+        : samplePeriod_us(1000), accelLsbPerG(16384), gyroLsbPerDps_x10(1310),
+          timeConstant_ms(500), rejectThreshold_mg(100), rejectTimeout_ms(2000),
+          stillGyro_cdps(100), stillAccel_mg(20), stillTime_ms(80), biasTimeConstant_s(8) {}
+};
+
+class AngleEstimator {
+public:
+    AngleEstimator();
+
+    // Convert the settings (a few divisions: set-up only) and reset().
+    // Ok, or BadArgument (period 0 or above 256000 us, a scale of 0, tau
+    // below 10 ms) leaving everything as it was.
+    EstStatus begin(const EstimatorSettings &settings);
+
+    // Forget the attitude (EST_INITIALISING) and the stillness count; the
+    // gyro bias is kept.
+    void reset();
+
+    // Gyro bias in counts (e.g. Mpu6050Calibration::gyroBias), subtracted
+    // from every sample and refined while still.
+    void setGyroBias(const int16_t biasCounts[3]);
+    // The tracked bias, in 1/256 count.
+    int32_t gyroBias_q8(uint8_t axis) const;
+
+    // Set roll and pitch from a gravity reading (counts, bias-free: e.g. the
+    // mean of the calibration samples), yaw to 0; ends EST_INITIALISING.
+    void initFromAccel(int16_t ax, int16_t ay, int16_t az);
+
+    // One sample. accel: accelerometer counts with offsets removed; gyro: raw
+    // gyro counts (the bias is removed here); linearPrev: the gravity-free
+    // acceleration of the previous sample in counts (any axes: only its size
+    // is used), or nullptr to disable rejection for this sample. A sample
+    // taken while EST_INITIALISING sets the attitude from the accelerometer
+    // alone. Returns the flags of the new estimate (also flags()).
+    uint8_t update(const int16_t accel[3], const int16_t gyro[3], const int32_t *linearPrev);
+
+    // The estimate. Binary angles (65536 per turn, fixed_point.h) and
+    // centi-degrees (rounded): roll -18000..18000, pitch -9000..9000, yaw
+    // -18000..18000.
+    bangle_t roll() const { return (bangle_t)(roll_ >> 16); }
+    bangle_t pitch() const { return (bangle_t)(pitch_ >> 16); }
+    bangle_t yaw() const { return (bangle_t)(yaw_ >> 16); }
+    int16_t roll_cdeg() const { return fxAngleToCentideg(roll()); }
+    int16_t pitch_cdeg() const { return fxAngleToCentideg(pitch()); }
+    int16_t yaw_cdeg() const { return fxAngleToCentideg(yaw()); }
+    // The paper's angles: alpha = roll, beta = -pitch (binary angles).
+    bangle_t alpha() const { return roll(); }
+    bangle_t beta() const { return (bangle_t)(0u - (uint16_t)pitch()); }
+    // Full-resolution angles: 2^32 per turn.
+    uint32_t roll32() const { return roll_; }
+    uint32_t pitch32() const { return pitch_; }
+    uint32_t yaw32() const { return yaw_; }
+
+    uint8_t flags() const { return flags_; }
+    bool still() const { return (flags_ & EST_STILL) != 0; }
+
+private:
+    // Settings, converted.
+    FxGain rateGain_;        // Q8 counts per sample -> binary-angle-32 units
+    FxGain blendGain_;       // k = T / (tau + T)
+    int32_t rejectCounts_;   // linear-acceleration threshold, counts (0: off)
+    uint16_t rejectSamples_; // recovery after this many rejected samples
+    int32_t stillGyroQ8_;    // stillness threshold, 1/256 count
+    int32_t stillAccel_;     // counts
+    uint16_t stillSamples_;
+    uint8_t biasShift_;      // EMA of the bias: 2^-biasShift per still sample (0: off)
+
+    // State.
+    uint32_t roll_, pitch_, yaw_;   // 2^32 per turn
+    int32_t bias_q16_[3];           // gyro bias, 1/65536 count
+    uint16_t rejectCount_;
+    uint16_t stillCount_;
+    uint8_t flags_;
+};
+
+#endif

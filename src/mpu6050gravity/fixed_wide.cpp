@@ -1,0 +1,99 @@
+// Wide fixed-point products (see fixed_wide.h for the contracts).
+#include "fixed_wide.h"
+
+int32_t fxMulGain(int32_t a, FxGain g)
+{
+    // a = hi * 2^16 + lo with lo in [0, 65535]: a * m = hi*m * 2^16 + lo*m.
+    // Both partial products are 16x16 -> 32 bits (two hardware multiplies on
+    // the AVR). hi*m lies in (-2^31, 2^31) and adding (lo*m) >> 16 < 2^16
+    // keeps it there (32767 * 65535 + 65535 < 2^31).
+    const int16_t hi = (int16_t)(a >> 16);          // arithmetic shift
+    const uint16_t lo = (uint16_t)a;
+    const int32_t ph = (int32_t)hi * (int32_t)g.mant;
+    const uint32_t pl = (uint32_t)lo * g.mant;
+    if (g.shift == 16) {
+        // Round half up: (pl + 2^15) cannot overflow (65535^2 + 2^15 < 2^32).
+        return ph + (int32_t)((pl + 32768u) >> 16);
+    }
+    if (g.shift < 16) {
+        // A gain of 1 or more: a * m / 2^shift = ph * 2^up + pl / 2^shift
+        // with up = 16 - shift, exact but for the rounding of the second
+        // term; saturated at the int32 limits (set-up sized gains only: the
+        // 64-bit sum is not on a per-sample path of the library).
+        const uint8_t up = (uint8_t)(16 - g.shift);
+        const uint32_t low = g.shift ? (pl + ((uint32_t)1 << (g.shift - 1))) >> g.shift : pl;
+        const int64_t v = (int64_t)ph * ((int64_t)1 << up) + (int64_t)low;
+        if (v > INT32_MAX) return INT32_MAX;
+        if (v < INT32_MIN) return INT32_MIN;
+        return (int32_t)v;
+    }
+    // t = floor(a * m / 2^16); rounding t / 2^s2 half up gives the rounded
+    // exact value because 2^(s2-1) is a whole number (nested floors). The
+    // half is added as bit s2-1 of t, so nothing can overflow.
+    const int32_t t = ph + (int32_t)(pl >> 16);
+    const uint8_t s2 = (uint8_t)(g.shift - 16);
+    if (s2 >= 32) return 0;                // |t| < 2^31 <= half a unit
+    return (t >> s2) + ((t >> (s2 - 1)) & 1);
+}
+
+int32_t fxMulS16(int32_t a, int16_t b, uint8_t shift)
+{
+    FxGain g;
+    g.shift = shift;
+    if (b >= 0) {
+        g.mant = (uint16_t)b;
+        return fxMulGain(a, g);
+    }
+    g.mant = (uint16_t)(b == INT16_MIN ? 32767 : -b);
+    return -fxMulGain(a, g);
+}
+
+bool fxGainFromRatio(uint64_t num, uint32_t den, int8_t extraShift, FxGain &out)
+{
+    out.mant = 0;
+    out.shift = 16;
+    if (num == 0 || den == 0) return den != 0;
+
+    // Restoring binary division, one quotient bit per step, from the bit of
+    // weight 2^63 downwards, until 17 significant bits (16 + one to round).
+    // rem < den always; `carry` holds the 33rd bit of rem << 1.
+    uint32_t rem = 0;
+    int16_t weight = 63;         // weight of the next quotient bit: 2^weight
+    int16_t top = 0;             // weight of the first 1 bit
+    uint32_t bits = 0;           // significant bits collected
+    uint8_t collected = 0;
+    while (collected < 17) {
+        const bool carry = (rem & 0x80000000UL) != 0;
+        rem <<= 1;
+        if (weight >= 0) rem |= (uint32_t)(num >> weight) & 1u;
+        uint8_t qbit = 0;
+        if (carry || rem >= den) {
+            rem -= den;
+            qbit = 1;
+        }
+        if (collected == 0 && qbit) top = weight;
+        if (collected > 0 || qbit) {
+            bits = (bits << 1) | qbit;
+            ++collected;
+        }
+        --weight;
+        if (weight < -112) break;          // cannot happen for num > 0
+    }
+    // bits: 17 bits from 2^top down to 2^(top-16). Round to 16 bits.
+    uint32_t mant = (bits + 1u) >> 1;
+    if (mant > 0xFFFFu) {                  // rounded up to 2^16: renormalise
+        mant >>= 1;
+        ++top;
+    }
+    // value = mant * 2^(top - 15) / 2^extraShift = mant / 2^shift.
+    const int16_t shift = (int16_t)(15 - top + extraShift);
+    if (shift < 0) {
+        out.mant = 0xFFFFu;
+        out.shift = 0;
+        return false;
+    }
+    if (shift > 62) return true;           // below 2^-47: the gain is 0
+    out.mant = (uint16_t)mant;
+    out.shift = (uint8_t)shift;
+    return true;
+}

@@ -1,0 +1,50 @@
+// Wide fixed-point products for 32-bit state scaled by 16-bit gains.
+//
+// The angle estimator and the integrator keep their state in 32 bits (binary
+// angles of 2^32 per turn, micrometres) and scale it by gains that are set
+// once from physical settings. A gain is stored as a 16-bit mantissa and a
+// right shift (FxGain: value = mant / 2^shift), so that every product is two
+// 16x16-bit multiplies on the AVR (its MUL instruction is 8x8) instead of a
+// 32x32-bit or 64-bit one, and gives the same bits on the host.
+//
+// All functions here are exact integer formulas: no rounding other than the
+// one stated, identical on the AVR and the host (right shifts of negative
+// values are arithmetic in GCC on both targets; nothing shifts a negative
+// value left).
+#ifndef MPU6050GRAVITY_FIXED_WIDE_H
+#define MPU6050GRAVITY_FIXED_WIDE_H
+
+#include <stdint.h>
+
+// A positive gain mant / 2^shift. mant in [32768, 65535] when normalised by
+// fxGainFromRatio (16 significant bits: relative error at most 2^-16 =
+// 1.5e-5), shift in [0, 62]; mant = 0 is the gain 0.
+struct FxGain {
+    uint16_t mant;
+    uint8_t shift;
+};
+
+// round(a * m / 2^shift) with halves rounded toward +infinity, for any int32
+// a and any uint16 m. The exact product needs 48 bits; it is formed from two
+// 16x16-bit products. shift in [16, 62]: exact to that rounding (the result
+// always fits: |a| * m / 2^16 < 2^31). shift in [0, 15] (gains of 1 or
+// more): exact to the same rounding, saturated at the int32 limits instead
+// of wrapping (this case uses a 64-bit sum: keep it off per-sample paths
+// where speed matters).
+int32_t fxMulGain(int32_t a, FxGain g);
+
+// Same with a signed 16-bit factor: round(a * b / 2^shift), b in
+// [-32767, 32767] (INT16_MIN is taken as -32767), shift in [16, 62]: the
+// product with |b| rounded half up, negated when b < 0.
+int32_t fxMulS16(int32_t a, int16_t b, uint8_t shift);
+
+// The gain num / den for a 64-bit num and a 32-bit den (den > 0), normalised to a
+// mantissa in [32768, 65535]: mant = round(num * 2^shift / den). For set-up
+// code (a bit-by-bit division: a few thousand cycles on the AVR). The gain
+// is num / den / 2^extraShift (extraShift may be negative: a multiplication
+// by 2^-extraShift). Returns true with {0, 16} for num == 0 (gain zero) and
+// for gains below 2^-47; false for den == 0 and for a gain of 2^16 or more
+// (shift would be negative), which is clamped to {65535, 0}.
+bool fxGainFromRatio(uint64_t num, uint32_t den, int8_t extraShift, FxGain &out);
+
+#endif
