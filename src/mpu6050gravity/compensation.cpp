@@ -11,9 +11,27 @@ static bangle_t clampAngle(bangle_t a, uint8_t bit, uint8_t &flags)
     return a;
 }
 
-static inline q15l_t withSign(uint16_t mag, bool negative)
+// Store element (r, c) from its Q15 magnitude (0..32768) and sign.
+static void setEl(GcMatrix &mat, uint8_t r, uint8_t c, uint16_t mag, bool negative)
 {
-    return negative ? -(int32_t)mag : (int32_t)mag;
+    const uint16_t bit = (uint16_t)(1u << (3 * r + c));
+    if (mag >= 32768u) {
+        if (!negative) {
+            mat.ones |= bit;
+            mat.m[r][c] = 0;
+            return;
+        }
+        mat.m[r][c] = INT16_MIN;
+    } else {
+        mat.m[r][c] = negative ? (q15_t)-(int16_t)mag : (q15_t)mag;
+    }
+    mat.ones &= (uint16_t)~bit;
+}
+
+q15l_t gcElementQ15(const GcMatrix &mat, uint8_t r, uint8_t c)
+{
+    if (mat.ones & (1u << (3 * r + c))) return FX_Q15_ONE;
+    return mat.m[r][c];
 }
 
 // One column of M: the vector (n0, n1, n2) (Q30 magnitudes of products of two
@@ -24,7 +42,7 @@ static inline q15l_t withSign(uint16_t mag, bool negative)
 // Precondition: the largest n is at least 2^26 (true for |angles| <= 85 deg:
 // the length is at least sqrt(1 - sin^4 85deg) = 0.123, the largest
 // component at least 0.123 / sqrt 3 = 0.071 > 2^-4).
-static void normColumn(q15l_t *col, uint32_t n0, uint32_t n1, uint32_t n2, uint8_t neg)
+static void normColumn(GcMatrix &mat, uint8_t c, uint32_t n0, uint32_t n1, uint32_t n2, uint8_t neg)
 {
     uint32_t mx = n0 > n1 ? n0 : n1;
     if (n2 > mx) mx = n2;
@@ -47,9 +65,9 @@ static void normColumn(q15l_t *col, uint32_t n0, uint32_t n1, uint32_t n2, uint8
     // len2 >= 2^28, so sh <= 1; every element is at most 1, so the shifted
     // product stays below 2^31 + 2^15.
     const uint8_t up = (uint8_t)(sh + 1);
-    col[0] = withSign((uint16_t)((((uint32_t)r0 * y << up) + 0x8000UL) >> 16), neg & 1);
-    col[3] = withSign((uint16_t)((((uint32_t)r1 * y << up) + 0x8000UL) >> 16), neg & 2);
-    col[6] = withSign((uint16_t)((((uint32_t)r2 * y << up) + 0x8000UL) >> 16), neg & 4);
+    setEl(mat, 0, c, (uint16_t)((((uint32_t)r0 * y << up) + 0x8000UL) >> 16), neg & 1);
+    setEl(mat, 1, c, (uint16_t)((((uint32_t)r1 * y << up) + 0x8000UL) >> 16), neg & 2);
+    setEl(mat, 2, c, (uint16_t)((((uint32_t)r2 * y << up) + 0x8000UL) >> 16), neg & 4);
 }
 
 // Product of two Q15 magnitudes, rounded to Q15.
@@ -71,16 +89,17 @@ uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
     const uint8_t nb = fxSinCosMag(beta, sb, cb);
     // |angle| <= 85 deg: the cosines are positive, only sines carry a sign.
     // Column x with mu = 0: Sbm = 1, so (1/Dx)(1, -tg mu, tg beta) = (cb, 0, sb).
-    mat.m[0][0] = cb;
-    mat.m[1][0] = 0;
-    mat.m[2][0] = withSign(sb, sinNeg(nb));
+    mat.ones = 0;
+    setEl(mat, 0, 0, cb, false);
+    setEl(mat, 1, 0, 0, false);
+    setEl(mat, 2, 0, sb, sinNeg(nb));
     // Column y with mu = 0: (1/Dy)(-tg mu, 1, tg alpha) = (0, ca, sa).
-    mat.m[0][1] = 0;
-    mat.m[1][1] = ca;
-    mat.m[2][1] = withSign(sa, sinNeg(na));
+    setEl(mat, 0, 1, 0, false);
+    setEl(mat, 1, 1, ca, false);
+    setEl(mat, 2, 1, sa, sinNeg(na));
     // Column z, (6)-(8): (1/Dz)(-tg beta, -tg alpha, 1) = (-sb ca, -sa cb, ca cb) / Sab.
     const uint8_t negZ = (uint8_t)((sinNeg(nb) ? 0 : 1) | (sinNeg(na) ? 0 : 2));
-    normColumn(&mat.m[0][2], (uint32_t)sb * ca, (uint32_t)sa * cb, (uint32_t)ca * cb, negZ);
+    normColumn(mat, 2, (uint32_t)sb * ca, (uint32_t)sa * cb, (uint32_t)ca * cb, negZ);
     mat.mode = GcMode::Paper;
     mat.flags = flags;
     return flags;
@@ -99,13 +118,14 @@ static uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle
     const bool nb = sinNeg(fxSinCosMag(beta, sb, cb));
     const bool nm = sinNeg(fxSinCosMag(mu, sm, cm));
     // Column x, (22)-(24): (1/Dx)(1, -tg mu, tg beta) = (cb cm, -sm cb, sb cm) / Sbm.
-    normColumn(&mat.m[0][0], (uint32_t)cb * cm, (uint32_t)sm * cb, (uint32_t)sb * cm,
+    mat.ones = 0;
+    normColumn(mat, 0, (uint32_t)cb * cm, (uint32_t)sm * cb, (uint32_t)sb * cm,
                (uint8_t)((nm ? 0 : 2) | (nb ? 4 : 0)));
     // Column y, (14)-(16): (1/Dy)(-tg mu, 1, tg alpha) = (-sm ca, ca cm, sa cm) / Sam.
-    normColumn(&mat.m[0][1], (uint32_t)sm * ca, (uint32_t)ca * cm, (uint32_t)sa * cm,
+    normColumn(mat, 1, (uint32_t)sm * ca, (uint32_t)ca * cm, (uint32_t)sa * cm,
                (uint8_t)((nm ? 0 : 1) | (na ? 4 : 0)));
     // Column z, (6)-(8): (1/Dz)(-tg beta, -tg alpha, 1) = (-sb ca, -sa cb, ca cb) / Sab.
-    normColumn(&mat.m[0][2], (uint32_t)sb * ca, (uint32_t)sa * cb, (uint32_t)ca * cb,
+    normColumn(mat, 2, (uint32_t)sb * ca, (uint32_t)sa * cb, (uint32_t)ca * cb,
                (uint8_t)((nb ? 0 : 1) | (na ? 0 : 2)));
     mat.mode = GcMode::Paper;
     mat.flags = flags;
@@ -123,15 +143,16 @@ static uint8_t computeExact(GcMatrix &mat, bangle_t alpha, bangle_t beta)
     const uint8_t ga = fxSinCosMag(alpha, sa, ca);
     const uint8_t gb = fxSinCosMag(beta, sb, cb);
     const bool nsa = sinNeg(ga), nca = cosNeg(ga), nsb = sinNeg(gb), ncb = cosNeg(gb);
-    mat.m[0][0] = withSign(cb, ncb);
-    mat.m[0][1] = withSign(mulQ15(sb, sa), !(nsb ^ nsa));
-    mat.m[0][2] = withSign(mulQ15(sb, ca), !(nsb ^ nca));
-    mat.m[1][0] = 0;
-    mat.m[1][1] = withSign(ca, nca);
-    mat.m[1][2] = withSign(sa, !nsa);
-    mat.m[2][0] = withSign(sb, nsb);
-    mat.m[2][1] = withSign(mulQ15(cb, sa), ncb ^ nsa);
-    mat.m[2][2] = withSign(mulQ15(cb, ca), ncb ^ nca);
+    mat.ones = 0;
+    setEl(mat, 0, 0, cb, ncb);
+    setEl(mat, 0, 1, mulQ15(sb, sa), !(nsb ^ nsa));
+    setEl(mat, 0, 2, mulQ15(sb, ca), !(nsb ^ nca));
+    setEl(mat, 1, 0, 0, false);
+    setEl(mat, 1, 1, ca, nca);
+    setEl(mat, 1, 2, sa, !nsa);
+    setEl(mat, 2, 0, sb, nsb);
+    setEl(mat, 2, 1, mulQ15(cb, sa), ncb ^ nsa);
+    setEl(mat, 2, 2, mulQ15(cb, ca), ncb ^ nca);
     mat.mode = GcMode::Exact;
     mat.flags = 0;
     return 0;
@@ -143,21 +164,40 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
     return computePaper(mat, alpha, beta, mu);
 }
 
-// round(sum of a_i m_i / 2^15). Each product is at most 2^30 in magnitude;
-// halving each first keeps the sum of three inside int32. Arithmetic right
-// shifts of negative values (GCC, both targets): floor; +2^13 rounds half up.
-static int32_t dotRow(const q15l_t *row, int16_t a0, int16_t a1, int16_t a2)
+// a * m / 2 for one element: a 16x16-bit product, or a * 2^14 for an
+// element of +1.0 (from byte moves: (a << 16) as uint32, converted modulo
+// 2^32 (GCC), then an arithmetic shift).
+static inline int32_t halfProduct(int16_t a, q15_t m, bool one)
 {
-    const int32_t s = (((int32_t)a0 * row[0]) >> 1) + (((int32_t)a1 * row[1]) >> 1) +
-                      (((int32_t)a2 * row[2]) >> 1);
-    return (s + 8192) >> 14;
+    if (one) return (int32_t)((uint32_t)(uint16_t)a << 16) >> 2;
+    return ((int32_t)a * m) >> 1;
+}
+
+// floor((v + 2^13) / 2^14) from byte moves: the high word times 4 plus the
+// top two bits of the low word (arithmetic shift of a negative high word:
+// GCC, both targets).
+static inline int32_t shrRound14(int32_t v)
+{
+    v += 8192;
+    return (int32_t)(int16_t)(v >> 16) * 4 + (uint8_t)((uint8_t)(v >> 8) >> 6);
+}
+
+// round(sum of a_i m_i / 2^15). Each product is at most 2^30 in magnitude;
+// halving each first keeps the sum of three inside int32.
+static int32_t dotRow(const GcMatrix &mat, uint8_t r, int16_t a0, int16_t a1, int16_t a2)
+{
+    const uint16_t ones = (uint16_t)(mat.ones >> (3 * r));
+    const q15_t *row = mat.m[r];
+    const int32_t s = halfProduct(a0, row[0], ones & 1) + halfProduct(a1, row[1], ones & 2) +
+                      halfProduct(a2, row[2], ones & 4);
+    return shrRound14(s);
 }
 
 void gcApply(const GcMatrix &mat, int16_t ax, int16_t ay, int16_t az, GcVector &sum)
 {
-    sum.x = dotRow(mat.m[0], ax, ay, az);   // (28)
-    sum.y = dotRow(mat.m[1], ax, ay, az);   // (29)
-    sum.z = dotRow(mat.m[2], ax, ay, az);   // (30)
+    sum.x = dotRow(mat, 0, ax, ay, az);   // (28)
+    sum.y = dotRow(mat, 1, ax, ay, az);   // (29)
+    sum.z = dotRow(mat, 2, ax, ay, az);   // (30)
 }
 
 uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear)
@@ -208,9 +248,9 @@ uint8_t gcLinearBody(int16_t ax, int16_t ay, int16_t az, bangle_t alpha, bangle_
 // Column c of M times an acceleration, rounded: a * m / 2^15.
 static void column(const GcMatrix &mat, uint8_t c, int16_t a, GcVector &p)
 {
-    p.x = scaleQ15(a, mat.m[0][c]);
-    p.y = scaleQ15(a, mat.m[1][c]);
-    p.z = scaleQ15(a, mat.m[2][c]);
+    p.x = scaleQ15(a, gcElementQ15(mat, 0, c));
+    p.y = scaleQ15(a, gcElementQ15(mat, 1, c));
+    p.z = scaleQ15(a, gcElementQ15(mat, 2, c));
 }
 
 void gcProjectionsX(const GcMatrix &mat, int16_t xAcc, GcVector &p)

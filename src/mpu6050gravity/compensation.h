@@ -89,12 +89,20 @@ static const uint8_t GC_CLAMPED = GC_ALPHA_CLAMPED | GC_BETA_CLAMPED | GC_MU_CLA
 static const bangle_t GC_ANGLE_LIMIT = 15474;
 
 // The 3x3 map from accelerometer counts to x_sum, y_sum, z_sum.
-// m[row][col] in q15l_t (Q15 in int32: every element lies in [-1, 1]).
+// Element (row r, col c) = m[r][c] / 32768 (Q15), except that an element of
+// exactly +1.0 (a cosine of 0 deg, e.g. the diagonal at zero angles), which a
+// Q15 int16 cannot hold, is marked by bit (3 r + c) of `ones` (m then holds
+// 0). Read elements with gcElementQ15(). Keeping the elements in 16 bits
+// makes every product of gcApply a 16x16-bit multiply on the AVR.
 struct GcMatrix {
-    q15l_t m[3][3];
+    q15_t m[3][3];
+    uint16_t ones;
     GcMode mode;
     uint8_t flags;    // GC_*_CLAMPED found while computing the matrix
 };
+
+// Element (r, c) of the matrix in Q15 (q15l_t: [-32768, 32768]); r, c in 0..2.
+q15l_t gcElementQ15(const GcMatrix &mat, uint8_t r, uint8_t c);
 
 struct GcVector {
     int32_t x, y, z;  // counts

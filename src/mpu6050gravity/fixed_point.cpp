@@ -81,23 +81,32 @@ int16_t fxAngleToCentideg(bangle_t a)
 
 // ---- sin / cos --------------------------------------------------------------------
 
+// v >> 7 for v < 2^16 from byte moves (a constant 7-bit shift is a bit loop
+// on the AVR under -Os).
+static inline uint16_t shr7(uint16_t v)
+{
+    return (uint16_t)((uint16_t)((v >> 8) << 1) | (uint8_t)((uint8_t)v >> 7));
+}
+
 uint8_t fxSinCosMag(bangle_t a, uint16_t &sinMag, uint16_t &cosMag)
 {
     const uint16_t u = (uint16_t)a;
-    const uint8_t quadrant = (uint8_t)(u >> 14);
-    const uint16_t x = u & 0x3FFF;          // position in the quadrant, 14 bits
-    const uint8_t i = (uint8_t)(x >> 7);    // table interval 0..127
-    const uint8_t f = (uint8_t)(x & 127);   // 7-bit fraction of the interval
+    const uint8_t hi = (uint8_t)(u >> 8);
+    const uint8_t quadrant = (uint8_t)(hi >> 6);
+    // Position in the quadrant (14 bits): interval i = x >> 7 in 0..127 and a
+    // 7-bit fraction f.
+    const uint8_t i = (uint8_t)((uint8_t)((hi & 0x3F) << 1) | (uint8_t)((uint8_t)u >> 7));
+    const uint8_t f = (uint8_t)(u & 127);
 
-    // sin(x) from entry i upward. Steps are at most 402, so step * f
-    // <= 51054 fits 16 bits (a 16x8 multiply on the AVR).
+    // sin(x) from entry i upward. Steps are at most 402, so step * f + 64
+    // <= 51118 fits 16 bits.
     const uint16_t s0 = FX_RD16(&kSinTable[i]);
     const uint16_t s1 = FX_RD16(&kSinTable[i + 1]);
-    const uint16_t sv = (uint16_t)(s0 + (uint16_t)(((uint16_t)(s1 - s0) * f + 64u) >> 7));
+    const uint16_t sv = (uint16_t)(s0 + shr7((uint16_t)((uint16_t)(s1 - s0) * f + 64u)));
     // cos(x) = sin(90deg - x): the same interval read from its other end.
     const uint16_t c0 = FX_RD16(&kSinTable[128 - i]);
     const uint16_t c1 = FX_RD16(&kSinTable[127 - i]);
-    const uint16_t cv = (uint16_t)(c0 - (uint16_t)(((uint16_t)(c0 - c1) * f + 64u) >> 7));
+    const uint16_t cv = (uint16_t)(c0 - shr7((uint16_t)((uint16_t)(c0 - c1) * f + 64u)));
 
     // Quadrants: sin(q*90 + x), cos(q*90 + x) from sin x, cos x.
     //   q=0: ( s,  c)   q=1: ( c, -s)   q=2: (-s, -c)   q=3: (-c,  s)
@@ -110,7 +119,9 @@ uint8_t fxSinCosMag(bangle_t a, uint16_t &sinMag, uint16_t &cosMag)
     }
     // Sign bits (FX_SIN_NEGATIVE | FX_COS_NEGATIVE) of each quadrant, 2 bits
     // per quadrant: none, cos, both, sin.
-    return (uint8_t)((0x78u >> (quadrant * 2)) & 3u);
+    static const uint8_t kSigns[4] = {0, FX_COS_NEGATIVE, FX_SIN_NEGATIVE | FX_COS_NEGATIVE,
+                                      FX_SIN_NEGATIVE};
+    return kSigns[quadrant];
 }
 
 void fxSinCosQ15(bangle_t a, q15l_t &s, q15l_t &c)
@@ -170,32 +181,36 @@ uint16_t fxRsqrt(uq30_t x, int8_t &shift)
         ++k;
     }
 
-    // Table: v = x - 1 in [2^28, 2^30 - 1]; interval i = v / 2^25 in 8..31,
-    // 16-bit fraction of the interval.
-    const uint32_t v = x - 1;
-    const uint8_t i = (uint8_t)(v >> 25);
-    const uint16_t frac = (uint16_t)(v >> 9);
+    // Table: v = x - 1 in [2^28, 2^30 - 1]; interval i = v / 2^25 in 8..31
+    // and the top 8 bits of the fraction (bits 17..24): the interpolated
+    // start only needs about 1e-3, Newton does the rest. Byte moves only.
+    const uint16_t w = (uint16_t)((x - 1) >> 16);
+    const uint8_t i = (uint8_t)((uint8_t)(w >> 8) >> 1);
+    const uint8_t frac = (uint8_t)(w >> 1);
     const uint16_t t0 = FX_RD16(&kRsqrtTable[i - 8]);
     const uint16_t t1 = FX_RD16(&kRsqrtTable[i - 7]);
     // The table falls with x: y0 = 1 + t0 - (t0 - t1) * frac. Steps <= 3748.
     // Just above x = 1/4 this reaches 2.0 (65536): keep y0 below 2.
-    uint32_t y0w = 32768UL + t0 - (uint16_t)(((uint32_t)(uint16_t)(t0 - t1) * frac) >> 16);
+    uint32_t y0w = 32768UL + t0 - (uint16_t)(((uint32_t)(uint16_t)(t0 - t1) * frac) >> 8);
     if (y0w > 65535UL) y0w = 65535UL;
     const uint16_t y0 = (uint16_t)y0w;
 
     // One Newton step for 1/sqrt: y1 = y0 + y0 * (1 - x y0^2) / 2.
     // x * y0^2 in Q30 from 16x16 multiplies only: x = xh * 2^15 + xl.
-    const uint16_t xh = (uint16_t)(x >> 15);            // <= 32768
+    const uint16_t xh = (uint16_t)fxShr15(x);           // <= 32768
     const uint16_t xl = (uint16_t)(x & 0x7FFF);
-    const uint32_t xy = (uint32_t)xh * y0 + (((uint32_t)xl * y0) >> 15);   // Q30, ~sqrt(x)
-    const uint16_t xyh = (uint16_t)(xy >> 15);          // <= 32818 (y0 within 1.5e-3)
+    const uint32_t xy = (uint32_t)xh * y0 + fxShr15((uint32_t)xl * y0);   // Q30, ~sqrt(x)
+    const uint16_t xyh = (uint16_t)fxShr15(xy);         // <= 32818 (y0 within 1.5e-3)
     const uint16_t xyl = (uint16_t)(xy & 0x7FFF);
-    const uint32_t p = (uint32_t)xyh * y0 + (((uint32_t)xyl * y0) >> 15);  // Q30, ~1.0
+    const uint32_t p = (uint32_t)xyh * y0 + fxShr15((uint32_t)xyl * y0);  // Q30, ~1.0
     // e = (1 - x y0^2) in Q30; |e| < 2^22 because y0 is within 1.5e-3.
     const int32_t e = (int32_t)(FX_UQ30_ONE - p);
-    // y0 * e / 2^31 = y0 * (e / 2^8) / 2^23; |e / 2^8| < 2^14 fits int16.
-    // Arithmetic shifts (GCC): floor; +2^22 rounds.
-    const int32_t corr = ((int32_t)y0 * (int16_t)(e >> 8) + ((int32_t)1 << 22)) >> 23;
+    // e / 2^7 (|e / 2^7| < 2^15 fits int16): the low 16 bits of
+    // (e * 2) / 2^8 in two's complement (unsigned shifts, modulo conversion).
+    const int16_t e7 = (int16_t)(uint16_t)(((uint32_t)e << 1) >> 8);
+    // y0 * e / 2^31 = y0 * e7 / 2^24; arithmetic shift (GCC): floor, +2^23
+    // rounds.
+    const int32_t corr = ((int32_t)y0 * e7 + ((int32_t)1 << 23)) >> 24;
     int32_t y = (int32_t)y0 + corr;
     if (y > 65535) y = 65535;
     if (y < 32768) y = 32768;

@@ -61,7 +61,7 @@ static const int32_t FX_ANGLE_180 = 32768;   // as int32: -FX_ANGLE_180 is -180 
 bangle_t fxAngleFromCentideg(int32_t cdeg);
 
 // Binary angle to centi-degrees: round(a * 36000 / 65536), halves rounded
-// toward +infinity. Range [-18000, 18000]. Exact to that rounding (0.5
+// toward +infinity. Range [-18000, 17999]. Exact to that rounding (0.5
 // centi-degree). Shifts only.
 int16_t fxAngleToCentideg(bangle_t a);
 
@@ -72,12 +72,12 @@ int16_t fxAngleToCentideg(bangle_t a);
 //
 // fxSinCosMag: the magnitudes |sin a|, |cos a| in Q15 ([0, 32768]) and the
 //   signs as a bit set (FX_SIN_NEGATIVE, FX_COS_NEGATIVE): the cheapest form
-//   for 16x16-bit products. Error at most 2 LSB (measured bound 1.3).
+//   for 16x16-bit products. Error at most 2 LSB (measured 1.22).
 static const uint8_t FX_SIN_NEGATIVE = 0x01;
 static const uint8_t FX_COS_NEGATIVE = 0x02;
 uint8_t fxSinCosMag(bangle_t a, uint16_t &sinMag, uint16_t &cosMag);
 // fxSinQ15/fxCosQ15: any angle; result in q15l_t, range [-32768, 32768].
-//   Error at most 2 LSB (2^-15) against double; exact (0, +-32768) at
+//   Error at most 2 LSB (2^-15; measured 1.22) against double; exact at
 //   0, +-90, 180 deg.
 q15l_t fxSinQ15(bangle_t a);
 q15l_t fxCosQ15(bangle_t a);
@@ -85,7 +85,7 @@ q15l_t fxCosQ15(bangle_t a);
 void fxSinCosQ15(bangle_t a, q15l_t &s, q15l_t &c);
 
 // fxSinQ14/fxCosQ14: any angle; q14_t result in [-16384, 16384] (exactly
-//   +-1.0 at +-90 deg). Error at most 1 LSB (2^-14).
+//   +-1.0 at +-90 deg). Error at most 1.5 LSB (2^-14; measured 1.11).
 q14_t fxSinQ14(bangle_t a);
 q14_t fxCosQ14(bangle_t a);
 
@@ -95,7 +95,7 @@ q14_t fxCosQ14(bangle_t a);
 // `shift` so that 1/sqrt(x / 2^30) = (m / 32768) * 2^shift, shift in [-1, 15].
 // Method: normalise x into (1/4, 1] by steps of 4, 25-entry table with linear
 // interpolation, one Newton step.
-// Error: at most 2 LSB of the mantissa (relative 6.1e-5; measured, asserted).
+// Error: at most 2 LSB of the mantissa (relative 6.1e-5; measured 0.5).
 // x = 0 (1/sqrt undefined): returns 0 (never a valid mantissa), shift = 0.
 uint16_t fxRsqrt(uq30_t x, int8_t &shift);
 
@@ -106,7 +106,7 @@ uint16_t fxRsqrt(uq30_t x, int8_t &shift);
 // atan2(0, 0) has no direction: it returns 0 (the caller must not rely on it).
 // Method: octant reduction, a 15-bit quotient by shift-and-subtract (no
 // divide instruction on the AVR), a 65-entry atan table (flash) with linear
-// interpolation. Error at most 2 units (0.011 deg) against double.
+// interpolation. Error at most 2 units (0.011 deg; measured 1.08).
 bangle_t fxAtan2(int32_t y, int32_t x);
 
 // ---- saturating arithmetic ------------------------------------------------

@@ -166,7 +166,7 @@ int main()
             GcMatrix m1, m2;
             const uint8_t f1 = gcComputeMatrix(m1, GcMode::Paper, a, b, 0);
             const uint8_t f2 = gcComputeMatrixMu0(m2, a, b);
-            if (f1 != f2 || memcmp(m1.m, m2.m, sizeof m1.m) != 0) ++diff;
+            if (f1 != f2 || memcmp(m1.m, m2.m, sizeof m1.m) != 0 || m1.ones != m2.ones) ++diff;
         }
         check("mu0_general_entry_equals_fast_path", diff == 0, "%d of 2000 matrices differ", diff);
     }
@@ -318,9 +318,11 @@ int main()
         GcMatrix mats[3];
         for (int r = 0; r < 3; ++r)
             for (int c = 0; c < 3; ++c) {
-                mats[0].m[r][c] = 32768;
-                mats[1].m[r][c] = ((r + c) & 1) ? -32768 : 32768;
+                mats[0].m[r][c] = 0;   // every element +1.0
+                mats[1].m[r][c] = ((r + c) & 1) ? INT16_MIN : 0;
             }
+        mats[0].ones = 0x1FF;
+        mats[1].ones = 0x155;   // +1.0 where r + c is even, -1.0 elsewhere
         gcComputeMatrix(mats[2], GcMode::Paper, -GC_ANGLE_LIMIT, -GC_ANGLE_LIMIT, -GC_ANGLE_LIMIT);
         long bad = 0;
         char why[200] = "";
@@ -337,15 +339,15 @@ int main()
                         // the halved products, as documented.
                         int64_t acc = 0;
                         for (int c = 0; c < 3; ++c) {
-                            int64_t p = (int64_t)in[t][c] * mats[k].m[r][c];
+                            int64_t p = (int64_t)in[t][c] * gcElementQ15(mats[k], r, c);
                             acc += (p >= 0) ? p / 2 : -((-p + 1) / 2);   // floor(p / 2)
                         }
                         int64_t want = acc + 8192;
                         want = (want >= 0) ? want / 16384 : -((-want + 16383) / 16384);
                         // and close to the real-valued product
-                        const double real = ((double)in[t][0] * mats[k].m[r][0] +
-                                             (double)in[t][1] * mats[k].m[r][1] +
-                                             (double)in[t][2] * mats[k].m[r][2]) / 32768.0;
+                        const double real = ((double)in[t][0] * gcElementQ15(mats[k], r, 0) +
+                                             (double)in[t][1] * gcElementQ15(mats[k], r, 1) +
+                                             (double)in[t][2] * gcElementQ15(mats[k], r, 2)) / 32768.0;
                         if (got[r] != want || fabs(got[r] - real) > 1.0) {
                             if (!bad)
                                 snprintf(why, sizeof why, "matrix %d input (%d,%d,%d) row %d: got %ld want %lld (%.2f)",
