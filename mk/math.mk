@@ -1,0 +1,31 @@
+# Fixed-point math and gravity compensation: generated test data, the host
+# twin of the AVR identity firmware, and the sanitizer build of the host tests.
+GEN_DIR := $(BUILD)/gen
+
+# PROGMEM table of test/data/vectors.csv for test/firmware/gc_vectors.cpp.
+$(GEN_DIR)/gc_vectors_data.h: test/data/vectors.csv test/math/gen_vectors_header.py
+	@mkdir -p $(dir $@)
+	/usr/bin/python3 test/math/gen_vectors_header.py $< $@
+
+$(BUILD)/firmware/gc_vectors.o: $(GEN_DIR)/gc_vectors_data.h
+$(BUILD)/firmware/gc_vectors.o: AVR_CXXFLAGS += -I$(GEN_DIR)
+
+# The same source on the host (bit-identity reference).
+$(BUILD)/host-math/gc_vectors_host: test/firmware/gc_vectors.cpp $(GEN_DIR)/gc_vectors_data.h $(HOST_LIB) | tools-check
+	@mkdir -p $(dir $@)
+	$(HOST_CXX) $(HOST_CXXFLAGS) -I$(GEN_DIR) $< $(HOST_LIB) -o $@
+
+# Host math tests again with UBSan and ASan; UBSan aborts on the first error.
+SAN_FLAGS := -fsanitize=undefined,address -fno-sanitize-recover=all -fno-omit-frame-pointer
+SAN_MATH_SRCS := $(addprefix $(LIB_DIR)/,fixed_point.cpp compensation.cpp)
+$(BUILD)/host-san/test_%: test/host/test_%.cpp test/host/math_check.h $(SAN_MATH_SRCS) $(wildcard $(LIB_DIR)/*.h) | tools-check
+	@mkdir -p $(dir $@)
+	$(HOST_CXX) $(HOST_CXXFLAGS) $(SAN_FLAGS) $< $(SAN_MATH_SRCS) -lm -o $@
+$(BUILD)/host-san/gc-eval: tools/gc_eval.cpp $(SAN_MATH_SRCS) $(wildcard $(LIB_DIR)/*.h) | tools-check
+	@mkdir -p $(dir $@)
+	$(HOST_CXX) $(HOST_CXXFLAGS) $(SAN_FLAGS) $< $(SAN_MATH_SRCS) -lm -o $@
+
+MATH_SAN_TESTS := $(BUILD)/host-san/test_fixed_point $(BUILD)/host-san/test_compensation $(BUILD)/host-san/gc-eval
+
+TEST_EXTRA += $(BUILD)/firmware/gc_vectors.elf $(BUILD)/host-math/gc_vectors_host $(MATH_SAN_TESTS) \
+              $(BUILD)/firmware/bench_gc.elf

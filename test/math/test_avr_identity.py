@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""The fixed-point math gives bit-identical results on the ATmega328P and on
+the host: test/firmware/gc_vectors.cpp runs in build/mpusim (UART output) and
+as build/host-math/gc_vectors_host (stdout); the outputs must be equal byte
+for byte. The vector rows are also checked against build/gc-eval, which
+reads the same rows as decimal degrees from test/data/vectors.csv."""
+import csv
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
+from testlib import check, finish, run, mpusim, ROOT, BUILD  # noqa: E402
+
+ELF = os.path.join(BUILD, "firmware", "gc_vectors.elf")
+HOST = os.path.join(BUILD, "host-math", "gc_vectors_host")
+VECTORS = os.path.join(ROOT, "test", "data", "vectors.csv")
+
+
+def main():
+    rc, avr, err = mpusim(ELF, "--seconds", "60", timeout=600)
+    check("avr_run_ok", rc == 0, "mpusim exit %d: %s" % (rc, err.strip()[:300]))
+    rc2, host, err2 = run([HOST])
+    check("host_run_ok", rc2 == 0, "exit %d: %s" % (rc2, err2.strip()[:300]))
+    avr_lines, host_lines = avr.splitlines(), host.splitlines()
+    check("avr_output_complete", avr_lines[-1:] == ["done"],
+          "last AVR line %r (run cut short?)" % (avr_lines[-1:] or [""]))
+    n_rand = sum(1 for l in avr_lines if l[:1] in "PE")
+    n_fx = sum(1 for l in avr_lines if l[:1] == "f")
+    n_vec = sum(1 for l in avr_lines if l[:1] in "pe")
+    check("enough_inputs", n_rand >= 10000 and n_fx >= 10000 and n_vec >= 2 * 197,
+          "%d random compensations, %d fixed-point rows, %d vector rows" % (n_rand, n_fx, n_vec))
+    first = next((i for i, (a, b) in enumerate(zip(avr_lines, host_lines)) if a != b), None)
+    why = "identical"
+    if first is not None:
+        why = "line %d: AVR %r host %r" % (first + 1, avr_lines[first], host_lines[first])
+    elif len(avr_lines) != len(host_lines):
+        why = "%d AVR lines, %d host lines" % (len(avr_lines), len(host_lines))
+    check("avr_equals_host_byte_for_byte", avr == host and len(avr) > 0, why)
+
+    # Vector rows through gc-eval (decimal degrees, the documented rounding rule).
+    with open(VECTORS, newline="") as f:
+        rows = list(csv.DictReader(f))
+    text = "".join("%s,%s,%s,%s,%s,%s\n" % (r["ax_lsb"], r["ay_lsb"], r["az_lsb"], r["alpha_deg"],
+                                            r["beta_deg"], r["mu_deg"]) for r in rows)
+    rc3, out, err3 = run([os.path.join(BUILD, "gc-eval")], stdin=text.encode())
+    check("gc_eval_runs", rc3 == 0, "exit %d: %s" % (rc3, err3.strip()))
+    ev = out.splitlines()
+    p = [l.split() for l in avr_lines if l.startswith("p ")]
+    bad = []
+    for r, e, a in zip(rows, ev, p):
+        want = e.split(",")
+        got = [a[2], a[3], a[4], str(int(a[6]) & 7)]
+        if a[1] != r["id"] or got != want:
+            bad.append("id %s: AVR %r gc-eval %r" % (r["id"], got, want))
+    check("avr_vectors_equal_gc_eval", len(ev) == len(rows) == len(p) and not bad,
+          "%d/%d/%d rows, %d differ: %s" % (len(ev), len(rows), len(p), len(bad), bad[:2]))
+    finish()
+
+
+main()

@@ -1,0 +1,48 @@
+#!/usr/bin/python3
+"""Guard the speed and size budgets of the compensation with the exact,
+repeatable cycle counts of the simulator (test/bench/bench.py on
+build/firmware/bench_gc.elf) and avr-size of the module's objects."""
+import os
+import sys
+
+HERE = os.path.dirname(__file__)
+sys.path.insert(0, os.path.join(HERE, "..", "lib"))
+sys.path.insert(0, os.path.join(HERE, "..", "bench"))
+from testlib import check, finish, BUILD  # noqa: E402
+import bench  # noqa: E402
+
+ELF = os.path.join(BUILD, "firmware", "bench_gc.elf")
+OBJS = [os.path.join(BUILD, "avr", "mpu6050gravity", n) for n in ("fixed_point.o", "compensation.o")]
+
+BUDGET = {  # stage: max cycles (worst case)
+    "compensate_paper": 2000,
+    "compensate_exact": 800,
+}
+
+
+def main():
+    try:
+        rows = bench.bench([ELF], OBJS, tmpdir=os.path.join(BUILD, "test-tmp", "budget"))
+    except bench.BenchError as e:
+        check("bench_runs", False, str(e))
+        finish()
+    by = {r[0]: r for r in rows}
+    for name in ("compensate_paper", "compensate_paper_mu0", "compensate_exact", "compensate_paper_float"):
+        check("stage_%s_measured" % name, name in by and by[name][4] >= 1000,
+              "samples: %s" % (by[name][4] if name in by else "none"))
+    for name, limit in BUDGET.items():
+        if name in by:
+            mx = by[name][3]
+            check("%s_max_le_%d_cycles" % (name, limit), mx <= limit,
+                  "worst case %d cycles (mean %.0f), budget %d" % (mx, by[name][2], limit))
+    if "compensate_paper" in by and "compensate_paper_float" in by:
+        check("paper_faster_than_float", by["compensate_paper"][3] < by["compensate_paper_float"][1],
+              "fixed worst %d vs float best %d" % (by["compensate_paper"][3], by["compensate_paper_float"][1]))
+    flash = by.get("compensation_flash_bytes", (0, -1))[1]
+    ram = by.get("compensation_ram_bytes", (0, -1))[1]
+    check("compensation_flash_le_2048_bytes", 0 < flash <= 2048, "%d bytes (fixed_point.o + compensation.o)" % flash)
+    check("compensation_static_ram_le_32_bytes", 0 <= ram <= 32, "%d bytes" % ram)
+    finish()
+
+
+main()
