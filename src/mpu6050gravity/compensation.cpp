@@ -11,10 +11,11 @@ static bangle_t clampAngle(bangle_t a, uint8_t bit, uint8_t &flags)
     return a;
 }
 
-// Store element (r, c) from its Q15 magnitude (0..32768) and sign.
-static void setEl(GcMatrix &mat, uint8_t r, uint8_t c, uint16_t mag, bool negative)
+// Store element (r, c) from its Q15 magnitude (0..32768) and sign; bit is
+// 1 << (3 r + c), passed in by the caller (a constant there: a variable shift
+// is a bit loop on the AVR).
+static void setEl(GcMatrix &mat, uint8_t r, uint8_t c, uint16_t bit, uint16_t mag, bool negative)
 {
-    const uint16_t bit = (uint16_t)(1u << (3 * r + c));
     if (mag >= 32768u) {
         if (!negative) {
             mat.ones |= bit;
@@ -42,7 +43,7 @@ q15l_t gcElementQ15(const GcMatrix &mat, uint8_t r, uint8_t c)
 // Precondition: the largest n is at least 2^26 (true for |angles| <= 85 deg:
 // the length is at least sqrt(1 - sin^4 85deg) = 0.123, the largest
 // component at least 0.123 / sqrt 3 = 0.071 > 2^-4).
-static void normColumn(GcMatrix &mat, uint8_t c, uint32_t n0, uint32_t n1, uint32_t n2, uint8_t neg)
+static void normColumn(GcMatrix &mat, uint8_t c, uint8_t colBit, uint32_t n0, uint32_t n1, uint32_t n2, uint8_t neg)
 {
     uint32_t mx = n0 > n1 ? n0 : n1;
     if (n2 > mx) mx = n2;
@@ -65,9 +66,9 @@ static void normColumn(GcMatrix &mat, uint8_t c, uint32_t n0, uint32_t n1, uint3
     // len2 >= 2^28, so sh <= 1; every element is at most 1, so the shifted
     // product stays below 2^31 + 2^15.
     const uint8_t up = (uint8_t)(sh + 1);
-    setEl(mat, 0, c, (uint16_t)((((uint32_t)r0 * y << up) + 0x8000UL) >> 16), neg & 1);
-    setEl(mat, 1, c, (uint16_t)((((uint32_t)r1 * y << up) + 0x8000UL) >> 16), neg & 2);
-    setEl(mat, 2, c, (uint16_t)((((uint32_t)r2 * y << up) + 0x8000UL) >> 16), neg & 4);
+    setEl(mat, 0, c, colBit, (uint16_t)((((uint32_t)r0 * y << up) + 0x8000UL) >> 16), neg & 1);
+    setEl(mat, 1, c, (uint16_t)(colBit << 3), (uint16_t)((((uint32_t)r1 * y << up) + 0x8000UL) >> 16), neg & 2);
+    setEl(mat, 2, c, (uint16_t)(colBit << 6), (uint16_t)((((uint32_t)r2 * y << up) + 0x8000UL) >> 16), neg & 4);
 }
 
 // Product of two Q15 magnitudes, rounded to Q15.
@@ -90,16 +91,16 @@ uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
     // |angle| <= 85 deg: the cosines are positive, only sines carry a sign.
     // Column x with mu = 0: Sbm = 1, so (1/Dx)(1, -tg mu, tg beta) = (cb, 0, sb).
     mat.ones = 0;
-    setEl(mat, 0, 0, cb, false);
-    setEl(mat, 1, 0, 0, false);
-    setEl(mat, 2, 0, sb, sinNeg(nb));
+    setEl(mat, 0, 0, 0x001, cb, false);
+    setEl(mat, 1, 0, 0x008, 0, false);
+    setEl(mat, 2, 0, 0x040, sb, sinNeg(nb));
     // Column y with mu = 0: (1/Dy)(-tg mu, 1, tg alpha) = (0, ca, sa).
-    setEl(mat, 0, 1, 0, false);
-    setEl(mat, 1, 1, ca, false);
-    setEl(mat, 2, 1, sa, sinNeg(na));
+    setEl(mat, 0, 1, 0x002, 0, false);
+    setEl(mat, 1, 1, 0x010, ca, false);
+    setEl(mat, 2, 1, 0x080, sa, sinNeg(na));
     // Column z, (6)-(8): (1/Dz)(-tg beta, -tg alpha, 1) = (-sb ca, -sa cb, ca cb) / Sab.
     const uint8_t negZ = (uint8_t)((sinNeg(nb) ? 0 : 1) | (sinNeg(na) ? 0 : 2));
-    normColumn(mat, 2, (uint32_t)sb * ca, (uint32_t)sa * cb, (uint32_t)ca * cb, negZ);
+    normColumn(mat, 2, 4, (uint32_t)sb * ca, (uint32_t)sa * cb, (uint32_t)ca * cb, negZ);
     mat.mode = GcMode::Paper;
     mat.flags = flags;
     return flags;
@@ -119,13 +120,13 @@ static uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle
     const bool nm = sinNeg(fxSinCosMag(mu, sm, cm));
     // Column x, (22)-(24): (1/Dx)(1, -tg mu, tg beta) = (cb cm, -sm cb, sb cm) / Sbm.
     mat.ones = 0;
-    normColumn(mat, 0, (uint32_t)cb * cm, (uint32_t)sm * cb, (uint32_t)sb * cm,
+    normColumn(mat, 0, 1, (uint32_t)cb * cm, (uint32_t)sm * cb, (uint32_t)sb * cm,
                (uint8_t)((nm ? 0 : 2) | (nb ? 4 : 0)));
     // Column y, (14)-(16): (1/Dy)(-tg mu, 1, tg alpha) = (-sm ca, ca cm, sa cm) / Sam.
-    normColumn(mat, 1, (uint32_t)sm * ca, (uint32_t)ca * cm, (uint32_t)sa * cm,
+    normColumn(mat, 1, 2, (uint32_t)sm * ca, (uint32_t)ca * cm, (uint32_t)sa * cm,
                (uint8_t)((nm ? 0 : 1) | (na ? 4 : 0)));
     // Column z, (6)-(8): (1/Dz)(-tg beta, -tg alpha, 1) = (-sb ca, -sa cb, ca cb) / Sab.
-    normColumn(mat, 2, (uint32_t)sb * ca, (uint32_t)sa * cb, (uint32_t)ca * cb,
+    normColumn(mat, 2, 4, (uint32_t)sb * ca, (uint32_t)sa * cb, (uint32_t)ca * cb,
                (uint8_t)((nb ? 0 : 1) | (na ? 0 : 2)));
     mat.mode = GcMode::Paper;
     mat.flags = flags;
@@ -144,15 +145,15 @@ static uint8_t computeExact(GcMatrix &mat, bangle_t alpha, bangle_t beta)
     const uint8_t gb = fxSinCosMag(beta, sb, cb);
     const bool nsa = sinNeg(ga), nca = cosNeg(ga), nsb = sinNeg(gb), ncb = cosNeg(gb);
     mat.ones = 0;
-    setEl(mat, 0, 0, cb, ncb);
-    setEl(mat, 0, 1, mulQ15(sb, sa), !(nsb ^ nsa));
-    setEl(mat, 0, 2, mulQ15(sb, ca), !(nsb ^ nca));
-    setEl(mat, 1, 0, 0, false);
-    setEl(mat, 1, 1, ca, nca);
-    setEl(mat, 1, 2, sa, !nsa);
-    setEl(mat, 2, 0, sb, nsb);
-    setEl(mat, 2, 1, mulQ15(cb, sa), ncb ^ nsa);
-    setEl(mat, 2, 2, mulQ15(cb, ca), ncb ^ nca);
+    setEl(mat, 0, 0, 0x001, cb, ncb);
+    setEl(mat, 0, 1, 0x002, mulQ15(sb, sa), !(nsb ^ nsa));
+    setEl(mat, 0, 2, 0x004, mulQ15(sb, ca), !(nsb ^ nca));
+    setEl(mat, 1, 0, 0x008, 0, false);
+    setEl(mat, 1, 1, 0x010, ca, nca);
+    setEl(mat, 1, 2, 0x020, sa, !nsa);
+    setEl(mat, 2, 0, 0x040, sb, nsb);
+    setEl(mat, 2, 1, 0x080, mulQ15(cb, sa), ncb ^ nsa);
+    setEl(mat, 2, 2, 0x100, mulQ15(cb, ca), ncb ^ nca);
     mat.mode = GcMode::Exact;
     mat.flags = 0;
     return 0;
