@@ -142,15 +142,15 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     //   yaw'   = (q sin roll + r cos roll) / cos pitch
     //   roll'  = p + sin pitch * yaw'
     //   pitch' = q cos roll - r sin roll
-    const int32_t t = fxMulS16(w[1], sr, 14) + fxMulS16(w[2], cr, 14);
+    const int32_t t = fxMulQ14(w[1], sr) + fxMulQ14(w[2], cr);
     // t * sec = (16 t) * m / 2^(19 - shift): the factor 16 keeps the shift
     // at 16 or more (the exact 16x16-bit path); |16 t| < 2^28.
     FxGain sec;
     sec.mant = secM;
     sec.shift = (uint8_t)(19 - sh);
     const int32_t yawRate = fxMulGain(t * 16, sec);
-    const int32_t rollRate = w[0] + fxMulS16(yawRate, sp, 14);
-    const int32_t pitchRate = fxMulS16(w[1], cr, 14) - fxMulS16(w[2], sr, 14);
+    const int32_t rollRate = w[0] + fxMulQ14(yawRate, sp);
+    const int32_t pitchRate = fxMulQ14(w[1], cr) - fxMulQ14(w[2], sr);
 
     roll_ += (uint32_t)fxMulGain(rollRate, rateGain_);
     pitch_ += (uint32_t)fxMulGain(pitchRate, rateGain_);

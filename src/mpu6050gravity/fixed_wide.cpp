@@ -48,6 +48,27 @@ int32_t fxMulS16(int32_t a, int16_t b, uint8_t shift)
     return -fxMulGain(a, g);
 }
 
+int32_t fxMulQ14(int32_t a, int16_t b)
+{
+    // a = hi * 2^16 + lo: a * b / 2^14 = 4 (hi b) + lo b / 2^14, with
+    // hi b and lo b both 16x16-bit products (lo b in [-2^31, 2^31)).
+    const int16_t hi = (int16_t)(a >> 16);
+    const uint16_t lo = (uint16_t)a;
+    const int32_t ph = (int32_t)hi * b;
+    const int32_t pl = (int32_t)((int32_t)lo * b);
+    // Round half up: floor((pl + 2^13) / 2^14); pl + 2^13 cannot overflow
+    // since |lo b| <= 65535 * 32768 < 2^31 - 2^13.
+    const int32_t low = (pl + 8192) >> 14;   // arithmetic shift: floor
+    if (ph > (INT32_MAX >> 2) - 32768 || ph < (INT32_MIN >> 2) + 32768) {
+        // Near the limits: a 64-bit sum decides (rare; |b| > 1.0 only).
+        const int64_t v = (int64_t)ph * 4 + low;
+        if (v > INT32_MAX) return INT32_MAX;
+        if (v < INT32_MIN) return INT32_MIN;
+        return (int32_t)v;
+    }
+    return ph * 4 + low;
+}
+
 bool fxGainFromRatio(uint64_t num, uint32_t den, int8_t extraShift, FxGain &out)
 {
     out.mant = 0;

@@ -38,6 +38,12 @@ int32_t fxMulGain(int32_t a, FxGain g);
 // product with |b| rounded half up, negated when b < 0.
 int32_t fxMulS16(int32_t a, int16_t b, uint8_t shift);
 
+// round(a * b / 2^14) for any int32 a and a Q14 factor b (e.g. a sine from
+// fxSinQ14, [-16384, 16384]), halves rounded toward +infinity; saturated at
+// the int32 limits (only |b| > 1.0 can get there). Two 16x16-bit products:
+// the per-sample form of a rotation by a Q14 sine or cosine.
+int32_t fxMulQ14(int32_t a, int16_t b);
+
 // The gain num / den for a 64-bit num and a 32-bit den (den > 0), normalised to a
 // mantissa in [32768, 65535]: mant = round(num * 2^shift / den). For set-up
 // code (a bit-by-bit division: a few thousand cycles on the AVR). The gain

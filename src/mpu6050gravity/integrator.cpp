@@ -53,8 +53,8 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     uint8_t flags = 0;
     // Levelled frame to world: turn by the heading, Rz(yaw).
     const q14_t sy = fxSinQ14(yaw), cy = fxCosQ14(yaw);
-    accWorld_[0] = fxMulS16(lin[0], cy, 14) - fxMulS16(lin[1], sy, 14);
-    accWorld_[1] = fxMulS16(lin[0], sy, 14) + fxMulS16(lin[1], cy, 14);
+    accWorld_[0] = fxMulQ14(lin[0], cy) - fxMulQ14(lin[1], sy);
+    accWorld_[1] = fxMulQ14(lin[0], sy) + fxMulQ14(lin[1], cy);
     accWorld_[2] = lin[2];
 
     for (uint8_t i = 0; i < 3; ++i) {

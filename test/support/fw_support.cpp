@@ -14,11 +14,40 @@ void fw_uart_begin(uint32_t baud)
     UCSR0B = _BV(TXEN0);
 }
 
+static volatile uint8_t g_ring[256];
+static volatile uint8_t g_head;   // next free slot (main code)
+static volatile uint8_t g_tail;   // next byte to send (interrupt)
+static bool g_buffered;
+
+ISR(USART_UDRE_vect)
+{
+    if (g_head == g_tail) {
+        UCSR0B &= (uint8_t)~_BV(UDRIE0);   // ring empty: stop the interrupt
+        return;
+    }
+    UDR0 = g_ring[g_tail];
+    g_tail = (uint8_t)(g_tail + 1);
+}
+
+void fw_uart_buffered(bool on) { g_buffered = on; }
+
+uint16_t fw_uart_pending(void) { return (uint8_t)(g_head - g_tail); }
+
 void fw_putc(char c)
 {
-    while (!(UCSR0A & _BV(UDRE0))) {
+    if (!g_buffered) {
+        while (!(UCSR0A & _BV(UDRE0))) {
+        }
+        UDR0 = (uint8_t)c;
+        return;
     }
-    UDR0 = (uint8_t)c;
+    const uint8_t next = (uint8_t)(g_head + 1);
+    while (next == g_tail) {
+        // Ring full: wait for the interrupt to make room.
+    }
+    g_ring[g_head] = (uint8_t)c;
+    g_head = next;
+    UCSR0B |= _BV(UDRIE0);
 }
 
 void fw_puts(const char *s)
@@ -72,6 +101,8 @@ void fw_newline(void) { fw_putc('\n'); }
 
 void fw_stop(void)
 {
+    while (g_buffered && g_head != g_tail) {
+    }
     // The simulator takes each byte when UDR0 is written, so waiting for the
     // data register to empty is enough before the core stops.
     while (!(UCSR0A & _BV(UDRE0))) {

@@ -12,6 +12,14 @@
 // U2X (UBRR 1); 115200 has a 2.1 % error, as on every UNO.
 void fw_uart_begin(uint32_t baud);
 
+// Buffered mode: fw_putc() queues the byte (256-byte ring) and the USART's
+// data-register-empty interrupt sends it, so printing costs the caller a
+// few cycles per byte instead of the line time; it waits only when the ring
+// is full. Needs global interrupts on. Off (blocking) after fw_uart_begin().
+void fw_uart_buffered(bool on);
+// Bytes queued and not yet handed to the USART (buffered mode).
+uint16_t fw_uart_pending(void);
+
 void fw_putc(char c);
 void fw_puts(const char *s);
 void fw_puts_P(const char *s_progmem);      // a string in flash (PSTR)
