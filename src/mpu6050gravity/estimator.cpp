@@ -14,6 +14,18 @@ const q14_t kCos80 = 2845;
 
 int32_t absSat(int32_t v) { return v < 0 ? (v == INT32_MIN ? INT32_MAX : -v) : v; }
 
+// sin and cos in Q14 from one table walk (fxSinCosMag), rounded as
+// fxSinQ14/fxCosQ14 round: (Q15 + 1) >> 1.
+void sinCosQ14(bangle_t a, q14_t &s, q14_t &c)
+{
+    uint16_t sm, cm;
+    const uint8_t neg = fxSinCosMag(a, sm, cm);
+    const int32_t sv = (neg & FX_SIN_NEGATIVE) ? -(int32_t)sm : (int32_t)sm;
+    const int32_t cv = (neg & FX_COS_NEGATIVE) ? -(int32_t)cm : (int32_t)cm;
+    s = (q14_t)((sv + 1) >> 1);
+    c = (q14_t)((cv + 1) >> 1);
+}
+
 // A binary angle of 65536 per turn as 2^32 per turn.
 uint32_t widen(bangle_t a) { return (uint32_t)(uint16_t)a << 16; }
 
@@ -32,8 +44,11 @@ AngleEstimator::AngleEstimator()
 {
     rateGain_.mant = 0;
     rateGain_.shift = 16;
-    blendGain_ = rateGain_;
-    for (uint8_t i = 0; i < 3; ++i) bias_q16_[i] = 0;
+    errGain_ = rollErrGain_ = rateGain_;
+    for (uint8_t i = 0; i < 3; ++i) {
+        bias_q16_[i] = 0;
+        frac_[i] = 0;
+    }
 }
 
 EstStatus AngleEstimator::begin(const EstimatorSettings &s)
@@ -42,21 +57,33 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
         s.gyroLsbPerDps_x10 == 0 || s.timeConstant_ms < 10) {
         return EstStatus::BadArgument;
     }
-    // Gyro counts (in 1/256) per sample to 2^32-per-turn units:
-    //   2^32 / 360 deg * T / (LSB per deg/s) / 256
-    // = T_us * 2^24 / (36e6 * lsb_x10) = T_us * 2^16 / (140625 * lsb_x10),
+    // Gyro rates in Q14 counts per sample to 2^32-per-turn units:
+    //   2^32 / 360 deg * T / (LSB per deg/s) / 2^14
+    // = T_us * 2^18 / (36e6 * lsb_x10) = T_us * 2^10 / (140625 * lsb_x10),
     // since 36e6 = 2^8 * 140625.
     FxGain rate;
-    if (!fxGainFromRatio(s.samplePeriod_us, 140625UL * s.gyroLsbPerDps_x10, -16, rate)) {
+    if (!fxGainFromRatio(s.samplePeriod_us, 140625UL * s.gyroLsbPerDps_x10, -10, rate)) {
         return EstStatus::BadArgument;
     }
     // Blend gain k = T / (tau + T) (the discrete first-order filter whose
-    // time constant is tau).
-    FxGain blend;
-    fxGainFromRatio(s.samplePeriod_us, (uint32_t)s.timeConstant_ms * 1000UL + s.samplePeriod_us, 0,
-                    blend);
+    // time constant is tau), applied to a tilt error measured in Q14 counts
+    // of the accelerometer (error [rad] = e / (2^14 lsbPerG)) and giving
+    // 2^32-per-turn units (2^32 / (2 pi) per rad):
+    //   gain = T 2^32 / ((tau + T) 2 pi 2^14 lsbPerG)
+    //        = T 113 2^18 / ((tau + T) 71 * 10 lsbPerG)
+    // with 2 pi = 710 / 113 (relative error 8.5e-8). In two steps, so that
+    // every operand fits 32 bits ((tau + T) 71 < 2^32 for tau <= 60 s).
+    FxGain g1, err;
+    const uint32_t tauT = (uint32_t)s.timeConstant_ms * 1000UL + s.samplePeriod_us;
+    fxGainFromRatio((uint64_t)s.samplePeriod_us * 113u * 262144u, tauT * 71u, 0, g1);
+    if (!fxGainFromRatio(g1.mant, (uint32_t)s.accelLsbPerG * 10u, (int8_t)g1.shift, err) ||
+        err.shift < 20) {
+        return EstStatus::BadArgument;
+    }
     rateGain_ = rate;
-    blendGain_ = blend;
+    errGain_ = err;
+    rollErrGain_ = err;
+    rollErrGain_.shift = (uint8_t)(err.shift - 4);   // the roll error is in Q10
 
     const uint32_t perMs = s.samplePeriod_us;   // samples = ms * 1000 / T
     rejectCounts_ = scaleSetting(s.rejectThreshold_mg, s.accelLsbPerG, 1000);
@@ -118,17 +145,29 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     }
     uint8_t flags = 0;
 
-    // Body rates p, q, r in 1/256 count (bias in 1/65536 count).
-    int32_t w[3];
+    // Body rates p, q, r in counts. The bias is known to 1/65536 count;
+    // its fraction is carried by a first-order sigma-delta (the remainder
+    // accumulates and adds one count when it reaches one), so the rates are
+    // 16-bit values for 16x16-bit products and their mean still has the
+    // bias removed exactly (a rounded bias would leave up to half a count:
+    // 0.23 deg/min of yaw drift at +-250 deg/s).
+    int16_t w[3];
+    int32_t wq8[3];   // the same in 1/256 count, for the stillness test
     for (uint8_t i = 0; i < 3; ++i) {
         if (g[i] == INT16_MAX || g[i] == INT16_MIN) flags |= EST_GYRO_SATURATED;
-        w[i] = (int32_t)g[i] * 256L - (bias_q16_[i] + 128) / 256;
+        const int32_t v = (int32_t)g[i] * 256L - ((bias_q16_[i] + 128) >> 8);
+        wq8[i] = v;
+        int32_t whole = v >> 8;                         // floor
+        const uint16_t acc = (uint16_t)(frac_[i] + (uint8_t)v);
+        if (acc >= 256u) ++whole;
+        frac_[i] = (uint8_t)acc;
+        w[i] = whole > INT16_MAX ? INT16_MAX : (whole < INT16_MIN ? INT16_MIN : (int16_t)whole);
     }
 
     // Trigonometry of the current estimate (16-bit angles: 0.0055 deg).
-    const q14_t sr = fxSinQ14(roll()), cr = fxCosQ14(roll());
-    const q14_t sp = fxSinQ14(pitch());
-    q14_t cp = fxCosQ14(pitch());      // >= 0: |pitch| <= 90 deg
+    q14_t sr, cr, sp, cp;
+    sinCosQ14(roll(), sr, cr);
+    sinCosQ14(pitch(), sp, cp);        // cp >= 0: |pitch| <= 90 deg
     if (cp < kCos85) {
         cp = kCos85;
         flags |= EST_GIMBAL;
@@ -142,15 +181,16 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     //   yaw'   = (q sin roll + r cos roll) / cos pitch
     //   roll'  = p + sin pitch * yaw'
     //   pitch' = q cos roll - r sin roll
-    const int32_t t = fxMulQ14(w[1], sr) + fxMulQ14(w[2], cr);
-    // t * sec = (16 t) * m / 2^(19 - shift): the factor 16 keeps the shift
-    // at 16 or more (the exact 16x16-bit path); |16 t| < 2^28.
+    // Rates in Q14 counts (exact 16x16-bit products).
+    const int32_t t = (int32_t)w[1] * sr + (int32_t)w[2] * cr;
+    // t * sec = (t / 16) * 16 * m / 2^(19 - shift): the shift stays at 16 or
+    // more (the exact 16x16-bit path); |t / 16| * 16 < 2^27.
     FxGain sec;
     sec.mant = secM;
     sec.shift = (uint8_t)(19 - sh);
-    const int32_t yawRate = fxMulGain(t * 16, sec);
-    const int32_t rollRate = w[0] + fxMulQ14(yawRate, sp);
-    const int32_t pitchRate = fxMulQ14(w[1], cr) - fxMulQ14(w[2], sr);
+    const int32_t yawRate = fxMulGain((t >> 4) * 16, sec);
+    const int32_t rollRate = (int32_t)w[0] * 16384L + fxMulQ14(yawRate, sp);
+    const int32_t pitchRate = (int32_t)w[1] * cr - (int32_t)w[2] * sr;
 
     roll_ += (uint32_t)fxMulGain(rollRate, rateGain_);
     pitch_ += (uint32_t)fxMulGain(pitchRate, rateGain_);
@@ -186,25 +226,40 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     }
 
     if (useAccel) {
-        // Tilt from the accelerometer: roll = atan2(f_y, f_z); pitch =
-        // atan2(-f_x, f_y sin roll + f_z cos roll), the second with the
-        // estimate's roll (the denominator is |f_yz| when the roll is right,
-        // without a square root).
-        const int32_t den = (int32_t)a[1] * sr + (int32_t)a[2] * cr;   // Q14
+        // Tilt error between the accelerometer and the estimate, from the
+        // reading turned into the estimate's frame (no atan2): with f the
+        // reading,
+        //   |f_yz| sin(roll_acc - roll)   = f_y cos roll - f_z sin roll
+        //   |f|    sin(pitch_acc - pitch) = -f_x cos pitch - (f_y sin roll + f_z cos roll) sin pitch
+        // and |f_yz| = |f| cos pitch. The accelerometer is only used while
+        // the body is not accelerating, so |f| is 1 g to within the
+        // rejection threshold; dividing by the constant 1 g instead of |f|
+        // changes the blend gain by at most that much and leaves the
+        // equilibrium (error zero) exact. sin(e) ~ e pulls the right way for
+        // any error below 180 deg.
+        const int32_t den = (int32_t)a[1] * sr + (int32_t)a[2] * cr;   // Q14 counts
         if (den > 0) {
-            const uint32_t pitchAcc = widen(fxAtan2(-(int32_t)a[0] * 16384L, den));
-            pitch_ += (uint32_t)fxMulGain((int32_t)(pitchAcc - pitch_), blendGain_);
+            // den / 2^14 in counts (below 2^16 * 1.42: clamped to int16,
+            // which only a reading above 2 g reaches).
+            const int32_t dc = den >> 14;
+            const int16_t d16 = dc > INT16_MAX ? INT16_MAX : (int16_t)dc;
+            const int32_t ep = -((int32_t)a[0] * cp) - (int32_t)d16 * sp;
+            pitch_ += (uint32_t)fxMulGain(ep, errGain_);
         }
         if (cp >= kCos80) {
-            const uint32_t rollAcc = widen(fxAtan2(a[1], a[2]));
-            roll_ += (uint32_t)fxMulGain((int32_t)(rollAcc - roll_), blendGain_);
+            // Divide by cos pitch too: |f_yz| = |f| cos pitch.
+            // er in Q14 counts; (er / 16) * 16 * sec / 2^4 through the
+            // 16x16-bit path (|er / 16| * 16 < 2^30), then the gain for Q10.
+            const int32_t er = (int32_t)a[1] * cr - (int32_t)a[2] * sr;
+            const int32_t erSec = fxMulGain((er >> 4) * 16, sec);        // Q10 counts
+            roll_ += (uint32_t)fxMulGain(erSec, rollErrGain_);
         }
     }
 
     // Stillness: every body rate and the linear acceleration small for
     // stillSamples_ samples in a row. Then track the bias (EMA).
     bool quiet = lin != nullptr && linMax < stillAccel_;
-    for (uint8_t i = 0; i < 3 && quiet; ++i) quiet = absSat(w[i]) < stillGyroQ8_;
+    for (uint8_t i = 0; i < 3 && quiet; ++i) quiet = absSat(wq8[i]) < stillGyroQ8_;
     if (!quiet) {
         stillCount_ = 0;
     } else if (stillCount_ < stillSamples_) {

@@ -12,7 +12,10 @@
 //     kinematics, so a rotation about any axis at any attitude is followed
 //     (a plain per-axis sum is wrong as soon as two axes turn);
 //  2. roll and pitch are pulled toward the accelerometer's tilt with the gain
-//     k = T / (tau + T) (T the sample period, tau the time constant);
+//     k = T / (tau + T) (T the sample period, tau the time constant); the
+//     tilt error is measured by turning the reading into the estimate's
+//     frame (small-angle form of the error, exact at equilibrium), so no
+//     atan2 runs per sample;
 //  3. unless the body is accelerating: the gravity-free acceleration of the
 //     previous sample, from the compensation module, is the test. Above the
 //     threshold the accelerometer is not used (rejection); after a time-out
@@ -116,8 +119,9 @@ public:
 
 private:
     // Settings, converted.
-    FxGain rateGain_;        // Q8 counts per sample -> binary-angle-32 units
-    FxGain blendGain_;       // k = T / (tau + T)
+    FxGain rateGain_;        // Q14 counts per sample -> binary-angle-32 units
+    FxGain errGain_;         // k = T / (tau + T), from a Q14-count tilt error
+    FxGain rollErrGain_;     // the same for a Q10-count error
     int32_t rejectCounts_;   // linear-acceleration threshold, counts (0: off)
     uint16_t rejectSamples_; // recovery after this many rejected samples
     int32_t stillGyroQ8_;    // stillness threshold, 1/256 count
@@ -128,6 +132,7 @@ private:
     // State.
     uint32_t roll_, pitch_, yaw_;   // 2^32 per turn
     int32_t bias_q16_[3];           // gyro bias, 1/65536 count
+    uint8_t frac_[3];               // sigma-delta remainder of the bias, 1/256 count
     uint16_t rejectCount_;
     uint16_t stillCount_;
     uint8_t flags_;

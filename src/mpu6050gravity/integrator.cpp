@@ -51,10 +51,26 @@ void MotionIntegrator::reset()
 uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
 {
     uint8_t flags = 0;
-    // Levelled frame to world: turn by the heading, Rz(yaw).
-    const q14_t sy = fxSinQ14(yaw), cy = fxCosQ14(yaw);
-    accWorld_[0] = fxMulQ14(lin[0], cy) - fxMulQ14(lin[1], sy);
-    accWorld_[1] = fxMulQ14(lin[0], sy) + fxMulQ14(lin[1], cy);
+    // The horizontal components as 16-bit counts (+-2 g at the +-2 g range,
+    // where the sensor's own axes saturate; clamped and flagged beyond), so
+    // the turn below is four 16x16-bit products.
+    int16_t lx, ly;
+    {
+        uint8_t sat = 0;
+        lx = fxSat16(lin[0], sat);
+        ly = fxSat16(lin[1], sat);
+        if (sat) flags |= INT_SATURATED;
+    }
+    // Levelled frame to world: turn by the heading, Rz(yaw). One table walk
+    // gives |sin| and |cos| in Q15 (fxSinCosMag).
+    uint16_t sm, cm;
+    const uint8_t neg = fxSinCosMag(yaw, sm, cm);
+    // Q15 magnitudes up to 32768 do not fit int16: halve them (Q14).
+    const int16_t sy = (int16_t)((neg & FX_SIN_NEGATIVE) ? -(int16_t)((sm + 1u) >> 1) : (int16_t)((sm + 1u) >> 1));
+    const int16_t cy = (int16_t)((neg & FX_COS_NEGATIVE) ? -(int16_t)((cm + 1u) >> 1) : (int16_t)((cm + 1u) >> 1));
+    // Q14 products rounded back to counts: (v + 2^13) >> 14 (floor).
+    accWorld_[0] = ((int32_t)lx * cy - (int32_t)ly * sy + 8192) >> 14;
+    accWorld_[1] = ((int32_t)lx * sy + (int32_t)ly * cy + 8192) >> 14;
     accWorld_[2] = lin[2];
 
     for (uint8_t i = 0; i < 3; ++i) {

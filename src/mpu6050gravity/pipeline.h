@@ -83,9 +83,9 @@ struct PipelineConfig {
         : mode(GcMode::Exact), muFromYaw(false), calibrationSamples(512), calibrateAccel(true),
           useStoredCalibration(false), eepromAddress(0)
     {
-        // 1 kHz: DLPF 2 (94 Hz accelerometer bandwidth), divider 0.
+        // 500 Hz: DLPF 2 (94 Hz accelerometer bandwidth), divider 1.
         sensor.dlpf = 2;
-        sensor.sampleRateDivider = 0;
+        sensor.sampleRateDivider = 1;
     }
 };
 
@@ -105,7 +105,7 @@ public:
     // Process the newest sample if one has arrived: true when a sample was
     // processed (result() is new), false otherwise (no sample yet, or a read
     // error, counted in errorCount() and flagged in the next result). Call
-    // it often: a sample is 1 ms at the default 1 kHz; samples the loop is
+    // it often: a sample is 2 ms at the default 500 Hz; samples the loop is
     // too slow for are counted as dropped.
     bool update();
 

@@ -3,7 +3,7 @@
 // `make upload` flashes it to a UNO.
 //
 // Output: comment lines start with '#'; then a CSV header and one row per
-// 20 samples (50 rows a second at the default 1 kHz):
+// 10 samples (50 rows a second at the default 500 Hz):
 //   t_ms,roll,pitch,yaw,alpha,beta,mu,x_sum,y_sum,z_sum,lin_x,lin_y,lin_z,
 //   vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors
 // angles in centi-degrees, accelerations in mg, velocity mm/s, position mm,
@@ -19,7 +19,7 @@
 #define PIPELINE_MODE GcMode::Exact
 #endif
 #ifndef PIPELINE_DECIMATE
-#define PIPELINE_DECIMATE 20
+#define PIPELINE_DECIMATE 10
 #endif
 
 static MPU6050Gravity imu;
