@@ -7,7 +7,8 @@
 //   t_ms,roll,pitch,yaw,alpha,beta,mu,x_sum,y_sum,z_sum,lin_x,lin_y,lin_z,
 //   vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors
 // angles in centi-degrees, accelerations in mg, velocity mm/s, position mm,
-// flags the MG_* bits of pipeline.h (decimal).
+// flags the MG_* bits of pipeline.h (decimal). Each processed sample also
+// writes 1 to GPIOR0 (a marker for `build/mpusim --markers`).
 #include <avr/interrupt.h>
 #include <avr/sleep.h>
 #include <util/delay.h>
@@ -80,10 +81,10 @@ int main(void)
     uint8_t n = 0;
     set_sleep_mode(SLEEP_MODE_IDLE);
     for (;;) {
-        fw_mark(1);
-        const bool got = imu.update();
-        fw_mark(got ? 2 : 3);
-        if (got) {
+        if (imu.update()) {
+            // GPIOR0 marks each processed sample (build/mpusim --markers):
+            // the tests take the simulated time of every sample from it.
+            fw_mark(1);
             if (++n >= PIPELINE_DECIMATE) {
                 n = 0;
                 printRow(imu.result());
