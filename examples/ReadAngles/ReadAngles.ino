@@ -1,0 +1,85 @@
+// ReadAngles: roll, pitch and yaw of an MPU-6050 in degrees, 10 times a second.
+//
+// Wiring (UNO/Nano): VCC 5V (or 3.3V, per your breakout), GND, SDA A4, SCL A5,
+// INT pin 2. Mega: SDA 20, SCL 21, INT pin 2. Keep the sensor still and flat
+// for the first second: begin() calibrates the gyro and accelerometer at rest.
+//
+// Output (Serial Monitor at 115200 baud), one line every 100 ms:
+//   roll_deg=30.02 pitch_deg=-0.15 yaw_deg=0.00
+// Roll covers +-180 deg, pitch +-90 deg; yaw is relative to the heading at
+// start-up (the MPU-6050 has no magnetometer, so it drifts slowly).
+#include <MPU6050Gravity.h>
+
+MPU6050Gravity imu;
+static uint32_t lastPrint_ms;   // millis() of the last line
+
+// Centi-degrees as degrees with two decimals, sign included (-0.05 too).
+static void printCentiDeg(int32_t cdeg)
+{
+    if (cdeg < 0) {
+        Serial.print('-');
+        cdeg = -cdeg;
+    }
+    Serial.print(cdeg / 100);
+    Serial.print('.');
+    const uint8_t frac = (uint8_t)(cdeg % 100);
+    if (frac < 10) Serial.print('0');
+    Serial.print(frac);
+}
+
+// What to check for each way begin() can fail.
+static void explain(MpuStatus st)
+{
+    Serial.print(F("begin failed: "));
+    Serial.println((const __FlashStringHelper *)mpuStatusName(st));
+    switch (st) {
+    case MpuStatus::NoAck:
+        Serial.println(F("  nothing answered at 0x68: check VCC, GND, SDA/SCL wiring and pull-ups;"));
+        Serial.println(F("  AD0 high moves the part to 0x69 (PipelineConfig.sensor.address)."));
+        break;
+    case MpuStatus::BadWhoAmI:
+        Serial.print(F("  WHO_AM_I read 0x"));
+        Serial.print(imu.device().whoAmI(), HEX);
+        Serial.println(F(", not 0x68: a clone or another part. For a clone set"));
+        Serial.println(F("  PipelineConfig.sensor.acceptIds = MPU6050_ACCEPT_ID_0x70 / _0x72 / _0x98."));
+        break;
+    case MpuStatus::Timeout:
+    case MpuStatus::BusError:
+    case MpuStatus::DataNack:
+        Serial.println(F("  the bus misbehaved: check wiring, cable length and pull-ups (2.2-10 kOhm)."));
+        break;
+    default:
+        Serial.println(F("  keep the sensor still during start-up and check the wiring."));
+        break;
+    }
+}
+
+void setup()
+{
+    Serial.begin(115200);
+    MpuStatus st;
+    // Retry once a second, so fixing a loose wire needs no reset.
+    while ((st = imu.begin()) != MpuStatus::Ok) {
+        explain(st);
+        delay(1000);
+    }
+    Serial.println(F("MPU6050Gravity ready"));
+    lastPrint_ms = millis();   // begin() took a while: count from now
+}
+
+void loop()
+{
+    imu.update();   // call as often as possible: one sample per millisecond
+
+    if (millis() - lastPrint_ms >= 100) {
+        lastPrint_ms += 100;
+        const MotionResult &r = imu.result();
+        Serial.print(F("roll_deg="));
+        printCentiDeg(r.roll_cdeg);
+        Serial.print(F(" pitch_deg="));
+        printCentiDeg(r.pitch_cdeg);
+        Serial.print(F(" yaw_deg="));
+        printCentiDeg(r.yaw_cdeg);
+        Serial.println();
+    }
+}
