@@ -30,8 +30,9 @@ LIB_AVR      := $(BUILD)/avr/libmpu6050gravity.a
 
 # The pure math: no register, no interrupt. Built for the host as well, where
 # it gives bit-identical results (checked by the tests).
-HOST_LIB_NAMES := fixed_point fixed_wide compensation estimator integrator
-HOST_LIB_SRCS  := $(wildcard $(addprefix $(LIB_DIR)/,$(addsuffix .cpp,$(HOST_LIB_NAMES))))
+# Everything but the files that touch AVR registers, interrupts or EEPROM.
+HOST_EXCLUDE   := twi_master mpu6050 calibration_store pipeline
+HOST_LIB_SRCS  := $(filter-out $(addprefix $(LIB_DIR)/,$(addsuffix .cpp,$(HOST_EXCLUDE))),$(LIB_SRCS))
 HOST_LIB_OBJS  := $(patsubst src/%.cpp,$(BUILD)/host/%.o,$(HOST_LIB_SRCS))
 HOST_LIB       := $(BUILD)/host/libmpu6050gravity-math.a
 
@@ -103,14 +104,13 @@ $(BUILD)/host/test_%: test/host/test_%.cpp $(HOST_TEST_COMMON) $(HOST_LIB) | too
 	@mkdir -p $(dir $@)
 	$(HOST_CXX) $(HOST_CXXFLAGS) $< $(HOST_TEST_COMMON) $(HOST_LIB) -lm -o $@
 
-$(BUILD)/%: tools/%.cpp $(HOST_LIB) | tools-check
-	@mkdir -p $(dir $@)
-	$(HOST_CXX) $(HOST_CXXFLAGS) $< $(HOST_LIB) -lm -o $@
-
-# Tool names use '-' where their sources use '_' (tools/gc_eval.cpp -> build/gc-eval).
-$(BUILD)/gc-eval: tools/gc_eval.cpp $(HOST_LIB) | tools-check
-	@mkdir -p $(dir $@)
-	$(HOST_CXX) $(HOST_CXXFLAGS) $< $(HOST_LIB) -lm -o $@
+# Host tools: tools/NAME_WITH_UNDERSCORES.cpp -> build/name-with-dashes.
+define tool_rule
+$(BUILD)/$(subst _,-,$(1)): tools/$(1).cpp $(HOST_LIB) | tools-check
+	@mkdir -p $(BUILD)
+	$(HOST_CXX) $(HOST_CXXFLAGS) $$< $(HOST_LIB) -lm -o $$@
+endef
+$(foreach t,$(basename $(notdir $(TOOL_SRCS))),$(eval $(call tool_rule,$(t))))
 
 # ---- fragments: simulator, Arduino builds, benchmarks, demo ---------------
 -include $(wildcard mk/*.mk)

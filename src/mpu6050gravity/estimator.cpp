@@ -57,12 +57,12 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
         s.gyroLsbPerDps_x10 == 0 || s.timeConstant_ms < 10) {
         return EstStatus::BadArgument;
     }
-    // Gyro rates in Q14 counts per sample to 2^32-per-turn units:
-    //   2^32 / 360 deg * T / (LSB per deg/s) / 2^14
-    // = T_us * 2^18 / (36e6 * lsb_x10) = T_us * 2^10 / (140625 * lsb_x10),
+    // Gyro rates in Q10 counts per sample to 2^32-per-turn units:
+    //   2^32 / 360 deg * T / (LSB per deg/s) / 2^10
+    // = T_us * 2^22 / (36e6 * lsb_x10) = T_us * 2^14 / (140625 * lsb_x10),
     // since 36e6 = 2^8 * 140625.
     FxGain rate;
-    if (!fxGainFromRatio(s.samplePeriod_us, 140625UL * s.gyroLsbPerDps_x10, -10, rate)) {
+    if (!fxGainFromRatio(s.samplePeriod_us, 140625UL * s.gyroLsbPerDps_x10, -14, rate)) {
         return EstStatus::BadArgument;
     }
     // Blend gain k = T / (tau + T) (the discrete first-order filter whose
@@ -181,16 +181,17 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     //   yaw'   = (q sin roll + r cos roll) / cos pitch
     //   roll'  = p + sin pitch * yaw'
     //   pitch' = q cos roll - r sin roll
-    // Rates in Q14 counts (exact 16x16-bit products).
+    // Rates in Q10 counts (1/1024 count): the secant reaches 11.5, so Q14
+    // would overflow an int32 near the gimbal point at full-scale rates.
+    // t = q sin roll + r cos roll, an exact 16x16-bit sum in Q14.
     const int32_t t = (int32_t)w[1] * sr + (int32_t)w[2] * cr;
-    // t * sec = (t / 16) * 16 * m / 2^(19 - shift): the shift stays at 16 or
-    // more (the exact 16x16-bit path); |t / 16| * 16 < 2^27.
+    // yaw' = t sec / 2^4 (Q14 -> Q10) = t m / 2^(19 - shift).
     FxGain sec;
     sec.mant = secM;
     sec.shift = (uint8_t)(19 - sh);
-    const int32_t yawRate = fxMulGain((t >> 4) * 16, sec);
-    const int32_t rollRate = (int32_t)w[0] * 16384L + fxMulQ14(yawRate, sp);
-    const int32_t pitchRate = (int32_t)w[1] * cr - (int32_t)w[2] * sr;
+    const int32_t yawRate = fxMulGain(t, sec);
+    const int32_t rollRate = (int32_t)w[0] * 1024L + fxMulQ14(yawRate, sp);
+    const int32_t pitchRate = ((int32_t)w[1] * cr - (int32_t)w[2] * sr) >> 4;
 
     roll_ += (uint32_t)fxMulGain(rollRate, rateGain_);
     pitch_ += (uint32_t)fxMulGain(pitchRate, rateGain_);

@@ -119,7 +119,7 @@ public:
 
 private:
     // Settings, converted.
-    FxGain rateGain_;        // Q14 counts per sample -> binary-angle-32 units
+    FxGain rateGain_;        // Q10 counts per sample -> binary-angle-32 units
     FxGain errGain_;         // k = T / (tau + T), from a Q14-count tilt error
     FxGain rollErrGain_;     // the same for a Q10-count error
     int32_t rejectCounts_;   // linear-acceleration threshold, counts (0: off)

@@ -19,6 +19,7 @@
 #ifndef PIPELINE_MODE
 #define PIPELINE_MODE GcMode::Exact
 #endif
+// Accelerometer rejection threshold in mg (0: off); default: the library's.
 #ifndef PIPELINE_DECIMATE
 #define PIPELINE_DECIMATE 10
 #endif
@@ -67,6 +68,9 @@ int main(void)
 
     PipelineConfig cfg;
     cfg.mode = PIPELINE_MODE;
+#ifdef PIPELINE_REJECT_MG
+    cfg.estimator.rejectThreshold_mg = PIPELINE_REJECT_MG;
+#endif
     fw_puts_P(PSTR("# MPU6050Gravity pipeline, mode "));
     fw_puts_P(cfg.mode == GcMode::Paper ? PSTR("paper\n") : PSTR("exact\n"));
     MpuStatus st;

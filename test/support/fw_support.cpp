@@ -63,13 +63,26 @@ void fw_puts_P(const char *s)
 
 void fw_put_u32(uint32_t v)
 {
-    char buf[11];
-    uint8_t n = 0;
-    do {
-        buf[n++] = (char)('0' + v % 10u);
-        v /= 10u;
-    } while (v);
-    while (n) fw_putc(buf[--n]);
+    // Digits by repeated subtraction of powers of ten: the AVR has no
+    // divider, and a 32-bit division per digit (about 600 cycles each) made
+    // one CSV row cost 50,000 cycles.
+    static const uint32_t kPow10[9] PROGMEM = {1000000000UL, 100000000UL, 10000000UL,
+                                               1000000UL,    100000UL,    10000UL,
+                                               1000UL,       100UL,       10UL};
+    bool started = false;
+    for (uint8_t i = 0; i < 9; ++i) {
+        const uint32_t p = pgm_read_dword(&kPow10[i]);
+        char d = '0';
+        while (v >= p) {
+            v -= p;
+            ++d;
+        }
+        if (d != '0' || started) {
+            fw_putc(d);
+            started = true;
+        }
+    }
+    fw_putc((char)('0' + (uint8_t)v));
 }
 
 void fw_put_i32(int32_t v)
