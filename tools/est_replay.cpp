@@ -4,7 +4,7 @@
 // and compare both with the truth (`--truth`).
 //
 //   build/est-replay SAMPLES.csv TRUTH.csv [--period-us 2000] [--calib 512]
-//                    [--reject-mg 100] [--tau-ms 500] [--csv OUT.csv]
+//                    [--reject-mg 50] [--tau-ms 500] [--csv OUT.csv]
 //
 // Samples are taken from the first one after which the ticks come at the
 // given period (the firmware's configured rate); the first --calib of them
@@ -84,7 +84,8 @@ double wrapDeg(double d)
 // The float64 twin of AngleEstimator (estimator.h), from the same equations.
 struct FloatFilter {
     double T, k, g, gyroLsb, rejectG, stillGyro, stillAccel;
-    unsigned rejectSamples, stillSamples, biasShift;
+    unsigned rejectSamples, holdSamples, stillSamples, biasShift;
+    unsigned holdCount = 0;
     double roll = 0, pitch = 0, yaw = 0, bias[3] = {0, 0, 0};
     unsigned rejectCount = 0, stillCount = 0;
     bool init = true;
@@ -120,7 +121,10 @@ struct FloatFilter {
         double linMax = 0;
         if (lin) {
             for (int i = 0; i < 3; ++i) linMax = std::fmax(linMax, std::fabs(lin[i]));
-            if (rejectG > 0 && linMax > rejectG) {
+            if (rejectG > 0 && linMax > rejectG) holdCount = holdSamples;
+            const bool accelerating = rejectG > 0 && (linMax > rejectG || holdCount > 0);
+            if (holdCount > 0 && linMax <= rejectG) --holdCount;
+            if (accelerating) {
                 if (rejectCount < rejectSamples) {
                     ++rejectCount;
                     use = false;
@@ -150,7 +154,7 @@ struct FloatFilter {
 int main(int argc, char **argv)
 {
     if (argc < 3) die("usage: est-replay SAMPLES.csv TRUTH.csv [--period-us N] [--calib N] [--reject-mg N] [--tau-ms N] [--csv OUT]", nullptr);
-    unsigned period = 2000, calib = 512, rejectMg = 100, tauMs = 500;
+    unsigned period = 2000, calib = 512, rejectMg = 50, tauMs = 500;
     const char *csvOut = nullptr;
     for (int i = 3; i < argc; ++i) {
         const std::string a = argv[i];
@@ -211,6 +215,7 @@ int main(int argc, char **argv)
     ff.gyroLsb = 131.0;
     ff.rejectG = rejectMg * 16.384;
     ff.rejectSamples = (unsigned)std::lround(es.rejectTimeout_ms * 1000.0 / period);
+    ff.holdSamples = (unsigned)std::lround(es.rejectHold_ms * 1000.0 / period);
     ff.stillGyro = es.stillGyro_cdps * 1.31;
     ff.stillAccel = es.stillAccel_mg * 16.384;
     ff.stillSamples = (unsigned)std::lround(es.stillTime_ms * 1000.0 / period);

@@ -38,8 +38,8 @@ int32_t scaleSetting(uint32_t value, uint32_t lsb, uint32_t divisor)
 }  // namespace
 
 AngleEstimator::AngleEstimator()
-    : rejectCounts_(0), rejectSamples_(0), stillGyroQ8_(0), stillAccel_(0), stillSamples_(0),
-      biasShift_(0), roll_(0), pitch_(0), yaw_(0), rejectCount_(0), stillCount_(0),
+    : rejectCounts_(0), rejectSamples_(0), holdSamples_(0), stillGyroQ8_(0), stillAccel_(0), stillSamples_(0),
+      biasShift_(0), roll_(0), pitch_(0), yaw_(0), rejectCount_(0), holdCount_(0), stillCount_(0),
       flags_(EST_INITIALISING)
 {
     rateGain_.mant = 0;
@@ -89,6 +89,8 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
     rejectCounts_ = scaleSetting(s.rejectThreshold_mg, s.accelLsbPerG, 1000);
     uint32_t n = ((uint32_t)s.rejectTimeout_ms * 1000UL + perMs / 2) / perMs;
     rejectSamples_ = n > 65535UL ? 65535u : (uint16_t)n;
+    n = ((uint32_t)s.rejectHold_ms * 1000UL + perMs / 2) / perMs;
+    holdSamples_ = n > 65535UL ? 65535u : (uint16_t)n;
     // cdps * (lsb_x10 / 10) / 100 counts, in 1/256 count.
     stillGyroQ8_ = scaleSetting((uint32_t)s.stillGyro_cdps * 256UL, s.gyroLsbPerDps_x10, 1000);
     stillAccel_ = scaleSetting(s.stillAccel_mg, s.accelLsbPerG, 1000);
@@ -110,6 +112,7 @@ void AngleEstimator::reset()
 {
     roll_ = pitch_ = yaw_ = 0;
     rejectCount_ = 0;
+    holdCount_ = 0;
     stillCount_ = 0;
     flags_ = EST_INITIALISING;
 }
@@ -213,7 +216,15 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
             const int32_t m = absSat(lin[i]);
             if (m > linMax) linMax = m;
         }
-        if (rejectCounts_ && linMax > rejectCounts_) {
+        // Above the threshold, and for a hold time after the last sample
+        // above it: the accelerometer would otherwise be let back in by
+        // noise dips, and each sample let in tilts the estimate toward the
+        // acceleration, which shrinks the measured linear acceleration and
+        // lets in more (a runaway measured on a 0.11 g move: 4.6 deg).
+        if (rejectCounts_ && linMax > rejectCounts_) holdCount_ = holdSamples_;
+        const bool accelerating = rejectCounts_ && (linMax > rejectCounts_ || holdCount_ > 0);
+        if (holdCount_ > 0 && linMax <= rejectCounts_) --holdCount_;
+        if (accelerating) {
             if (rejectCount_ < rejectSamples_) {
                 ++rejectCount_;
                 useAccel = false;

@@ -18,9 +18,9 @@
 //     atan2 runs per sample;
 //  3. unless the body is accelerating: the gravity-free acceleration of the
 //     previous sample, from the compensation module, is the test. Above the
-//     threshold the accelerometer is not used (rejection); after a time-out
-//     it is used again (recovery), so a long acceleration cannot leave the
-//     filter on the gyro alone for ever;
+//     threshold, and for a hold time after it, the accelerometer is not used
+//     (rejection); after a time-out it is used again (recovery), so a long
+//     acceleration cannot leave the filter on the gyro alone for ever;
 //  4. while the sensor is still (gyro and linear acceleration small for a
 //     while) the gyro bias is tracked, so yaw drift at rest stays small.
 //
@@ -54,15 +54,16 @@ struct EstimatorSettings {
     uint16_t accelLsbPerG;         // 16384, 8192, 4096, 2048 [16384]
     uint16_t gyroLsbPerDps_x10;    // 10 x LSB per deg/s: 1310, 655, 328, 164 [1310]
     uint16_t timeConstant_ms;      // tau of the blend, 10..60000 [500]
-    uint16_t rejectThreshold_mg;   // accelerometer rejected above this linear acceleration; 0 = never [100]
-    uint16_t rejectTimeout_ms;     // recovery after rejecting this long [2000]
+    uint16_t rejectThreshold_mg;   // accelerometer rejected above this linear acceleration; 0 = never [50]
+    uint16_t rejectHold_ms;        // ... and for this long after the last sample above it [200]
+    uint16_t rejectTimeout_ms;     // recovery after rejecting this long [5000]
     uint16_t stillGyro_cdps;       // still: |gyro - bias| below this on each axis [100 = 1 deg/s]
     uint16_t stillAccel_mg;        // ... and linear acceleration below this [20]
     uint16_t stillTime_ms;         // ... for this long [80]
     uint16_t biasTimeConstant_s;   // bias tracking time constant while still; 0 = off [8]
     EstimatorSettings()
         : samplePeriod_us(1000), accelLsbPerG(16384), gyroLsbPerDps_x10(1310),
-          timeConstant_ms(500), rejectThreshold_mg(100), rejectTimeout_ms(2000),
+          timeConstant_ms(500), rejectThreshold_mg(50), rejectHold_ms(200), rejectTimeout_ms(5000),
           stillGyro_cdps(100), stillAccel_mg(20), stillTime_ms(80), biasTimeConstant_s(8) {}
 };
 
@@ -124,6 +125,7 @@ private:
     FxGain rollErrGain_;     // the same for a Q10-count error
     int32_t rejectCounts_;   // linear-acceleration threshold, counts (0: off)
     uint16_t rejectSamples_; // recovery after this many rejected samples
+    uint16_t holdSamples_;   // rejection held this many samples after the threshold
     int32_t stillGyroQ8_;    // stillness threshold, 1/256 count
     int32_t stillAccel_;     // counts
     uint16_t stillSamples_;
@@ -134,6 +136,7 @@ private:
     int32_t bias_q16_[3];           // gyro bias, 1/65536 count
     uint8_t frac_[3];               // sigma-delta remainder of the bias, 1/256 count
     uint16_t rejectCount_;
+    uint16_t holdCount_;
     uint16_t stillCount_;
     uint8_t flags_;
 };
