@@ -2,6 +2,15 @@
 # twin of the AVR identity firmware, and the sanitizer build of the host tests.
 GEN_DIR := $(BUILD)/gen
 
+# The math split into objects by who links them (fixed_point.cpp: sin/cos
+# and 1/sqrt; fixed_angle.cpp: atan2 and angle conversions; fixed_sat.cpp:
+# saturating arithmetic; compensation_proj.cpp: the diagnostic projections).
+# The top-level HOST_LIB_NAMES lists the original objects only: the extra
+# ones join the host math library here ($^ of its rule takes every
+# prerequisite).
+MATH_EXTRA_NAMES := fixed_angle fixed_sat compensation_proj
+$(HOST_LIB): $(patsubst %,$(BUILD)/host/mpu6050gravity/%.o,$(MATH_EXTRA_NAMES))
+
 # PROGMEM table of test/data/vectors.csv for test/firmware/gc_vectors.cpp.
 $(GEN_DIR)/gc_vectors_data.h: test/data/vectors.csv test/math/gen_vectors_header.py
 	@mkdir -p $(dir $@)
@@ -17,7 +26,7 @@ $(BUILD)/host-math/gc_vectors_host: test/firmware/gc_vectors.cpp $(GEN_DIR)/gc_v
 
 # Host math tests again with UBSan and ASan; UBSan aborts on the first error.
 SAN_FLAGS := -fsanitize=undefined,address -fno-sanitize-recover=all -fno-omit-frame-pointer
-SAN_MATH_SRCS := $(addprefix $(LIB_DIR)/,fixed_point.cpp compensation.cpp)
+SAN_MATH_SRCS := $(addprefix $(LIB_DIR)/,$(addsuffix .cpp,fixed_point compensation $(MATH_EXTRA_NAMES)))
 $(BUILD)/host-san/test_%: test/host/test_%.cpp test/host/math_check.h $(SAN_MATH_SRCS) $(wildcard $(LIB_DIR)/*.h) | tools-check
 	@mkdir -p $(dir $@)
 	$(HOST_CXX) $(HOST_CXXFLAGS) $(SAN_FLAGS) $< $(SAN_MATH_SRCS) -lm -o $@

@@ -2,6 +2,13 @@
 // Polevoda (2024) in their sin/cos form, and the exact tilt levelling. See
 // compensation.h for the model, the angle convention, ranges and flags.
 #include "compensation.h"
+#include "fixed_mul.h"
+
+// Products of the compensation go through fixed_mul.h: 16x16-bit products
+// only (the libgcc widening helpers, or inline MUL in gcApply), never a
+// 32x32-bit __mulsi3. The diagnostic projections (gcProjectionsX/Y/Z,
+// gcElementQ15) are in compensation_proj.cpp: the compensation itself does
+// not link them.
 
 // Clamp an angle of the paper model to +-85 deg (GC_ANGLE_LIMIT), flagging it.
 static bangle_t clampAngle(bangle_t a, uint8_t bit, uint8_t &flags)
@@ -11,126 +18,155 @@ static bangle_t clampAngle(bangle_t a, uint8_t bit, uint8_t &flags)
     return a;
 }
 
-// Store element (r, c) from its Q15 magnitude (0..32768) and sign; bit is
-// 1 << (3 r + c), passed in by the caller (a constant there: a variable shift
-// is a bit loop on the AVR).
-static void setEl(GcMatrix &mat, uint8_t r, uint8_t c, uint16_t bit, uint16_t mag, bool negative)
+// Store element idx = 3 r + c (row-major) from its Q15 magnitude (0..32768)
+// and sign; bit is 1 << idx, passed in by the caller (a constant there: a
+// variable shift is a bit loop on the AVR). mat.ones must have been cleared
+// by the caller: +1.0 only sets its bit.
+static void setEl(GcMatrix &mat, uint8_t idx, uint16_t bit, uint16_t mag, bool negative)
 {
+    q15_t v;
     if (mag >= 32768u) {
-        if (!negative) {
+        if (negative) {
+            v = INT16_MIN;
+        } else {
             mat.ones |= bit;
-            mat.m[r][c] = 0;
-            return;
+            v = 0;
         }
-        mat.m[r][c] = INT16_MIN;
     } else {
-        mat.m[r][c] = negative ? (q15_t)-(int16_t)mag : (q15_t)mag;
+        v = negative ? (q15_t) - (int16_t)mag : (q15_t)mag;
     }
-    mat.ones &= (uint16_t)~bit;
+    (&mat.m[0][0])[idx] = v;
 }
 
-q15l_t gcElementQ15(const GcMatrix &mat, uint8_t r, uint8_t c)
+// Round a Q30 product of two Q15 magnitudes (at most 2^30) to Q15:
+// (v + 2^14) >> 15 as ((v + 2^14) << 1) >> 16 (byte moves; v + 2^14 < 2^31).
+static uint16_t roundQ30(uint32_t v)
 {
-    if (mat.ones & (1u << (3 * r + c))) return FX_Q15_ONE;
-    return mat.m[r][c];
+    return (uint16_t)(((v + 0x4000UL) << 1) >> 16);
 }
 
-// One column of M: the vector (n0, n1, n2) (Q30 magnitudes of products of two
-// Q15 sines/cosines, signs in bits 0..2 of neg) divided by its length.
+// Product of two Q15 magnitudes, rounded to Q15.
+static uint16_t mulQ15(uint16_t a, uint16_t b)
+{
+    return roundQ30(fxMulUU(a, b));
+}
+
+// (r y) << up, rounded to its high word: one normalised element.
+static uint16_t scaleEl(uint16_t r, uint16_t y, uint8_t up)
+{
+    return (uint16_t)(((fxMulUU(r, y) << up) + 0x8000UL) >> 16);
+}
+
+// One column of M: the vector (f0 f1, f2 f3, f4 f5) (products of Q15
+// magnitudes of sines and cosines; signs in bits 0..2 of neg) divided by its
+// length, stored at elements idx, idx + 3, idx + 6.
 // Sab^2 = (ca cb)^2 + (sa cb)^2 + (sb ca)^2 is exactly 1 - sa^2 sb^2 (and
 // likewise for Sam, Sbm), so this is the sin/cos form of (6)-(8), (14)-(16),
-// (22)-(24); it never subtracts nearly equal numbers.
-// Precondition: the largest n is at least 2^26 (true for |angles| <= 85 deg:
-// the length is at least sqrt(1 - sin^4 85deg) = 0.123, the largest
+// (22)-(24); it never subtracts nearly equal numbers, and the length comes
+// from the same rounded components it divides, so the column has unit length
+// to the rounding of its elements.
+// Precondition: the largest product is at least 2^26 (true for |angles| <=
+// 85 deg: the length is at least sqrt(1 - sin^4 85deg) = 0.123, the largest
 // component at least 0.123 / sqrt 3 = 0.071 > 2^-4).
-static void normColumn(GcMatrix &mat, uint8_t c, uint8_t colBit, uint32_t n0, uint32_t n1, uint32_t n2, uint8_t neg)
+static void normColumn(GcMatrix &mat, uint8_t idx, uint16_t bit, uint16_t f0, uint16_t f1,
+                       uint16_t f2, uint16_t f3, uint16_t f4, uint16_t f5, uint8_t neg)
 {
+    uint32_t n0 = fxMulUU(f0, f1), n1 = fxMulUU(f2, f3), n2 = fxMulUU(f4, f5);   // Q30
     uint32_t mx = n0 > n1 ? n0 : n1;
     if (n2 > mx) mx = n2;
     // Block scaling: r = (n << k) / 2^16 with k in 1..4 so that the largest r
     // lies in [2^14, 2^15]: 15 significant bits whatever the length.
-    uint8_t k = 1;
-    mx <<= 1;
-    while (mx < 0x40000000UL && k < 4) {
+    uint8_t k = 4;
+    do {
+        n0 <<= 1;
+        n1 <<= 1;
+        n2 <<= 1;
         mx <<= 1;
-        ++k;
-    }
-    const uint16_t r0 = (uint16_t)(((n0 << k) + 0x8000UL) >> 16);
-    const uint16_t r1 = (uint16_t)(((n1 << k) + 0x8000UL) >> 16);
-    const uint16_t r2 = (uint16_t)(((n2 << k) + 0x8000UL) >> 16);
-    // Squared length, each square <= 2^30, the sum < 2^32.
-    const uint32_t len2 = (uint32_t)r0 * r0 + (uint32_t)r1 * r1 + (uint32_t)r2 * r2;
+    } while (--k && mx < 0x40000000UL);
+    const uint16_t r0 = (uint16_t)((n0 + 0x8000UL) >> 16);
+    const uint16_t r1 = (uint16_t)((n1 + 0x8000UL) >> 16);
+    const uint16_t r2 = (uint16_t)((n2 + 0x8000UL) >> 16);
+    // Squared length, each square <= 2^30, the sum in [2^28, 3 * 2^30].
+    const uint32_t len2 = fxMulUU(r0, r0) + fxMulUU(r1, r1) + fxMulUU(r2, r2);
     int8_t sh;
     const uint16_t y = fxRsqrt(len2, sh);   // 1/sqrt(len2 / 2^30) = y / 2^15 * 2^sh
     // r / sqrt(len2) in Q15 = r * y * 2^sh / 2^15 = (r * y) << (sh + 1) >> 16.
-    // len2 >= 2^28, so sh <= 1; every element is at most 1, so the shifted
-    // product stays below 2^31 + 2^15.
+    // len2 >= 2^28, so sh <= 1 (sh = 1 only for len2 = 2^28: r <= 2^14);
+    // every element is at most 1, so the shifted product stays below
+    // 2^31 + 2^15.
     const uint8_t up = (uint8_t)(sh + 1);
-    setEl(mat, 0, c, colBit, (uint16_t)((((uint32_t)r0 * y << up) + 0x8000UL) >> 16), neg & 1);
-    setEl(mat, 1, c, (uint16_t)(colBit << 3), (uint16_t)((((uint32_t)r1 * y << up) + 0x8000UL) >> 16), neg & 2);
-    setEl(mat, 2, c, (uint16_t)(colBit << 6), (uint16_t)((((uint32_t)r2 * y << up) + 0x8000UL) >> 16), neg & 4);
-}
-
-// Product of two Q15 magnitudes, rounded to Q15.
-static inline uint16_t mulQ15(uint16_t a, uint16_t b)
-{
-    return (uint16_t)fxShr15((uint32_t)a * b + 0x4000UL);
+    setEl(mat, idx, bit, scaleEl(r0, y, up), neg & 1);
+    setEl(mat, (uint8_t)(idx + 3), (uint16_t)(bit << 3), scaleEl(r1, y, up), neg & 2);
+    setEl(mat, (uint8_t)(idx + 6), (uint16_t)(bit << 6), scaleEl(r2, y, up), neg & 4);
 }
 
 static bool sinNeg(uint8_t s) { return (s & FX_SIN_NEGATIVE) != 0; }
 static bool cosNeg(uint8_t s) { return (s & FX_COS_NEGATIVE) != 0; }
 
-uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
+// Paper mode, (6)-(30): mu == 0 takes the short path (columns x and y need no
+// normalisation). One body for both entry points, so that they agree bit for
+// bit.
+static uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu)
 {
     uint8_t flags = 0;
     alpha = clampAngle(alpha, GC_ALPHA_CLAMPED, flags);
     beta = clampAngle(beta, GC_BETA_CLAMPED, flags);
     uint16_t sa, ca, sb, cb;
-    const uint8_t na = fxSinCosMag(alpha, sa, ca);
-    const uint8_t nb = fxSinCosMag(beta, sb, cb);
-    // |angle| <= 85 deg: the cosines are positive, only sines carry a sign.
-    // Column x with mu = 0: Sbm = 1, so (1/Dx)(1, -tg mu, tg beta) = (cb, 0, sb).
+    // Within +-85 deg the cosines are positive: only the sine signs matter.
+    const bool na = sinNeg(fxSinCosMag(alpha, sa, ca));
+    const bool nb = sinNeg(fxSinCosMag(beta, sb, cb));
     mat.ones = 0;
-    setEl(mat, 0, 0, 0x001, cb, false);
-    setEl(mat, 1, 0, 0x008, 0, false);
-    setEl(mat, 2, 0, 0x040, sb, sinNeg(nb));
-    // Column y with mu = 0: (1/Dy)(-tg mu, 1, tg alpha) = (0, ca, sa).
-    setEl(mat, 0, 1, 0x002, 0, false);
-    setEl(mat, 1, 1, 0x010, ca, false);
-    setEl(mat, 2, 1, 0x080, sa, sinNeg(na));
+    if (mu == 0) {
+        // Column x with mu = 0: Sbm = 1, so (1/Dx)(1, -tg mu, tg beta) = (cb, 0, sb).
+        // Column y with mu = 0: (1/Dy)(-tg mu, 1, tg alpha) = (0, ca, sa).
+        setEl(mat, 0, 0x001, cb, false);
+        mat.m[1][0] = 0;
+        setEl(mat, 6, 0x040, sb, nb);
+        mat.m[0][1] = 0;
+        setEl(mat, 4, 0x010, ca, false);
+        setEl(mat, 7, 0x080, sa, na);
+    } else {
+        mu = clampAngle(mu, GC_MU_CLAMPED, flags);
+        uint16_t sm, cm;
+        const bool nm = sinNeg(fxSinCosMag(mu, sm, cm));
+        // Column x, (22)-(24): (1/Dx)(1, -tg mu, tg beta) = (cb cm, -sm cb, sb cm) / Sbm.
+        normColumn(mat, 0, 0x001, cb, cm, sm, cb, sb, cm, (uint8_t)((nm ? 0 : 2) | (nb ? 4 : 0)));
+        // Column y, (14)-(16): (1/Dy)(-tg mu, 1, tg alpha) = (-sm ca, ca cm, sa cm) / Sam.
+        normColumn(mat, 1, 0x002, sm, ca, ca, cm, sa, cm, (uint8_t)((nm ? 0 : 1) | (na ? 4 : 0)));
+    }
     // Column z, (6)-(8): (1/Dz)(-tg beta, -tg alpha, 1) = (-sb ca, -sa cb, ca cb) / Sab.
-    const uint8_t negZ = (uint8_t)((sinNeg(nb) ? 0 : 1) | (sinNeg(na) ? 0 : 2));
-    normColumn(mat, 2, 4, (uint32_t)sb * ca, (uint32_t)sa * cb, (uint32_t)ca * cb, negZ);
+    normColumn(mat, 2, 0x004, sb, ca, sa, cb, ca, cb, (uint8_t)((nb ? 0 : 1) | (na ? 0 : 2)));
     mat.mode = GcMode::Paper;
     mat.flags = flags;
     return flags;
 }
 
-static uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu)
+uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
 {
-    if (mu == 0) return gcComputeMatrixMu0(mat, alpha, beta);
-    uint8_t flags = 0;
-    alpha = clampAngle(alpha, GC_ALPHA_CLAMPED, flags);
-    beta = clampAngle(beta, GC_BETA_CLAMPED, flags);
-    mu = clampAngle(mu, GC_MU_CLAMPED, flags);
-    uint16_t sa, ca, sb, cb, sm, cm;
-    // Within +-85 deg the cosines are positive: only the sine signs matter.
-    const bool na = sinNeg(fxSinCosMag(alpha, sa, ca));
-    const bool nb = sinNeg(fxSinCosMag(beta, sb, cb));
-    const bool nm = sinNeg(fxSinCosMag(mu, sm, cm));
-    // Column x, (22)-(24): (1/Dx)(1, -tg mu, tg beta) = (cb cm, -sm cb, sb cm) / Sbm.
-    mat.ones = 0;
-    normColumn(mat, 0, 1, (uint32_t)cb * cm, (uint32_t)sm * cb, (uint32_t)sb * cm,
-               (uint8_t)((nm ? 0 : 2) | (nb ? 4 : 0)));
-    // Column y, (14)-(16): (1/Dy)(-tg mu, 1, tg alpha) = (-sm ca, ca cm, sa cm) / Sam.
-    normColumn(mat, 1, 2, (uint32_t)sm * ca, (uint32_t)ca * cm, (uint32_t)sa * cm,
-               (uint8_t)((nm ? 0 : 1) | (na ? 4 : 0)));
-    // Column z, (6)-(8): (1/Dz)(-tg beta, -tg alpha, 1) = (-sb ca, -sa cb, ca cb) / Sab.
-    normColumn(mat, 2, 4, (uint32_t)sb * ca, (uint32_t)sa * cb, (uint32_t)ca * cb,
-               (uint8_t)((nb ? 0 : 1) | (na ? 0 : 2)));
-    mat.mode = GcMode::Paper;
-    mat.flags = flags;
-    return flags;
+    return computePaper(mat, alpha, beta, 0);
+}
+
+// Gravity's direction in sensor axes, g (-sin pitch, sin roll cos pitch,
+// cos roll cos pitch) = (sb, sa cb, ca cb) with roll = alpha, pitch = -beta:
+// Q15 magnitudes and signs (bit i: component i negative). Also returns
+// sa, ca, sb, cb and their sign bits (fxSinCosMag) for the exact matrix.
+struct Tilt {
+    uint16_t sa, ca, sb, cb;
+    uint8_t ga, gb;
+    uint16_t g[3];
+    uint8_t gneg;
+};
+
+static void tilt(Tilt &t, bangle_t alpha, bangle_t beta)
+{
+    t.ga = fxSinCosMag(alpha, t.sa, t.ca);
+    t.gb = fxSinCosMag(beta, t.sb, t.cb);
+    t.g[0] = t.sb;
+    t.g[1] = mulQ15(t.sa, t.cb);
+    t.g[2] = mulQ15(t.ca, t.cb);
+    const bool ncb = cosNeg(t.gb);
+    t.gneg = (uint8_t)((sinNeg(t.gb) ? 1 : 0) | ((sinNeg(t.ga) ^ ncb) ? 2 : 0) |
+                       ((cosNeg(t.ga) ^ ncb) ? 4 : 0));
 }
 
 // level = Ry(pitch) Rx(roll) f with roll = alpha, pitch = -beta:
@@ -138,22 +174,22 @@ static uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle
 //   Ry v  = (cp vx + sp vz, vy, -sp vx + cp vz)
 // so with sp = -sb, cp = cb, sr = sa, cr = ca:
 //   E = [[cb, -sb sa, -sb ca], [0, ca, -sa], [sb, cb sa, cb ca]].
+// Its last row is gravity's direction in sensor axes (tilt()).
 static uint8_t computeExact(GcMatrix &mat, bangle_t alpha, bangle_t beta)
 {
-    uint16_t sa, ca, sb, cb;
-    const uint8_t ga = fxSinCosMag(alpha, sa, ca);
-    const uint8_t gb = fxSinCosMag(beta, sb, cb);
-    const bool nsa = sinNeg(ga), nca = cosNeg(ga), nsb = sinNeg(gb), ncb = cosNeg(gb);
+    Tilt t;
+    tilt(t, alpha, beta);
+    const bool nsa = sinNeg(t.ga), nca = cosNeg(t.ga), nsb = sinNeg(t.gb);
     mat.ones = 0;
-    setEl(mat, 0, 0, 0x001, cb, ncb);
-    setEl(mat, 0, 1, 0x002, mulQ15(sb, sa), !(nsb ^ nsa));
-    setEl(mat, 0, 2, 0x004, mulQ15(sb, ca), !(nsb ^ nca));
-    setEl(mat, 1, 0, 0x008, 0, false);
-    setEl(mat, 1, 1, 0x010, ca, nca);
-    setEl(mat, 1, 2, 0x020, sa, !nsa);
-    setEl(mat, 2, 0, 0x040, sb, nsb);
-    setEl(mat, 2, 1, 0x080, mulQ15(cb, sa), ncb ^ nsa);
-    setEl(mat, 2, 2, 0x100, mulQ15(cb, ca), ncb ^ nca);
+    setEl(mat, 0, 0x001, t.cb, cosNeg(t.gb));
+    setEl(mat, 1, 0x002, mulQ15(t.sb, t.sa), !(nsb ^ nsa));
+    setEl(mat, 2, 0x004, mulQ15(t.sb, t.ca), !(nsb ^ nca));
+    mat.m[1][0] = 0;
+    setEl(mat, 4, 0x010, t.ca, nca);
+    setEl(mat, 5, 0x020, t.sa, !nsa);
+    setEl(mat, 6, 0x040, t.g[0], t.gneg & 1);
+    setEl(mat, 7, 0x080, t.g[1], t.gneg & 2);
+    setEl(mat, 8, 0x100, t.g[2], t.gneg & 4);
     mat.mode = GcMode::Exact;
     mat.flags = 0;
     return 0;
@@ -165,13 +201,13 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
     return computePaper(mat, alpha, beta, mu);
 }
 
-// a * m / 2 for one element: a 16x16-bit product, or a * 2^14 for an
+// a * m / 2 for one element, floor: a 16x16-bit product, or a * 2^14 for an
 // element of +1.0 (from byte moves: (a << 16) as uint32, converted modulo
 // 2^32 (GCC), then an arithmetic shift).
 static inline int32_t halfProduct(int16_t a, q15_t m, bool one)
 {
     if (one) return (int32_t)((uint32_t)(uint16_t)a << 16) >> 2;
-    return ((int32_t)a * m) >> 1;
+    return fxMulSS(a, m) >> 1;
 }
 
 // floor((v + 2^13) / 2^14) from byte moves: the high word times 4 plus the
@@ -183,12 +219,11 @@ static inline int32_t shrRound14(int32_t v)
     return (int32_t)(int16_t)(v >> 16) * 4 + (uint8_t)((uint8_t)(v >> 8) >> 6);
 }
 
-// round(sum of a_i m_i / 2^15). Each product is at most 2^30 in magnitude;
-// halving each first keeps the sum of three inside int32.
-static int32_t dotRow(const GcMatrix &mat, uint8_t r, int16_t a0, int16_t a1, int16_t a2)
+// round(sum of a_i m_i / 2^15) of one row; ones = the row's +1.0 bits in
+// bits 0..2. Each product is at most 2^30 in magnitude; halving each first
+// keeps the sum of three inside int32.
+static int32_t dotRow(const q15_t *row, uint8_t ones, int16_t a0, int16_t a1, int16_t a2)
 {
-    const uint16_t ones = (uint16_t)(mat.ones >> (3 * r));
-    const q15_t *row = mat.m[r];
     const int32_t s = halfProduct(a0, row[0], ones & 1) + halfProduct(a1, row[1], ones & 2) +
                       halfProduct(a2, row[2], ones & 4);
     return shrRound14(s);
@@ -196,9 +231,10 @@ static int32_t dotRow(const GcMatrix &mat, uint8_t r, int16_t a0, int16_t a1, in
 
 void gcApply(const GcMatrix &mat, int16_t ax, int16_t ay, int16_t az, GcVector &sum)
 {
-    sum.x = dotRow(mat, 0, ax, ay, az);   // (28)
-    sum.y = dotRow(mat, 1, ax, ay, az);   // (29)
-    sum.z = dotRow(mat, 2, ax, ay, az);   // (30)
+    const uint16_t ones = mat.ones;
+    sum.x = dotRow(mat.m[0], (uint8_t)ones, ax, ay, az);          // (28)
+    sum.y = dotRow(mat.m[1], (uint8_t)(ones >> 3), ax, ay, az);   // (29)
+    sum.z = dotRow(mat.m[2], (uint8_t)(ones >> 6), ax, ay, az);   // (30)
 }
 
 uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear)
@@ -220,10 +256,12 @@ uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t
     return flags;
 }
 
-// round(g * v / 2^15) for a Q15 value v.
-static int32_t scaleQ15(int16_t g, q15l_t v)
+// round(g * m / 2^15) with the sign applied afterwards, for g in [1, 32767]
+// and a Q15 magnitude m in [0, 32768] (halves away from zero).
+static int32_t scaleMag(int16_t g, uint16_t m, bool negative)
 {
-    return (((int32_t)g * v) + 16384) >> 15;
+    const int32_t v = (int32_t)roundQ30(fxMulUU((uint16_t)g, m));
+    return negative ? -v : v;
 }
 
 uint8_t gcLinearBody(int16_t ax, int16_t ay, int16_t az, bangle_t alpha, bangle_t beta,
@@ -233,50 +271,19 @@ uint8_t gcLinearBody(int16_t ax, int16_t ay, int16_t az, bangle_t alpha, bangle_
     out.y = ay;
     out.z = az;
     if (lsbPerG <= 0) return GC_BAD_SCALE;
-    q15l_t sa, ca, sb, cb;
-    fxSinCosQ15(alpha, sa, ca);
-    fxSinCosQ15(beta, sb, cb);
-    // Gravity in sensor axes: g (-sin pitch, sin roll cos pitch, cos roll cos pitch)
-    // = g (sb, sa cb, ca cb).
-    const int32_t sacb = (sa * cb + 16384) >> 15;
-    const int32_t cacb = (ca * cb + 16384) >> 15;
-    out.x -= scaleQ15(lsbPerG, sb);
-    out.y -= scaleQ15(lsbPerG, sacb);
-    out.z -= scaleQ15(lsbPerG, cacb);
+    // f - g (sb, sa cb, ca cb), the products of magnitudes rounded to Q15,
+    // then scaled by g.
+    Tilt t;
+    tilt(t, alpha, beta);
+    out.x -= scaleMag(lsbPerG, t.g[0], t.gneg & 1);
+    out.y -= scaleMag(lsbPerG, t.g[1], t.gneg & 2);
+    out.z -= scaleMag(lsbPerG, t.g[2], t.gneg & 4);
     return 0;
-}
-
-// Column c of M times an acceleration, rounded: a * m / 2^15.
-static void column(const GcMatrix &mat, uint8_t c, int16_t a, GcVector &p)
-{
-    p.x = scaleQ15(a, gcElementQ15(mat, 0, c));
-    p.y = scaleQ15(a, gcElementQ15(mat, 1, c));
-    p.z = scaleQ15(a, gcElementQ15(mat, 2, c));
-}
-
-void gcProjectionsX(const GcMatrix &mat, int16_t xAcc, GcVector &p)
-{
-    column(mat, 0, xAcc, p);   // (x_x, -x_y, x_z)
-    p.y = -p.y;                // (23) x_y = tg(mu) x_acc / Dx
-}
-
-void gcProjectionsY(const GcMatrix &mat, int16_t yAcc, GcVector &p)
-{
-    column(mat, 1, yAcc, p);   // (-y_x, y_y, y_z)
-    p.x = -p.x;                // (16) y_x = tg(mu) y_acc / Dy
-}
-
-void gcProjectionsZ(const GcMatrix &mat, int16_t zAcc, GcVector &p)
-{
-    column(mat, 2, zAcc, p);   // (-z_x, -z_y, z_z)
-    p.x = -p.x;                // (8) z_x = tg(beta) z_acc / Dz
-    p.y = -p.y;                // (7) z_y = tg(alpha) z_acc / Dz
 }
 
 int16_t gcSat16(int32_t v, uint8_t &flags)
 {
-    uint8_t sat = 0;
-    const int16_t r = fxSat16(v, sat);
-    if (sat) flags |= GC_SATURATED;
-    return r;
+    if (v > INT16_MAX) { flags |= GC_SATURATED; return INT16_MAX; }
+    if (v < INT16_MIN) { flags |= GC_SATURATED; return INT16_MIN; }
+    return (int16_t)v;
 }

@@ -1,14 +1,21 @@
-// Fixed-point arithmetic for MPU6050Gravity (see fixed_point.h for ranges,
-// error bounds and edge behaviour of every function).
+// Fixed-point sin/cos and 1/sqrt for MPU6050Gravity (see fixed_point.h for
+// ranges, error bounds and edge behaviour). The per-sample primitives of the
+// compensation and the angle estimator: table lookups with one interpolation
+// product each, products through fixed_mul.h (inline MUL on the AVR).
+// atan2 and the angle conversions are in fixed_angle.cpp, the saturating
+// arithmetic in fixed_sat.cpp: the compensation links neither.
 #include "fixed_point.h"
+#include "fixed_mul.h"
 
 #ifdef __AVR__
 #include <avr/pgmspace.h>
-#define FX_RD16(p) pgm_read_word(p)
+// Two consecutive uint16 entries in one 4-byte LPM Z+ run (little-endian:
+// entry k in the low half, k + 1 in the high half).
+#define FX_RD_PAIR(p) pgm_read_dword(p)
 #else
 // Host build: the tables are ordinary const arrays.
 #define PROGMEM
-#define FX_RD16(p) (*(p))
+#define FX_RD_PAIR(p) ((uint32_t)(p)[0] | ((uint32_t)(p)[1] << 16))
 #endif
 
 // sin(k h) (1 + h^2/16) in Q15, h = (pi/2) / 128, k = 0..128, rounded to
@@ -16,9 +23,10 @@
 // h^2/8 sin(x) (0.62 LSB); raising every entry by half of that (the factor
 // 1 + h^2/16) centres the error: +-0.31 LSB, plus 0.5 LSB of rounding.
 // Entry 0 stays 0 and entry 128 stays exactly 1.0 (32768 fits a uint16), so
-// sin and cos are exact at multiples of 90 deg. 129 entries: the last
-// interval needs no special case.
-static const uint16_t kSinTable[129] PROGMEM = {
+// sin and cos are exact at multiples of 90 deg. Entry 129 repeats entry 127
+// (sin is even about 90 deg): the lookup at exactly 90 deg reads the pair
+// (128, 129) and weights entry 129 by zero, so no angle needs a special case.
+static const uint16_t kSinTable[130] PROGMEM = {
     0, 402, 804, 1206, 1608, 2009, 2411, 2811, 3212, 3612, 4011, 4410,
     4808, 5206, 5602, 5998, 6393, 6787, 7180, 7571, 7962, 8352, 8740, 9127,
     9512, 9896, 10279, 10660, 11039, 11417, 11793, 12167, 12540, 12910, 13279, 13646,
@@ -29,85 +37,59 @@ static const uint16_t kSinTable[129] PROGMEM = {
     28106, 28311, 28511, 28707, 28899, 29086, 29269, 29448, 29622, 29792, 29957, 30118,
     30274, 30426, 30573, 30715, 30853, 30986, 31114, 31238, 31357, 31472, 31581, 31686,
     31786, 31882, 31972, 32058, 32139, 32215, 32286, 32352, 32414, 32470, 32522, 32569,
-    32611, 32647, 32680, 32707, 32729, 32746, 32758, 32766, 32768,
+    32611, 32647, 32680, 32707, 32729, 32746, 32758, 32766, 32768, 32766,
 };
 
 // 32768 / sqrt(j / 32) - 32768 for j = 8..32 (1/sqrt on [1/4, 1] in steps of
-// 1/32, offset by 1.0 so that the value 2.0 at j = 8 fits a uint16).
-// Linear interpolation error at most 3 h^2 = 2.9e-3 (relative 1.5e-3, at
-// 1/4); one Newton step (fxRsqrt) takes it to 1.5 * (1.5e-3)^2 = 3.3e-6.
+// 1/32, offset by 1.0). Entry j = 8 would be 32768 (2.0 in all): it holds
+// 32767 so that the start value stays below 2.0 in a uint16; Newton's step
+// removes that 3e-5. Linear interpolation error at most 3 h^2 = 2.9e-3
+// (relative 1.5e-3, at 1/4); one Newton step (rsqrtNormalised) takes it to
+// 1.5 * (1.5e-3)^2 = 3.4e-6.
 static const uint16_t kRsqrtTable[25] PROGMEM = {
-    32768, 29020, 25849, 23121, 20742, 18643, 16773, 15093, 13573, 12189, 10923, 9757,
+    32767, 29020, 25849, 23121, 20742, 18643, 16773, 15093, 13573, 12189, 10923, 9757,
     8681, 7682, 6752, 5883, 5069, 4305, 3585, 2905, 2262, 1653, 1075, 524,
     0,
 };
 
-// atan(j / 64) in quarter units of binary angle (4 * 65536 / (2 pi) per
-// radian), j = 0..64; entry 64 is 45 deg = 4 * 8192. Interpolation error
-// h^2/8 * max|atan''| = (1/64)^2 / 8 * 0.65 = 2.0e-5 rad = 0.21 unit.
-static const uint16_t kAtanTable[65] PROGMEM = {
-    0, 652, 1303, 1954, 2604, 3253, 3900, 4545, 5188, 5829, 6467, 7101,
-    7733, 8361, 8985, 9605, 10221, 10832, 11439, 12040, 12637, 13228, 13814, 14394,
-    14968, 15537, 16100, 16656, 17206, 17750, 18288, 18819, 19344, 19862, 20374, 20879,
-    21378, 21870, 22355, 22834, 23306, 23771, 24230, 24682, 25128, 25568, 26001, 26427,
-    26848, 27262, 27670, 28072, 28467, 28857, 29241, 29619, 29991, 30357, 30718, 31073,
-    31423, 31767, 32106, 32439, 32768,
-};
-
-// ---- binary angles ---------------------------------------------------------------
-
-bangle_t fxAngleFromCentideg(int32_t cdeg)
-{
-    // Reduce to [-18000, 18000) first so that cdeg * 2048 fits an int32
-    // (|18000 * 2048| = 3.7e7). C++11 '%' truncates toward zero.
-    if (cdeg >= 18000 || cdeg < -18000) {
-        cdeg %= 36000;
-        if (cdeg >= 18000) cdeg -= 36000;
-        if (cdeg < -18000) cdeg += 36000;
-    }
-    const int32_t n = cdeg * 2048;   // 65536 / 36000 = 2048 / 1125
-    // Round to nearest: 1125 is odd and n even, so n / 1125 is never k + 1/2.
-    const int32_t q = (n >= 0 ? n + 562 : n - 562) / 1125;
-    return (bangle_t)q;              // q in [-32768, 32766]
-}
-
-int16_t fxAngleToCentideg(bangle_t a)
-{
-    // a * 36000 / 65536 = a * 1125 / 2048; |a * 1125| < 3.7e7 fits an int32.
-    // Arithmetic right shift (GCC, both targets): floor, so +1024 rounds
-    // halves toward +infinity.
-    return (int16_t)(((int32_t)a * 1125 + 1024) >> 11);
-}
-
 // ---- sin / cos --------------------------------------------------------------------
 
-// v >> 7 for v < 2^16 from byte moves (a constant 7-bit shift is a bit loop
-// on the AVR under -Os).
-static inline uint16_t shr7(uint16_t v)
+// sin(x * 90deg / 16384) in Q15 for x in [0, 16384]: entry i = x >> 7 and a
+// 7-bit fraction f, s0 + round((s1 - s0) f / 128). The fraction is passed as
+// 2f in 1/256 so that the product's high byte is the result (fxMulHi8 rounds
+// the low byte half up: (d 2f + 128) >> 8 = (d f + 64) >> 7 exactly).
+// Index and fraction from byte moves (a constant 7-bit shift is a bit loop on
+// the AVR under -Os).
+static uint16_t quarterSin(uint16_t x)
 {
-    return (uint16_t)((uint16_t)((v >> 8) << 1) | (uint8_t)((uint8_t)v >> 7));
+    const uint8_t lo = (uint8_t)x;
+    const uint8_t i = (uint8_t)((uint8_t)((uint8_t)(x >> 8) << 1) | (uint8_t)(lo >> 7));
+    const uint8_t f2 = (uint8_t)(lo << 1);
+    const uint32_t pair = FX_RD_PAIR(&kSinTable[i]);
+    const uint16_t s0 = (uint16_t)pair;
+    const uint16_t s1 = (uint16_t)(pair >> 16);
+    // s1 - s0 in 0..402 except at x = 16384 (entry 129 < entry 128), where
+    // f2 = 0 makes the wrapped difference irrelevant.
+    return (uint16_t)(s0 + fxMulHi8((uint16_t)(s1 - s0), f2));
+}
+
+// |sin a| in Q15 from the angle's low 15 bits: quadrants 1 and 3 mirror the
+// position in the quadrant (sin(90deg + x) = sin(90deg - x)).
+static uint16_t sinMagnitude(uint16_t u)
+{
+    uint16_t x = u & 0x3FFFu;
+    if (u & 0x4000u) x = (uint16_t)(16384u - x);
+    return quarterSin(x);
 }
 
 uint8_t fxSinCosMag(bangle_t a, uint16_t &sinMag, uint16_t &cosMag)
 {
     const uint16_t u = (uint16_t)a;
-    const uint8_t hi = (uint8_t)(u >> 8);
-    const uint8_t quadrant = (uint8_t)(hi >> 6);
-    // Position in the quadrant (14 bits): interval i = x >> 7 in 0..127 and a
-    // 7-bit fraction f.
-    const uint8_t i = (uint8_t)((uint8_t)((hi & 0x3F) << 1) | (uint8_t)((uint8_t)u >> 7));
-    const uint8_t f = (uint8_t)(u & 127);
-
-    // sin(x) from entry i upward. Steps are at most 402, so step * f + 64
-    // <= 51118 fits 16 bits.
-    const uint16_t s0 = FX_RD16(&kSinTable[i]);
-    const uint16_t s1 = FX_RD16(&kSinTable[i + 1]);
-    const uint16_t sv = (uint16_t)(s0 + shr7((uint16_t)((uint16_t)(s1 - s0) * f + 64u)));
-    // cos(x) = sin(90deg - x): the same interval read from its other end.
-    const uint16_t c0 = FX_RD16(&kSinTable[128 - i]);
-    const uint16_t c1 = FX_RD16(&kSinTable[127 - i]);
-    const uint16_t cv = (uint16_t)(c0 - shr7((uint16_t)((uint16_t)(c0 - c1) * f + 64u)));
-
+    const uint16_t x = u & 0x3FFFu;
+    // sin x and cos x = sin(90deg - x) of the position in the quadrant.
+    const uint16_t sv = quarterSin(x);
+    const uint16_t cv = quarterSin((uint16_t)(16384u - x));
+    const uint8_t quadrant = (uint8_t)((uint8_t)(u >> 8) >> 6);
     // Quadrants: sin(q*90 + x), cos(q*90 + x) from sin x, cos x.
     //   q=0: ( s,  c)   q=1: ( c, -s)   q=2: (-s, -c)   q=3: (-c,  s)
     if (quadrant & 1) {
@@ -117,11 +99,11 @@ uint8_t fxSinCosMag(bangle_t a, uint16_t &sinMag, uint16_t &cosMag)
         sinMag = sv;
         cosMag = cv;
     }
-    // Sign bits (FX_SIN_NEGATIVE | FX_COS_NEGATIVE) of each quadrant, 2 bits
-    // per quadrant: none, cos, both, sin.
-    static const uint8_t kSigns[4] = {0, FX_COS_NEGATIVE, FX_SIN_NEGATIVE | FX_COS_NEGATIVE,
-                                      FX_SIN_NEGATIVE};
-    return kSigns[quadrant];
+    // Sign bits per quadrant: none, cos, both, sin. sin is negative in
+    // quadrants 2, 3 (bit 1 of q); cos in 1, 2 (bit 1 of q + 1).
+    uint8_t neg = (quadrant & 2) ? FX_SIN_NEGATIVE : 0;
+    if ((uint8_t)(quadrant + 1) & 2) neg |= FX_COS_NEGATIVE;
+    return neg;
 }
 
 void fxSinCosQ15(bangle_t a, q15l_t &s, q15l_t &c)
@@ -134,35 +116,76 @@ void fxSinCosQ15(bangle_t a, q15l_t &s, q15l_t &c)
 
 q15l_t fxSinQ15(bangle_t a)
 {
-    q15l_t s, c;
-    fxSinCosQ15(a, s, c);
-    return s;
+    const uint16_t m = sinMagnitude((uint16_t)a);
+    return a < 0 ? -(int32_t)m : (int32_t)m;   // sin < 0 in quadrants 2, 3
+}
+
+// cos a = sin(a + 90deg); uint16 addition wraps modulo one turn and the
+// uint16 -> int16 conversion is modulo 2^16 (GCC, both targets).
+static inline bangle_t plus90(bangle_t a)
+{
+    return (bangle_t)(uint16_t)((uint16_t)a + 16384u);
 }
 
 q15l_t fxCosQ15(bangle_t a)
 {
-    q15l_t s, c;
-    fxSinCosQ15(a, s, c);
-    return c;
-}
-
-// Q15 -> Q14, rounding halves up (arithmetic shift: floor).
-static inline q14_t q15ToQ14(q15l_t v)
-{
-    return (q14_t)((v + 1) >> 1);
+    return fxSinQ15(plus90(a));
 }
 
 q14_t fxSinQ14(bangle_t a)
 {
-    return q15ToQ14(fxSinQ15(a));
+    // Q15 -> Q14 as floor((v + 1) / 2) of the signed Q15 value v = +-m:
+    // (m + 1) >> 1 for v >= 0, -(m >> 1) for v < 0.
+    const uint16_t m = sinMagnitude((uint16_t)a);
+    return a < 0 ? (q14_t) - (int16_t)(m >> 1) : (q14_t)((m + 1u) >> 1);
 }
 
 q14_t fxCosQ14(bangle_t a)
 {
-    return q15ToQ14(fxCosQ15(a));
+    return fxSinQ14(plus90(a));
 }
 
 // ---- 1/sqrt -----------------------------------------------------------------------
+
+// 1/sqrt(x / 2^30) in Q15 for x in (2^28, 2^30]: result in [32768, 65535].
+static uint16_t rsqrtNormalised(uint32_t x)
+{
+    // Table: v = x - 1 in [2^28, 2^30 - 1]; interval i = v / 2^25 in 8..31
+    // and the top 8 bits of the fraction (bits 17..24): the start value only
+    // needs about 1e-3, Newton does the rest. Byte moves only.
+    const uint16_t w = (uint16_t)((x - 1) >> 16);
+    const uint8_t i = (uint8_t)((uint8_t)(w >> 8) >> 1);
+    const uint8_t frac = (uint8_t)(w >> 1);
+    const uint32_t pair = FX_RD_PAIR(&kRsqrtTable[i - 8]);
+    const uint16_t t0 = (uint16_t)pair, t1 = (uint16_t)(pair >> 16);
+    // The table falls with x: y0 = 1 + t0 - (t0 - t1) frac / 256, in
+    // (32768, 65535] (t0 <= 32767; steps <= 3748).
+    const uint16_t y0 = (uint16_t)(32768u + t0 - fxMulHi8((uint16_t)(t0 - t1), frac));
+
+    // One Newton step for 1/sqrt: y1 = y0 + y0 (1 - x y0^2) / 2.
+    // x y0^2 from 16x16-bit products with 16-bit (byte-aligned) splits:
+    //   p1 = x y0 / 2^16 (Q29, about sqrt(x) <= 2^29)
+    //   p2 = p1 y0 / 2^16 (Q28, about 1.0 = 2^28)
+    // The low-by-low halves are taken from their high bytes only (one 8x8
+    // MUL): each drops at most 2 * 255 * 255 / 256 < 510 units of 2^-28 or
+    // 2^-29, a relative 2e-6 in p2 and 1e-6 in y1.
+    // (The 8x8 products are formed in unsigned 16 bits: as int they could
+    // exceed INT16_MAX on the AVR.)
+    const uint16_t yh = (uint8_t)(y0 >> 8);
+    const uint32_t p1 = fxMulUU((uint16_t)(x >> 16), y0) + (uint16_t)((uint16_t)(uint8_t)(x >> 8) * yh);
+    const uint32_t p2 = fxMulUU((uint16_t)(p1 >> 16), y0) + (uint16_t)((uint16_t)(uint8_t)(p1 >> 8) * yh);
+    // e = 1 - x y0^2 in Q28; |e| < 2^20 because y0 is within 1.5e-3 (so
+    // |e >> 8| < 2^12 and 8 (e >> 8) fits an int16). Arithmetic shift
+    // (GCC): floor.
+    const int32_t e = (int32_t)((1UL << 28) - p2);
+    const int16_t e5 = (int16_t)((int16_t)(e >> 8) * 8);   // ~ e / 2^5
+    // y0 e / 2^29 = y0 e5 / 2^24, rounded (+2^23, floor).
+    const int32_t corr = (fxMulSU(e5, y0) + ((int32_t)1 << 23)) >> 24;
+    int32_t y = (int32_t)y0 + corr;
+    if (y > 65535) y = 65535;
+    if (y < 32768) y = 32768;
+    return (uint16_t)y;
+}
 
 uint16_t fxRsqrt(uq30_t x, int8_t &shift)
 {
@@ -174,139 +197,18 @@ uint16_t fxRsqrt(uq30_t x, int8_t &shift)
     int8_t k = 0;
     if (x > FX_UQ30_ONE) {
         x >>= 2;       // x < 2^32, so x / 4 < 2^30 (drops 2 of 30+ bits)
-        k = -1;
+        k = -1;        // x = 2^30 + 1..3 gives 2^28: the loop below fixes it
+    }
+    // Whole bytes first (4 steps of 4 at once: byte moves), then steps of 4:
+    // at most 3 of each for any x >= 1.
+    while (x <= (1UL << 22)) {
+        x <<= 8;
+        k = (int8_t)(k + 4);
     }
     while (x <= (FX_UQ30_ONE >> 2)) {
         x <<= 2;
         ++k;
     }
-
-    // Table: v = x - 1 in [2^28, 2^30 - 1]; interval i = v / 2^25 in 8..31
-    // and the top 8 bits of the fraction (bits 17..24): the interpolated
-    // start only needs about 1e-3, Newton does the rest. Byte moves only.
-    const uint16_t w = (uint16_t)((x - 1) >> 16);
-    const uint8_t i = (uint8_t)((uint8_t)(w >> 8) >> 1);
-    const uint8_t frac = (uint8_t)(w >> 1);
-    const uint16_t t0 = FX_RD16(&kRsqrtTable[i - 8]);
-    const uint16_t t1 = FX_RD16(&kRsqrtTable[i - 7]);
-    // The table falls with x: y0 = 1 + t0 - (t0 - t1) * frac. Steps <= 3748.
-    // Just above x = 1/4 this reaches 2.0 (65536): keep y0 below 2.
-    uint32_t y0w = 32768UL + t0 - (uint16_t)(((uint32_t)(uint16_t)(t0 - t1) * frac) >> 8);
-    if (y0w > 65535UL) y0w = 65535UL;
-    const uint16_t y0 = (uint16_t)y0w;
-
-    // One Newton step for 1/sqrt: y1 = y0 + y0 * (1 - x y0^2) / 2.
-    // x * y0^2 in Q30 from 16x16 multiplies only: x = xh * 2^15 + xl.
-    const uint16_t xh = (uint16_t)fxShr15(x);           // <= 32768
-    const uint16_t xl = (uint16_t)(x & 0x7FFF);
-    const uint32_t xy = (uint32_t)xh * y0 + fxShr15((uint32_t)xl * y0);   // Q30, ~sqrt(x)
-    const uint16_t xyh = (uint16_t)fxShr15(xy);         // <= 32818 (y0 within 1.5e-3)
-    const uint16_t xyl = (uint16_t)(xy & 0x7FFF);
-    const uint32_t p = (uint32_t)xyh * y0 + fxShr15((uint32_t)xyl * y0);  // Q30, ~1.0
-    // e = (1 - x y0^2) in Q30; |e| < 2^22 because y0 is within 1.5e-3.
-    const int32_t e = (int32_t)(FX_UQ30_ONE - p);
-    // e / 2^7 (|e / 2^7| < 2^15 fits int16): the low 16 bits of
-    // (e * 2) / 2^8 in two's complement (unsigned shifts, modulo conversion).
-    const int16_t e7 = (int16_t)(uint16_t)(((uint32_t)e << 1) >> 8);
-    // y0 * e / 2^31 = y0 * e7 / 2^24; arithmetic shift (GCC): floor, +2^23
-    // rounds.
-    const int32_t corr = ((int32_t)y0 * e7 + ((int32_t)1 << 23)) >> 24;
-    int32_t y = (int32_t)y0 + corr;
-    if (y > 65535) y = 65535;
-    if (y < 32768) y = 32768;
     shift = k;
-    return (uint16_t)y;
-}
-
-// ---- atan2 ------------------------------------------------------------------------
-
-bangle_t fxAtan2(int32_t y, int32_t x)
-{
-    // Magnitudes as uint32 (0u - x is defined for INT32_MIN too).
-    uint32_t ax = x < 0 ? 0u - (uint32_t)x : (uint32_t)x;
-    uint32_t ay = y < 0 ? 0u - (uint32_t)y : (uint32_t)y;
-    if (ax == 0 && ay == 0) return 0;
-
-    // First octant: ratio num / den in [0, 1].
-    const bool swapped = ay > ax;
-    uint32_t num = swapped ? ax : ay;
-    uint32_t den = swapped ? ay : ax;
-    // Bring den below 2^16 (whole bytes first: cheaper on the AVR).
-    while (den > 0xFFFFFFUL) { den >>= 8; num >>= 8; }
-    while (den > 0xFFFFUL) { den >>= 1; num >>= 1; }
-
-    // r = num / den in Q15 by shift-and-subtract (no divider on the AVR).
-    uint16_t r;
-    if (num >= den) {
-        r = 32768u;
-    } else {
-        const uint16_t d = (uint16_t)den;
-        uint32_t rem = num;
-        r = 0;
-        for (uint8_t b = 0; b < 15; ++b) {
-            rem <<= 1;
-            r = (uint16_t)(r << 1);
-            if (rem >= d) { rem -= d; r |= 1; }
-        }
-    }
-
-    // atan(r) from the table: 64 intervals of 512 in Q15, 9-bit fraction.
-    const uint8_t j = (uint8_t)(r >> 9);
-    const uint16_t fr = r & 511;
-    uint16_t t = FX_RD16(&kAtanTable[j]);
-    if (j < 64) {
-        const uint16_t t1 = FX_RD16(&kAtanTable[j + 1]);
-        t = (uint16_t)(t + (uint16_t)(((uint32_t)(uint16_t)(t1 - t) * fr + 256u) >> 9));
-    }
-    uint16_t th = (uint16_t)((t + 2u) >> 2);       // quarter units -> units, [0, 8192]
-
-    // Back to the full circle; uint16 arithmetic wraps modulo one turn.
-    if (swapped) th = (uint16_t)(16384u - th);
-    if (x < 0) th = (uint16_t)(32768u - th);
-    if (y < 0) th = (uint16_t)(0u - th);
-    // uint16 -> int16 conversion: modulo 2^16 in GCC (both targets).
-    return (bangle_t)th;
-}
-
-// ---- saturating arithmetic --------------------------------------------------
-
-int16_t fxSat16(int32_t v, uint8_t &sat)
-{
-    if (v > INT16_MAX) { sat |= FX_SATURATED; return INT16_MAX; }
-    if (v < INT16_MIN) { sat |= FX_SATURATED; return INT16_MIN; }
-    return (int16_t)v;
-}
-
-int16_t fxAddSat16(int16_t a, int16_t b, uint8_t &sat)
-{
-    return fxSat16((int32_t)a + b, sat);
-}
-
-int32_t fxAddSat32(int32_t a, int32_t b, uint8_t &sat)
-{
-    // Unsigned addition is defined modulo 2^32; overflow happened when both
-    // operands have the same sign and the sum has the other one.
-    const uint32_t s = (uint32_t)a + (uint32_t)b;
-    if ((int32_t)((~((uint32_t)a ^ (uint32_t)b)) & ((uint32_t)a ^ s)) < 0) {
-        sat |= FX_SATURATED;
-        return a < 0 ? INT32_MIN : INT32_MAX;
-    }
-    return (int32_t)s;   // modulo conversion (GCC); in range here
-}
-
-int32_t fxMacSat32(int32_t acc, int16_t a, int16_t b, uint8_t &sat)
-{
-    return fxAddSat32(acc, (int32_t)a * b, sat);   // |a * b| <= 2^30: exact
-}
-
-int16_t fxMacQ14Sat16(int16_t acc, int16_t a, q14_t b, uint8_t &sat)
-{
-    // |a * b| <= 2^30; arithmetic shift (GCC): floor, +2^13 rounds half up.
-    const int32_t p = ((int32_t)a * b + 8192) >> 14;
-    return fxSat16((int32_t)acc + p, sat);
-}
-
-q14_t fxMulQ14Sat(q14_t a, q14_t b, uint8_t &sat)
-{
-    return fxSat16(((int32_t)a * b + 8192) >> 14, sat);
+    return rsqrtNormalised(x);
 }
