@@ -1,23 +1,45 @@
 # Arduino builds: every example under examples/ built by arduino-builder,
 # as the IDE would, for the UNO (run in the simulator by the tests) and, for
-# the compile checks, the Nano and the Mega.
+# the compile checks, the Nano and the Mega. -warnings all; the logs are
+# checked by test/examples/test_builds.py.
+#
+#   make examples        every example for every board
+#   make examples-uno    the UNO builds only (what the simulator runs)
 EXAMPLE_NAMES := $(notdir $(wildcard examples/*))
 ARDUINO_BOARDS := uno nano mega
-LIB_FILES := library.properties $(wildcard src/*.h src/*/*.h src/*/*.cpp)
+LIB_FILES := library.properties $(wildcard keywords.txt src/*.h src/*/*.h src/*/*.cpp)
+
+FQBN_uno  := arduino:avr:uno
+FQBN_nano := arduino:avr:nano:cpu=atmega328
+FQBN_mega := arduino:avr:mega:cpu=atmega2560
 
 # build/examples/<board>/<Name>/<Name>.ino.elf, log in build.log beside it.
+# A failed build prints its log and stops make: the IDE would refuse it too.
 define example_rule
-build/examples/$(1)/$(2)/$(2).ino.elf: examples/$(2)/$(2).ino $(LIB_FILES) mk/arduino-build.sh | tools-check
+build/examples/$(1)/$(2)/$(2).ino.elf: $(wildcard examples/$(2)/*) $(LIB_FILES) mk/arduino-build.sh | tools-check
 	@mkdir -p build/examples/$(1)/$(2)
-	@mk/arduino-build.sh examples/$(2) build/examples/$(1)/$(2) $(3) > build/examples/$(1)/$(2)/build.log 2>&1 \
+	@mk/arduino-build.sh examples/$(2) build/examples/$(1)/$(2) $(FQBN_$(1)) > build/examples/$(1)/$(2)/build.log 2>&1 \
 	  || { cat build/examples/$(1)/$(2)/build.log; exit 1; }
 endef
-$(foreach e,$(EXAMPLE_NAMES),$(eval $(call example_rule,uno,$(e),arduino:avr:uno)))
-$(foreach e,$(EXAMPLE_NAMES),$(eval $(call example_rule,nano,$(e),arduino:avr:nano:cpu=atmega328)))
-$(foreach e,$(EXAMPLE_NAMES),$(eval $(call example_rule,mega,$(e),arduino:avr:mega:cpu=atmega2560)))
+$(foreach b,$(ARDUINO_BOARDS),$(foreach e,$(EXAMPLE_NAMES),$(eval $(call example_rule,$(b),$(e)))))
 
 EXAMPLE_ELFS := $(foreach b,$(ARDUINO_BOARDS),$(foreach e,$(EXAMPLE_NAMES),build/examples/$(b)/$(e)/$(e).ino.elf))
+EXAMPLE_UNO_ELFS := $(foreach e,$(EXAMPLE_NAMES),build/examples/uno/$(e)/$(e).ino.elf)
 
-.PHONY: examples
+# Sketches that must NOT build (test/arduino/sketches/NAME): the build runs,
+# its log and exit status land in build/arduino-neg/NAME.log whatever the
+# outcome, and test/arduino/test_wire_conflict.py checks the error message.
+NEG_SKETCHES := $(notdir $(wildcard test/arduino/sketches/*))
+NEG_LOGS := $(foreach s,$(NEG_SKETCHES),build/arduino-neg/$(s).log)
+define neg_rule
+build/arduino-neg/$(1).log: $(wildcard test/arduino/sketches/$(1)/*) $(LIB_FILES) mk/arduino-build.sh | tools-check
+	@mkdir -p build/arduino-neg
+	@rc=0; mk/arduino-build.sh test/arduino/sketches/$(1) build/arduino-neg/$(1) > $$@.tmp 2>&1 || rc=$$$$?; \
+	  echo "arduino-build.sh exit status $$$$rc" >> $$@.tmp; mv $$@.tmp $$@
+endef
+$(foreach s,$(NEG_SKETCHES),$(eval $(call neg_rule,$(s))))
+
+.PHONY: examples examples-uno
 examples: $(EXAMPLE_ELFS)
-TEST_EXTRA += $(EXAMPLE_ELFS)
+examples-uno: $(EXAMPLE_UNO_ELFS)
+TEST_EXTRA += $(EXAMPLE_ELFS) $(NEG_LOGS)

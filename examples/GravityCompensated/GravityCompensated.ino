@@ -1,8 +1,10 @@
 // GravityCompensated: the library's full output as CSV over Serial (115200).
 //
-// After start-up (keep the sensor still and flat for about a second) it prints
-// a header, then one row per 20 samples: 50 rows a second at the default
-// 1 kHz sample rate.
+// It prints a CSV header, then after start-up (keep the sensor still and
+// flat for about a second) a comment line with the sample period and one row
+// per 20 samples (50 rows a second at 1 kHz). Lines starting with '#' are
+// comments (start-up failures too).
+//   # sample_period_us=1000
 //   t_ms,roll,pitch,yaw,alpha,beta,mu,x_sum,y_sum,z_sum,lin_x,lin_y,lin_z,
 //   vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors
 // Units: t_ms ms; roll..mu centi-degrees; x_sum..lin_z mg; vel_* mm/s;
@@ -70,14 +72,22 @@ static void drainRow()
 void setup()
 {
     Serial.begin(115200);
+    // The header first, and sent before begin() starts the sampling: at
+    // 115200 baud its 133 bytes take 12 ms, during which loop() would miss
+    // samples. Line ends are '\n' alone, as in the rows (println sends "\r\n").
+    Serial.print(F("t_ms,roll,pitch,yaw,alpha,beta,mu,x_sum,y_sum,z_sum,lin_x,lin_y,lin_z,"
+                   "vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors\n"));
+    Serial.flush();
     MpuStatus st;
     while ((st = imu.begin()) != MpuStatus::Ok) {
         Serial.print(F("# begin failed: "));
-        Serial.println((const __FlashStringHelper *)mpuStatusName(st));
+        Serial.print((const __FlashStringHelper *)mpuStatusName(st));
+        Serial.print('\n');
         delay(1000);
     }
-    Serial.println(F("t_ms,roll,pitch,yaw,alpha,beta,mu,x_sum,y_sum,z_sum,lin_x,lin_y,lin_z,"
-                     "vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors"));
+    Serial.print(F("# sample_period_us="));   // short: fits Serial's buffer
+    Serial.print(imu.device().samplePeriod_us());
+    Serial.print('\n');
 }
 
 void loop()
@@ -85,7 +95,8 @@ void loop()
     static uint8_t n = 0;
     if (imu.update() && ++n >= ROW_EVERY) {
         n = 0;
-        // The serial line is faster than the rows (about 5.5 kB/s of 11.5),
+        // The serial line is faster than the rows (at 1 kHz about 5.5 kB/s
+        // of 11.5),
         // so the previous row has always gone by now; if it has not, finish
         // it (blocking) rather than lose or garble it.
         while (rowSent < rowLen) Serial.write(row[rowSent++]);

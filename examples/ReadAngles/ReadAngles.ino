@@ -38,11 +38,20 @@ static void explain(MpuStatus st)
         Serial.println(F("  AD0 high moves the part to 0x69 (PipelineConfig.sensor.address)."));
         break;
     case MpuStatus::BadWhoAmI:
+    {
+        const uint8_t id = imu.device().whoAmI();
         Serial.print(F("  WHO_AM_I read 0x"));
-        Serial.print(imu.device().whoAmI(), HEX);
-        Serial.println(F(", not 0x68: a clone or another part. For a clone set"));
-        Serial.println(F("  PipelineConfig.sensor.acceptIds = MPU6050_ACCEPT_ID_0x70 / _0x72 / _0x98."));
+        Serial.print(id, HEX);
+        Serial.println(F(", not 0x68 (genuine MPU-6050)."));
+        if (id == 0x70 || id == 0x72 || id == 0x98) {
+            // A known clone: begin(config) with config.sensor.acceptIds set.
+            Serial.print(F("  a known clone: set PipelineConfig.sensor.acceptIds = MPU6050_ACCEPT_ID_0x"));
+            Serial.println(id, HEX);
+        } else {
+            Serial.println(F("  not a known clone ID: check the part number and the address."));
+        }
         break;
+    }
     case MpuStatus::Timeout:
     case MpuStatus::BusError:
     case MpuStatus::DataNack:
@@ -69,7 +78,7 @@ void setup()
 
 void loop()
 {
-    imu.update();   // call as often as possible: one sample per millisecond
+    imu.update();   // call as often as possible: a sample every 1 or 2 ms
 
     if (millis() - lastPrint_ms >= 100) {
         lastPrint_ms += 100;
