@@ -50,12 +50,17 @@ for line in out.splitlines():
     if line.startswith("case="):
         d = kv_lines(line)[0]
         cases[d["case"]] = {k: (int(v) if k != "case" else v) for k, v in d.items()}
-for name, want_drdy, expect_overrun in (("auto1k", 200, False), ("auto8k", 400, True)):
+# At 8 kHz the TWI handlers of one read need more CPU than the 125 us
+# period has, so the INT0 flag can be set again before its handler runs and
+# two edges coalesce (the AVR latches one pending edge): a few edges in 400
+# may go uncounted there, depending on the phase of the window. At 1 kHz
+# none may.
+for name, want_drdy, slack, expect_overrun in (("auto1k", 200, 1, False), ("auto8k", 400, 4, True)):
     d = cases.get(name)
     if not check("%s_present" % name, d is not None, "output %r" % out[-400:]):
         continue
-    check("%s_interrupt_count" % name, abs(d["drdy"] - want_drdy) <= 1,
-          "%d data-ready interrupts, expected %d" % (d["drdy"], want_drdy))
+    check("%s_interrupt_count" % name, abs(d["drdy"] - want_drdy) <= slack,
+          "%d data-ready interrupts, expected %d +- %d" % (d["drdy"], want_drdy, slack))
     check("%s_every_interrupt_accounted" % name, d["completed"] + d["overrun"] + d["errors"] == d["drdy"],
           "completed %d + overrun %d + errors %d != drdy %d" % (d["completed"], d["overrun"], d["errors"], d["drdy"]))
     check("%s_every_sample_accounted" % name, d["got"] == d["completed"] - d["dropped"],
