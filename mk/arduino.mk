@@ -26,14 +26,15 @@ $(foreach b,$(ARDUINO_BOARDS),$(foreach e,$(EXAMPLE_NAMES),$(eval $(call example
 EXAMPLE_ELFS := $(foreach b,$(ARDUINO_BOARDS),$(foreach e,$(EXAMPLE_NAMES),build/examples/$(b)/$(e)/$(e).ino.elf))
 EXAMPLE_UNO_ELFS := $(foreach e,$(EXAMPLE_NAMES),build/examples/uno/$(e)/$(e).ino.elf)
 
-# Sketches that must NOT build (test/arduino/sketches/NAME): the build runs,
-# its log and exit status land in build/arduino-neg/NAME.log whatever the
-# outcome, and test/arduino/test_wire_conflict.py checks the error message.
+# Sketches built for their log (test/arduino/sketches/NAME): those that must
+# NOT build (test/arduino/test_wire_conflict.py checks the error message) and
+# the warning canary (test/examples/test_builds.py). The build runs, its log
+# and exit status land in build/arduino-neg/NAME.log whatever the outcome.
 NEG_SKETCHES := $(notdir $(wildcard test/arduino/sketches/*))
 NEG_LOGS := $(foreach s,$(NEG_SKETCHES),build/arduino-neg/$(s).log)
 define neg_rule
 build/arduino-neg/$(1).log: $(wildcard test/arduino/sketches/$(1)/*) $(LIB_FILES) mk/arduino-build.sh | tools-check
-	@mkdir -p build/arduino-neg
+	@mkdir -p build/arduino-neg; rm -f build/arduino-neg/$(1)/$(1).ino.elf
 	@rc=0; mk/arduino-build.sh test/arduino/sketches/$(1) build/arduino-neg/$(1) > $$@.tmp 2>&1 || rc=$$$$?; \
 	  echo "arduino-build.sh exit status $$$$rc" >> $$@.tmp; mv $$@.tmp $$@
 endef
