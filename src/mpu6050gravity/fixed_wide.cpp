@@ -1,5 +1,6 @@
 // Wide fixed-point products (see fixed_wide.h for the contracts).
 #include "fixed_wide.h"
+#include "fixed_mul.h"
 
 namespace {
 
@@ -35,8 +36,8 @@ int32_t fxMulGain(int32_t a, FxGain g)
     uint16_t lo;
     split(a, hi, lo);
     const uint16_t m = g.mant;
-    const int32_t ph = (int32_t)hi * (int32_t)m;
-    const uint32_t pl = (uint32_t)lo * m;
+    const int32_t ph = fxMulSU(hi, m);
+    const uint32_t pl = fxMulUU(lo, m);
     if (g.shift == 16) {
         // Round half up: (pl + 2^15) cannot overflow (65535^2 + 2^15 < 2^32).
         return ph + (int32_t)((pl + 32768u) >> 16);
@@ -77,8 +78,8 @@ int32_t fxMulQ14(int32_t a, int16_t b)
     int16_t hi;
     uint16_t lo;
     split(a, hi, lo);
-    const int32_t ph = (int32_t)hi * b;
-    const int32_t pl = (int32_t)((int32_t)lo * b);
+    const int32_t ph = fxMulSS(hi, b);
+    const int32_t pl = fxMulSU(b, lo);
     // Round half up: floor((pl + 2^13) / 2^14); pl + 2^13 cannot overflow
     // since |lo b| <= 65535 * 32768 < 2^31 - 2^13.
     const int32_t low = (pl + 8192) >> 14;   // arithmetic shift: floor
@@ -87,6 +88,16 @@ int32_t fxMulQ14(int32_t a, int16_t b)
         return sumSat64(ph, 2, low);
     }
     return ph * 4 + low;
+}
+
+int32_t fxMulGain16(int16_t a, FxGain g)
+{
+    // The exact product fits an int32 (|a| * m < 2^31): one rounding shift.
+    const int32_t p = fxMulSU(a, g.mant);
+    if (g.shift == 0) return p;
+    if (g.shift >= 32) return 0;
+    const int32_t u = p >> (g.shift - 1);
+    return (u >> 1) + (u & 1);
 }
 
 bool fxGainFromRatio(uint64_t num, uint32_t den, int8_t extraShift, FxGain &out)

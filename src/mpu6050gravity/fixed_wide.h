@@ -33,6 +33,11 @@ struct FxGain {
 // where speed matters).
 int32_t fxMulGain(int32_t a, FxGain g);
 
+// round(a * m / 2^shift) (halves up) for a 16-bit a: the exact product fits
+// 32 bits, so any shift in [0, 62] is exact and cheap (one 16x16 product and
+// one shift).
+int32_t fxMulGain16(int16_t a, FxGain g);
+
 // Same with a signed 16-bit factor: round(a * b / 2^shift), b in
 // [-32767, 32767] (INT16_MIN is taken as -32767), shift in [16, 62]: the
 // product with |b| rounded half up, negated when b < 0.

@@ -1,5 +1,6 @@
 // Velocity and displacement (see integrator.h).
 #include "integrator.h"
+#include "fixed_mul.h"
 
 namespace {
 
@@ -54,11 +55,12 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     // The horizontal components as 16-bit counts (+-2 g at the +-2 g range,
     // where the sensor's own axes saturate; clamped and flagged beyond), so
     // the turn below is four 16x16-bit products.
-    int16_t lx, ly;
+    int16_t lx, ly, lz;
     {
         uint8_t sat = 0;
         lx = fxSat16(lin[0], sat);
         ly = fxSat16(lin[1], sat);
+        lz = fxSat16(lin[2], sat);
         if (sat) flags |= INT_SATURATED;
     }
     // Levelled frame to world: turn by the heading, Rz(yaw). One table walk
@@ -69,15 +71,21 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     const int16_t sy = (int16_t)((neg & FX_SIN_NEGATIVE) ? -(int16_t)((sm + 1u) >> 1) : (int16_t)((sm + 1u) >> 1));
     const int16_t cy = (int16_t)((neg & FX_COS_NEGATIVE) ? -(int16_t)((cm + 1u) >> 1) : (int16_t)((cm + 1u) >> 1));
     // Q14 products rounded back to counts: (v + 2^13) >> 14 (floor).
-    accWorld_[0] = ((int32_t)lx * cy - (int32_t)ly * sy + 8192) >> 14;
-    accWorld_[1] = ((int32_t)lx * sy + (int32_t)ly * cy + 8192) >> 14;
-    accWorld_[2] = lin[2];
+    int16_t acc[3];
+    {
+        uint8_t sat = 0;
+        acc[0] = fxSat16((fxMulSS(lx, cy) - fxMulSS(ly, sy) + 8192) >> 14, sat);
+        acc[1] = fxSat16((fxMulSS(lx, sy) + fxMulSS(ly, cy) + 8192) >> 14, sat);
+        acc[2] = lz;
+        if (sat) flags |= INT_SATURATED;
+    }
 
     for (uint8_t i = 0; i < 3; ++i) {
+        accWorld_[i] = acc[i];
         if (still) {
             vel_[i] = 0;
         } else {
-            vel_[i] = addSat(vel_[i], fxMulGain(accWorld_[i], velGain_), flags);
+            vel_[i] = addSat(vel_[i], fxMulGain16(acc[i], velGain_), flags);
         }
         // Semi-implicit Euler: the position takes the updated velocity.
         pos_[i] = addSat(pos_[i], fxMulGain(vel_[i], posGain_), flags);

@@ -55,7 +55,8 @@ public:
     // Rounded to mm/s and mm (a division each: call at the output rate).
     int32_t velocity_mm_s(uint8_t axis) const;
     int32_t position_mm(uint8_t axis) const;
-    // The last world-frame acceleration integrated, counts.
+    // The last world-frame acceleration integrated, counts (each axis
+    // clamped to int16, INT_SATURATED when it was).
     int32_t accelWorld(uint8_t axis) const { return axis < 3 ? accWorld_[axis] : 0; }
     uint8_t flags() const { return flags_; }
 

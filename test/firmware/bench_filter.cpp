@@ -1,0 +1,119 @@
+// Cycle benchmark of the angle estimator and the integrator on the
+// ATmega328P (build/mpusim --markers; protocol in test/bench/bench.py): for
+// every stage "stage ID NAME" on the UART, then fw_mark(ID) / fw_mark(0)
+// around each measured call; "empty" measures the bracket itself.
+//
+// Inputs: a PRNG-driven attitude that wanders (rates up to about +-200
+// deg/s, so the kinematics, the wrap of pitch and the accelerometer
+// correction all run), accelerometer readings near 1 g with noise and, one
+// sample in four, a linear acceleration that trips the rejection. Drawn
+// outside the brackets; results go to a volatile sink.
+#include <math.h>
+#include "fw_support.h"
+#include "mpu6050gravity/estimator.h"
+#include "mpu6050gravity/integrator.h"
+
+static const uint16_t kRuns = 1000;
+
+static uint32_t g_rng = 0x9E3779B9UL;
+static uint32_t rnd()
+{
+    g_rng ^= g_rng << 13;
+    g_rng ^= g_rng >> 17;
+    g_rng ^= g_rng << 5;
+    return g_rng;
+}
+// Uniform in [-span, span].
+static int16_t rndIn(int16_t span)
+{
+    return (int16_t)((int32_t)(rnd() % (2UL * (uint32_t)span + 1)) - span);
+}
+
+static volatile int32_t g_sink;
+static volatile float g_fsink;
+
+static void stage(uint8_t id, const char *nameP)
+{
+    fw_puts_P(PSTR("stage "));
+    fw_put_u32(id);
+    fw_putc(' ');
+    fw_puts_P(nameP);
+    fw_newline();
+}
+
+// The filter as peers write it for the AVR, in avr-libc float: angles from
+// atan2 of the accelerometer, gyro integrated per axis, blended with the
+// same gain. The baseline for "estimate".
+struct FloatFilter {
+    float roll, pitch, yaw;
+};
+static void __attribute__((noinline)) floatFilter(FloatFilter &f, const int16_t a[3],
+                                                  const int16_t g[3])
+{
+    const float dt = 0.002f, k = 0.004f, toRad = 0.0174532925f / 131.0f;
+    const float ar = atan2((float)a[1], (float)a[2]);
+    const float ap = atan2(-(float)a[0], sqrt((float)a[1] * a[1] + (float)a[2] * a[2]));
+    f.roll = (1 - k) * (f.roll + g[0] * toRad * dt) + k * ar;
+    f.pitch = (1 - k) * (f.pitch + g[1] * toRad * dt) + k * ap;
+    f.yaw += g[2] * toRad * dt;
+}
+
+enum : uint8_t { S_EMPTY = 1, S_ESTIMATE, S_INTEGRATE, S_ESTIMATE_FLOAT };
+
+int main()
+{
+    fw_uart_begin(1000000);
+    stage(S_EMPTY, PSTR("empty"));
+    stage(S_ESTIMATE, PSTR("estimate"));
+    stage(S_INTEGRATE, PSTR("integrate"));
+    stage(S_ESTIMATE_FLOAT, PSTR("estimate_float"));
+
+    EstimatorSettings es;
+    es.samplePeriod_us = 2000;
+    AngleEstimator est;
+    est.begin(es);
+    MotionIntegrator integ;
+    integ.begin(2000, 16384);
+    FloatFilter ff = {0, 0, 0};
+    const int16_t flat[3] = {0, 0, 16384}, none[3] = {0, 0, 0};
+    est.update(flat, none, nullptr);   // leaves EST_INITIALISING
+
+    int16_t gyro[3] = {0, 0, 0};
+    for (uint16_t i = 0; i < kRuns; ++i) {
+        fw_mark(S_EMPTY);
+        fw_mark(0);
+
+        // Wandering rates (counts at 131 LSB per deg/s: +-26200 = +-200 deg/s).
+        for (uint8_t j = 0; j < 3; ++j) {
+            int32_t v = (int32_t)gyro[j] + rndIn(3000);
+            if (v > 26200) v = 26200;
+            if (v < -26200) v = -26200;
+            gyro[j] = (int16_t)v;
+        }
+        // Gravity in the estimate's frame, plus noise, plus a push 1 in 4.
+        const int16_t sr = fxSinQ14(est.roll()), cr = fxCosQ14(est.roll());
+        const int16_t sp = fxSinQ14(est.pitch()), cp = fxCosQ14(est.pitch());
+        int16_t acc[3];
+        acc[0] = (int16_t)(-sp + rndIn(100));
+        acc[1] = (int16_t)(((int32_t)sr * cp >> 14) + rndIn(100));
+        acc[2] = (int16_t)(((int32_t)cr * cp >> 14) + rndIn(100));
+        int32_t lin[3] = {rndIn(300), rndIn(300), rndIn(300)};
+        if ((rnd() & 3) == 0) lin[0] += 4000;
+
+        fw_mark(S_ESTIMATE);
+        const uint8_t fl = est.update(acc, gyro, lin);
+        fw_mark(0);
+        g_sink = fl;
+
+        fw_mark(S_INTEGRATE);
+        const uint8_t fi = integ.update(lin, est.yaw(), (fl & EST_STILL) != 0);
+        fw_mark(0);
+        g_sink = fi;
+
+        fw_mark(S_ESTIMATE_FLOAT);
+        floatFilter(ff, acc, gyro);
+        fw_mark(0);
+        g_fsink = ff.roll + ff.pitch;
+    }
+    fw_stop();
+}
