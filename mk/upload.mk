@@ -10,7 +10,9 @@
 # to pass and fails.
 UPLOAD_BAUD ?= 115200
 UPLOAD_HEX  := $(BUILD)/upload/$(if $(EXAMPLE),$(EXAMPLE),pipeline).hex
-UPLOAD_ELF  := $(if $(EXAMPLE),build/examples/uno/$(EXAMPLE)/$(EXAMPLE).ino.elf,$(BUILD)/firmware/pipeline.elf)
+# Empty for an unknown EXAMPLE, so upload-check names it (instead of make
+# failing on a missing target).
+UPLOAD_ELF  := $(if $(EXAMPLE),$(if $(wildcard examples/$(EXAMPLE)/$(EXAMPLE).ino),build/examples/uno/$(EXAMPLE)/$(EXAMPLE).ino.elf),$(BUILD)/firmware/pipeline.elf)
 
 .PHONY: upload size upload-check
 upload-check:
@@ -23,13 +25,10 @@ upload-check:
 	  echo "upload: no example '$(EXAMPLE)' (examples/$(EXAMPLE)/$(EXAMPLE).ino); there are: $(EXAMPLE_NAMES)" >&2; exit 2; fi
 	@if [ ! -e "$(PORT)" ]; then echo "upload: $(PORT) does not exist (board plugged in? ls /dev/ttyACM* /dev/ttyUSB*)" >&2; exit 2; fi
 
-# The hex is made only after the checks, so a bad EXAMPLE names itself
-# instead of failing as a missing make target.
-upload: upload-check
-	@$(MAKE) --no-print-directory $(UPLOAD_HEX)
+upload: upload-check $(UPLOAD_HEX)
 	avrdude -c arduino -p atmega328p -b $(UPLOAD_BAUD) -P $(PORT) -D -U flash:w:$(UPLOAD_HEX):i
 
-$(BUILD)/upload/%.hex: $(UPLOAD_ELF)
+$(BUILD)/upload/%.hex: $(UPLOAD_ELF) | upload-check
 	@mkdir -p $(dir $@)
 	avr-objcopy -O ihex -R .eeprom $< $@
 
@@ -38,6 +37,7 @@ $(BUILD)/upload/%.hex: $(UPLOAD_ELF)
 size: $(BUILD)/firmware/pipeline.elf $(EXAMPLE_UNO_ELFS)
 	@printf '%-28s %8s %8s\n' "firmware (UNO)" "flash" "RAM"
 	@for e in $^; do \
+	  [ -f "$$e" ] || { echo "size: no $$e" >&2; exit 1; }; \
 	  avr-size -A "$$e" | awk -v n="$$(basename $$e .elf | sed "s/\.ino$$//")" \
 	    '$$1==".text"{t=$$2} $$1==".data"{d=$$2} $$1==".bss"{b=$$2} \
 	     END{printf "%-28s %8d %8d\n", n, t+d, d+b}'; \
