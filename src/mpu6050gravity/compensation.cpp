@@ -201,40 +201,133 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
     return computePaper(mat, alpha, beta, mu);
 }
 
-// a * m / 2 for one element, floor: a 16x16-bit product, or a * 2^14 for an
-// element of +1.0 (from byte moves: (a << 16) as uint32, converted modulo
-// 2^32 (GCC), then an arithmetic shift).
-static inline int32_t halfProduct(int16_t a, q15_t m, bool one)
-{
-    if (one) return (int32_t)((uint32_t)(uint16_t)a << 16) >> 2;
-    return fxMulSS(a, m) >> 1;
-}
-
-// floor((v + 2^13) / 2^14) from byte moves: the high word times 4 plus the
-// top two bits of the low word (arithmetic shift of a negative high word:
-// GCC, both targets).
-static inline int32_t shrRound14(int32_t v)
-{
-    v += 8192;
-    return (int32_t)(int16_t)(v >> 16) * 4 + (uint8_t)((uint8_t)(v >> 8) >> 6);
-}
-
-// round(sum of a_i m_i / 2^15) of one row; ones = the row's +1.0 bits in
-// bits 0..2. Each product is at most 2^30 in magnitude; halving each first
-// keeps the sum of three inside int32.
-static int32_t dotRow(const q15_t *row, uint8_t ones, int16_t a0, int16_t a1, int16_t a2)
-{
-    const int32_t s = halfProduct(a0, row[0], ones & 1) + halfProduct(a1, row[1], ones & 2) +
-                      halfProduct(a2, row[2], ones & 4);
-    return shrRound14(s);
-}
+// gcApply, row by row: round(sum of a_c m_c / 2^15), c = 0..2, as
+//   floor((sum of floor(a_c m_c / 2) + 2^13) / 2^14)
+// where an element with its bit set in mat.ones is +1.0 and gives a_c * 2^14
+// instead. Each product is at most 2^30 in magnitude; halving each first
+// keeps the sum of three inside int32 (3 * 2^29 < 2^31).
+#ifdef __AVR__
+// One element in assembly: load m (Z+), then either the signed 16x16-bit
+// product (MUL/MULS/MULSU, sign extension by SBC of MULSU's carry, as in
+// fxMulSS) halved by ASR/ROR, or a * 2^14 from byte moves; added into the
+// accumulator s. r20:r21 = a, r22:r23 = m (MULSU takes r16..r23 only),
+// t = the term, z = 0 (r1 is busy with MUL results).
+#define GC_TERM(A, BIT)                                                         \
+    "ld   r22, Z+\n\t"                                                        \
+    "ld   r23, Z+\n\t"                                                        \
+    "movw r20, %A[" A "]\n\t"                                                 \
+    "sbrc %A[ones], " BIT "\n\t"                                              \
+    "rjmp 2f\n\t"                                                             \
+    "mul  r20, r22\n\t"                                                       \
+    "movw %A[t], r0\n\t"                                                      \
+    "muls r21, r23\n\t"                                                       \
+    "movw %C[t], r0\n\t"                                                      \
+    "mulsu r21, r22\n\t"                                                      \
+    "sbc  %D[t], %[z]\n\t"                                                    \
+    "add  %B[t], r0\n\t"                                                      \
+    "adc  %C[t], r1\n\t"                                                      \
+    "adc  %D[t], %[z]\n\t"                                                    \
+    "mulsu r23, r20\n\t"                                                      \
+    "sbc  %D[t], %[z]\n\t"                                                    \
+    "add  %B[t], r0\n\t"                                                      \
+    "adc  %C[t], r1\n\t"                                                      \
+    "adc  %D[t], %[z]\n\t"                                                    \
+    "asr  %D[t]\n\t"                                                          \
+    "ror  %C[t]\n\t"                                                          \
+    "ror  %B[t]\n\t"                                                          \
+    "ror  %A[t]\n\t"                                                          \
+    "rjmp 3f\n"                                                               \
+    "2:\n\t"                                                                  \
+    "movw %C[t], r20\n\t"                                                     \
+    "clr  %B[t]\n\t"                                                          \
+    "clr  %A[t]\n\t"                                                          \
+    "asr  %D[t]\n\t"                                                          \
+    "ror  %C[t]\n\t"                                                          \
+    "ror  %B[t]\n\t"                                                          \
+    "asr  %D[t]\n\t"                                                          \
+    "ror  %C[t]\n\t"                                                          \
+    "ror  %B[t]\n"                                                            \
+    "3:\n\t"                                                                  \
+    "add  %A[s], %A[t]\n\t"                                                   \
+    "adc  %B[s], %B[t]\n\t"                                                   \
+    "adc  %C[s], %C[t]\n\t"                                                   \
+    "adc  %D[s], %D[t]\n\t"
+#endif
 
 void gcApply(const GcMatrix &mat, int16_t ax, int16_t ay, int16_t az, GcVector &sum)
 {
-    const uint16_t ones = mat.ones;
-    sum.x = dotRow(mat.m[0], (uint8_t)ones, ax, ay, az);          // (28)
-    sum.y = dotRow(mat.m[1], (uint8_t)(ones >> 3), ax, ay, az);   // (29)
-    sum.z = dotRow(mat.m[2], (uint8_t)(ones >> 6), ax, ay, az);   // (30)
+    // Rows (28), (29), (30) into sum.x, sum.y, sum.z.
+#ifdef __AVR__
+    int32_t s, t;
+    uint16_t ones = mat.ones;
+    uint8_t z, n;
+    const q15_t *m = &mat.m[0][0];
+    int32_t *out = &sum.x;   // x, y, z: three consecutive int32, stored by ST X+
+    __asm__ volatile(
+        "clr  %[z]\n\t"
+        "ldi  %[n], 3\n"
+        "1:\n\t"
+        "clr  %A[s]\n\t"
+        "clr  %B[s]\n\t"
+        "movw %C[s], %A[s]\n\t"
+        GC_TERM("a0", "0")
+        GC_TERM("a1", "1")
+        GC_TERM("a2", "2")
+        "clr  r1\n\t"
+        // floor((s + 2^13) / 2^14): add 2^13, shift the top three bytes
+        // left by 2 into a sign byte (t), keep bytes 2..4 (|result| < 2^17)
+        // and extend their sign.
+        "subi %B[s], 0xE0\n\t"
+        "sbci %C[s], 0xFF\n\t"
+        "sbci %D[s], 0xFF\n\t"
+        "clr  %A[t]\n\t"
+        "sbrc %D[s], 7\n\t"
+        "com  %A[t]\n\t"
+        "lsl  %B[s]\n\t"
+        "rol  %C[s]\n\t"
+        "rol  %D[s]\n\t"
+        "rol  %A[t]\n\t"
+        "lsl  %B[s]\n\t"
+        "rol  %C[s]\n\t"
+        "rol  %D[s]\n\t"
+        "rol  %A[t]\n\t"
+        "clr  %B[t]\n\t"          // sign extension of bits 16..23
+        "sbrc %A[t], 7\n\t"
+        "com  %B[t]\n\t"
+        "st   X+, %C[s]\n\t"
+        "st   X+, %D[s]\n\t"
+        "st   X+, %A[t]\n\t"
+        "st   X+, %B[t]\n\t"
+        // Next row: its +1.0 bits down to bits 0..2.
+        "lsr  %B[ones]\n\t"
+        "ror  %A[ones]\n\t"
+        "lsr  %B[ones]\n\t"
+        "ror  %A[ones]\n\t"
+        "lsr  %B[ones]\n\t"
+        "ror  %A[ones]\n\t"
+        "dec  %[n]\n\t"
+        "breq 4f\n\t"
+        "rjmp 1b\n"
+        "4:\n\t"
+        : [s] "=&d"(s), [t] "=&r"(t), [z] "=&r"(z), [n] "=&d"(n), [ones] "+r"(ones), "+z"(m),
+          "+x"(out)
+        : [a0] "r"(ax), [a1] "r"(ay), [a2] "r"(az)
+        : "r20", "r21", "r22", "r23", "memory");
+#else
+    const int16_t a[3] = {ax, ay, az};
+    int32_t r[3];
+    for (uint8_t row = 0; row < 3; ++row) {
+        int32_t s = 0;
+        for (uint8_t c = 0; c < 3; ++c) {
+            if (mat.ones & (1u << (3 * row + c))) s += (int32_t)a[c] * 16384;
+            else s += fxMulSS(a[c], mat.m[row][c]) >> 1;   // arithmetic shift (GCC): floor
+        }
+        r[row] = (s + 8192) >> 14;
+    }
+    sum.x = r[0];
+    sum.y = r[1];
+    sum.z = r[2];
+#endif
 }
 
 uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear)
@@ -245,12 +338,63 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear)
     return 0;
 }
 
+// a * (+-m) for an int16 a and a Q15 magnitude m in [0, 32768] with its
+// sign: exact, |result| <= 2^30.
+static int32_t mulSigned(int16_t a, uint16_t m, bool negative)
+{
+    const int32_t p = fxMulSU(a, m);
+    return negative ? -p : p;
+}
+
+// floor((v + 2^14) / 2^15) of a value given modulo 2^32 whose true value
+// lies in [-2^31, 2^31): the high word times 2 plus bit 15 (byte moves;
+// uint32 -> int16 and int32 conversions modulo 2^16 / 2^32, GCC).
+static int32_t roundQ15(uint32_t v)
+{
+    v += 0x4000UL;
+    return (int32_t)(int16_t)(uint16_t)(v >> 16) * 2 + (uint8_t)((uint8_t)(v >> 8) >> 7);
+}
+
+// Exact mode without forming the matrix: level = Ry(pitch) Rx(roll) f, with
+// E as in computeExact, factored through w = sa fy + ca fz:
+//   level.x = cb fx - sb w,  level.y = ca fy - sa fz,  level.z = sb fx + cb w
+// Eight 16x16-bit products instead of the matrix's four plus gcApply's nine.
+// w is rounded once to counts (w17, |w17| <= 46341, 17 bits: 2 h + l with
+// h = w17 >> 1 in int16), so sb w17 = 2 sb h + l sb stays a 16x16 product;
+// that rounding adds at most 0.5 count. The sums are formed modulo 2^32:
+// each true value is within 2^31 (|level| <= |f| < 2^16 counts).
+static void levelExact(GcVector &out, int16_t fx, int16_t fy, int16_t fz, bangle_t alpha,
+                       bangle_t beta)
+{
+    uint16_t sa, ca, sb, cb;
+    const uint8_t ga = fxSinCosMag(alpha, sa, ca);
+    const uint8_t gb = fxSinCosMag(beta, sb, cb);
+    const bool nsa = sinNeg(ga), nca = cosNeg(ga), nsb = sinNeg(gb), ncb = cosNeg(gb);
+    // Rx: y = ca fy - sa fz, w = sa fy + ca fz.
+    out.y = roundQ15((uint32_t)mulSigned(fy, ca, nca) - (uint32_t)mulSigned(fz, sa, nsa));
+    const int32_t w17 = roundQ15((uint32_t)mulSigned(fy, sa, nsa) + (uint32_t)mulSigned(fz, ca, nca));
+    const int16_t h = (int16_t)(w17 >> 1);            // arithmetic shift (GCC): floor
+    const bool l = (w17 & 1) != 0;
+    // sb w17 and cb w17 as 2 (s h) + l s.
+    const uint32_t sbw = (uint32_t)mulSigned(h, sb, nsb) * 2u + (l ? (uint32_t)(nsb ? -(int32_t)sb : (int32_t)sb) : 0u);
+    const uint32_t cbw = (uint32_t)mulSigned(h, cb, ncb) * 2u + (l ? (uint32_t)(ncb ? -(int32_t)cb : (int32_t)cb) : 0u);
+    // Ry: x = cb fx - sb w, z = sb fx + cb w.
+    out.x = roundQ15((uint32_t)mulSigned(fx, cb, ncb) - sbw);
+    out.z = roundQ15((uint32_t)mulSigned(fx, sb, nsb) + cbw);
+}
+
 uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                      bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
 {
-    GcMatrix mat;
-    uint8_t flags = gcComputeMatrix(mat, mode, alpha, beta, mu);
-    gcApply(mat, ax, ay, az, out.sum);
+    uint8_t flags;
+    if (mode == GcMode::Exact) {
+        levelExact(out.sum, ax, ay, az, alpha, beta);
+        flags = 0;
+    } else {
+        GcMatrix mat;
+        flags = computePaper(mat, alpha, beta, mu);
+        gcApply(mat, ax, ay, az, out.sum);
+    }
     flags |= gcLinear(out.sum, lsbPerG, out.linear);
     out.flags = flags;
     return flags;

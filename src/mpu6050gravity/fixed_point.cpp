@@ -26,7 +26,13 @@
 // sin and cos are exact at multiples of 90 deg. Entry 129 repeats entry 127
 // (sin is even about 90 deg): the lookup at exactly 90 deg reads the pair
 // (128, 129) and weights entry 129 by zero, so no angle needs a special case.
-static const uint16_t kSinTable[130] PROGMEM = {
+#ifdef __AVR__
+// Assembler name for fxSinCosMag below (used: referenced from asm only).
+#define FX_SIN_TABLE_NAME __asm__("fx_sin_table") __attribute__((used))
+#else
+#define FX_SIN_TABLE_NAME
+#endif
+static const uint16_t kSinTable[130] FX_SIN_TABLE_NAME PROGMEM = {
     0, 402, 804, 1206, 1608, 2009, 2411, 2811, 3212, 3612, 4011, 4410,
     4808, 5206, 5602, 5998, 6393, 6787, 7180, 7571, 7962, 8352, 8740, 9127,
     9512, 9896, 10279, 10660, 11039, 11417, 11793, 12167, 12540, 12910, 13279, 13646,
@@ -60,8 +66,41 @@ static const uint16_t kRsqrtTable[25] PROGMEM = {
 // the low byte half up: (d 2f + 128) >> 8 = (d f + 64) >> 7 exactly).
 // Index and fraction from byte moves (a constant 7-bit shift is a bit loop on
 // the AVR under -Os).
-static uint16_t quarterSin(uint16_t x)
+static inline __attribute__((always_inline)) uint16_t quarterSin(uint16_t x)
 {
+#ifdef __AVR__
+    // The same formula in 24 instructions: i = x >> 7 and 2f = (x << 1) & 255
+    // from one LSL/ROL pair, the entry pair by LPM Z+, the product by MUL.
+    // r1 is the zero register on entry (ABI) and is cleared again at the end.
+    uint16_t r, t0, t1;
+    const uint16_t *p = kSinTable;
+    __asm__("lsl  %A[x]\n\t"                 // 2f; C = bit 7 of the low byte
+            "rol  %B[x]\n\t"                 // i = (high byte << 1) | bit 7
+            "add  %A[p], %B[x]\n\t"          // p += 2 i bytes
+            "adc  %B[p], __zero_reg__\n\t"
+            "add  %A[p], %B[x]\n\t"
+            "adc  %B[p], __zero_reg__\n\t"
+            "lpm  %A[t0], Z+\n\t"            // s0
+            "lpm  %B[t0], Z+\n\t"
+            "lpm  %A[t1], Z+\n\t"            // s1
+            "lpm  %B[t1], Z\n\t"
+            "sub  %A[t1], %A[t0]\n\t"        // d = s1 - s0
+            "sbc  %B[t1], %B[t0]\n\t"
+            "mul  %A[t1], %A[x]\n\t"         // (d 2f + 128) >> 8
+            "lsl  r0\n\t"
+            "mov  %A[r], r1\n\t"
+            "clr  %B[r]\n\t"
+            "adc  %A[r], %B[r]\n\t"
+            "adc  %B[r], %B[r]\n\t"
+            "mul  %B[t1], %A[x]\n\t"
+            "add  %A[r], r0\n\t"
+            "adc  %B[r], r1\n\t"
+            "clr  r1\n\t"
+            "add  %A[r], %A[t0]\n\t"         // + s0
+            "adc  %B[r], %B[t0]\n\t"
+            : [r] "=&r"(r), [t0] "=&r"(t0), [t1] "=&r"(t1), [x] "+r"(x), [p] "+z"(p));
+    return r;
+#else
     const uint8_t lo = (uint8_t)x;
     const uint8_t i = (uint8_t)((uint8_t)((uint8_t)(x >> 8) << 1) | (uint8_t)(lo >> 7));
     const uint8_t f2 = (uint8_t)(lo << 1);
@@ -71,6 +110,7 @@ static uint16_t quarterSin(uint16_t x)
     // s1 - s0 in 0..402 except at x = 16384 (entry 129 < entry 128), where
     // f2 = 0 makes the wrapped difference irrelevant.
     return (uint16_t)(s0 + fxMulHi8((uint16_t)(s1 - s0), f2));
+#endif
 }
 
 // |sin a| in Q15 from the angle's low 15 bits: quadrants 1 and 3 mirror the
@@ -82,29 +122,107 @@ static uint16_t sinMagnitude(uint16_t u)
     return quarterSin(x);
 }
 
+#ifdef __AVR__
+// fxSinCosMag in assembly: the C form needed eight register saves around
+// two inlined quarterSin sequences (153 cycles); this one keeps everything
+// in call-clobbered registers but three (about 95 cycles).
+// ABI (avr-gcc): a in r25:r24, &sinMag in r23:r22, &cosMag in r21:r20,
+// result in r24; r18..r27, r30, r31 are free to clobber, r16, r28, r29 are
+// saved; r1 is zero on entry and on return.
+// FX_QSIN: quarterSin of XH:XL (destroyed) with T0, T1 as scratch; the
+// result is T1L (high byte) : XH (low byte). Same steps as quarterSin.
+#define FX_QSIN(XL, XH, T0L, T0H, T1L, T1H)                                     \
+    "lsl  " XL "\n\t"                                                         \
+    "rol  " XH "\n\t"                                                         \
+    "ldi  r30, lo8(fx_sin_table)\n\t"                                         \
+    "ldi  r31, hi8(fx_sin_table)\n\t"                                         \
+    "add  r30, " XH "\n\t"                                                    \
+    "adc  r31, r1\n\t"                                                        \
+    "add  r30, " XH "\n\t"                                                    \
+    "adc  r31, r1\n\t"                                                        \
+    "lpm  " T0L ", Z+\n\t"                                                    \
+    "lpm  " T0H ", Z+\n\t"                                                    \
+    "lpm  " T1L ", Z+\n\t"                                                    \
+    "lpm  " T1H ", Z\n\t"                                                     \
+    "sub  " T1L ", " T0L "\n\t"                                               \
+    "sbc  " T1H ", " T0H "\n\t"                                               \
+    "mul  " T1L ", " XL "\n\t"                                                \
+    "lsl  r0\n\t"                                                             \
+    "mov  " XH ", r1\n\t"                                                     \
+    "clr  " T1L "\n\t"                                                        \
+    "adc  " XH ", " T1L "\n\t"                                                \
+    "adc  " T1L ", " T1L "\n\t"                                               \
+    "mul  " T1H ", " XL "\n\t"                                                \
+    "add  " XH ", r0\n\t"                                                     \
+    "adc  " T1L ", r1\n\t"                                                    \
+    "clr  r1\n\t"                                                             \
+    "add  " XH ", " T0L "\n\t"                                                \
+    "adc  " T1L ", " T0H "\n\t"
+
+__asm__(".section .text._Z11fxSinCosMagiRjS_,\"ax\",@progbits\n\t"
+        ".global _Z11fxSinCosMagiRjS_\n\t"
+        ".type _Z11fxSinCosMagiRjS_, @function\n"
+        "_Z11fxSinCosMagiRjS_:\n\t"
+        "push r16\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "mov  r19, r25\n\t"        // quadrant q in bits 7..6
+        "andi r25, 0x3F\n\t"       // x, the position in the quadrant
+        "movw r26, r22\n\t"        // X: where sin x goes
+        "sbrs r19, 6\n\t"          // odd quadrant: swap the destinations
+        "rjmp 1f\n\t"
+        "movw r26, r20\n\t"
+        "movw r20, r22\n"
+        "1:\n\t"
+        "ldi  r22, 0\n\t"          // 16384 - x for cos x = sin(90deg - x)
+        "ldi  r23, 0x40\n\t"
+        "sub  r22, r24\n\t"
+        "sbc  r23, r25\n\t"
+        FX_QSIN("r24", "r25", "r18", "r28", "r29", "r16")
+        "st   X+, r25\n\t"
+        "st   X, r29\n\t"
+        FX_QSIN("r22", "r23", "r18", "r24", "r25", "r26")
+        "movw r30, r20\n\t"
+        "st   Z+, r23\n\t"
+        "st   Z, r25\n\t"
+        // Signs: sin < 0 in quadrants 2, 3 (bit 7); cos < 0 in 1, 2
+        // (bit 7 xor bit 6).
+        "clr  r24\n\t"
+        "sbrc r19, 7\n\t"
+        "ldi  r24, 1\n\t"          // FX_SIN_NEGATIVE
+        "mov  r18, r19\n\t"
+        "lsl  r18\n\t"
+        "eor  r18, r19\n\t"
+        "sbrc r18, 7\n\t"
+        "ori  r24, 2\n\t"          // FX_COS_NEGATIVE
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r16\n\t"
+        "ret\n\t"
+        ".size _Z11fxSinCosMagiRjS_, .-_Z11fxSinCosMagiRjS_\n\t"
+        ".text\n");
+#else
 uint8_t fxSinCosMag(bangle_t a, uint16_t &sinMag, uint16_t &cosMag)
 {
     const uint16_t u = (uint16_t)a;
-    const uint16_t x = u & 0x3FFFu;
-    // sin x and cos x = sin(90deg - x) of the position in the quadrant.
-    const uint16_t sv = quarterSin(x);
-    const uint16_t cv = quarterSin((uint16_t)(16384u - x));
     const uint8_t quadrant = (uint8_t)((uint8_t)(u >> 8) >> 6);
     // Quadrants: sin(q*90 + x), cos(q*90 + x) from sin x, cos x.
     //   q=0: ( s,  c)   q=1: ( c, -s)   q=2: (-s, -c)   q=3: (-c,  s)
+    uint16_t *toS = &sinMag, *toC = &cosMag;
     if (quadrant & 1) {
-        sinMag = cv;
-        cosMag = sv;
-    } else {
-        sinMag = sv;
-        cosMag = cv;
+        toS = &cosMag;
+        toC = &sinMag;
     }
+    const uint16_t x = u & 0x3FFFu;
+    *toS = quarterSin(x);                        // sin x
+    *toC = quarterSin((uint16_t)(16384u - x));   // cos x = sin(90deg - x)
     // Sign bits per quadrant: none, cos, both, sin. sin is negative in
     // quadrants 2, 3 (bit 1 of q); cos in 1, 2 (bit 1 of q + 1).
     uint8_t neg = (quadrant & 2) ? FX_SIN_NEGATIVE : 0;
     if ((uint8_t)(quadrant + 1) & 2) neg |= FX_COS_NEGATIVE;
     return neg;
 }
+#endif
 
 void fxSinCosQ15(bangle_t a, q15l_t &s, q15l_t &c)
 {
