@@ -26,21 +26,23 @@ $(foreach b,$(ARDUINO_BOARDS),$(foreach e,$(EXAMPLE_NAMES),$(eval $(call example
 EXAMPLE_ELFS := $(foreach b,$(ARDUINO_BOARDS),$(foreach e,$(EXAMPLE_NAMES),build/examples/$(b)/$(e)/$(e).ino.elf))
 EXAMPLE_UNO_ELFS := $(foreach e,$(EXAMPLE_NAMES),build/examples/uno/$(e)/$(e).ino.elf)
 
-# Sketches built for their log (test/arduino/sketches/NAME): those that must
-# NOT build (test/arduino/test_wire_conflict.py checks the error message) and
-# the warning canary (test/examples/test_builds.py). The build runs, its log
-# and exit status land in build/arduino-neg/NAME.log whatever the outcome.
-NEG_SKETCHES := $(notdir $(wildcard test/arduino/sketches/*))
-NEG_LOGS := $(foreach s,$(NEG_SKETCHES),build/arduino-neg/$(s).log)
-define neg_rule
-build/arduino-neg/$(1).log: $(wildcard test/arduino/sketches/$(1)/*) $(LIB_FILES) mk/arduino-build.sh | tools-check
-	@mkdir -p build/arduino-neg; rm -f build/arduino-neg/$(1)/$(1).ino.elf
-	@rc=0; mk/arduino-build.sh test/arduino/sketches/$(1) build/arduino-neg/$(1) > $$@.tmp 2>&1 || rc=$$$$?; \
+# Test sketches (test/arduino/sketches/NAME), UNO: those that must NOT build
+# (test/arduino/test_wire_conflict.py checks the error message), the warning
+# canary (test/examples/test_builds.py) and sketches run in the simulator
+# (wire_faults: test/arduino/test_wire_transport.py). The build runs, its log
+# and exit status land in build/arduino-sketches/NAME.log whatever the
+# outcome; an ELF, when there is one, in build/arduino-sketches/NAME/.
+SKETCH_TESTS := $(notdir $(wildcard test/arduino/sketches/*))
+SKETCH_TEST_LOGS := $(foreach s,$(SKETCH_TESTS),build/arduino-sketches/$(s).log)
+define sketch_test_rule
+build/arduino-sketches/$(1).log: $(wildcard test/arduino/sketches/$(1)/*) $(LIB_FILES) mk/arduino-build.sh | tools-check
+	@mkdir -p build/arduino-sketches; rm -f build/arduino-sketches/$(1)/$(1).ino.elf
+	@rc=0; mk/arduino-build.sh test/arduino/sketches/$(1) build/arduino-sketches/$(1) > $$@.tmp 2>&1 || rc=$$$$?; \
 	  echo "arduino-build.sh exit status $$$$rc" >> $$@.tmp; mv $$@.tmp $$@
 endef
-$(foreach s,$(NEG_SKETCHES),$(eval $(call neg_rule,$(s))))
+$(foreach s,$(SKETCH_TESTS),$(eval $(call sketch_test_rule,$(s))))
 
 .PHONY: examples examples-uno
 examples: $(EXAMPLE_ELFS)
 examples-uno: $(EXAMPLE_UNO_ELFS)
-TEST_EXTRA += $(EXAMPLE_ELFS) $(NEG_LOGS)
+TEST_EXTRA += $(EXAMPLE_ELFS) $(SKETCH_TEST_LOGS)

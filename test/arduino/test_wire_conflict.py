@@ -3,7 +3,7 @@
 readable message, never a sketch that builds and fights over the bus.
 
 Built by mk/arduino.mk (arduino-builder, UNO), logs with the exit status in
-build/arduino-neg/NAME.log:
+build/arduino-sketches/NAME.log:
   wire_conflict  <Wire.h> + MPU6050Gravity: the link must fail on the TWI
                  vector both define, "multiple definition of `__vector_24'"
                  (ATmega328P datasheet, Table 12-6: vector 25, TWI, is
@@ -21,14 +21,14 @@ from testlib import check, finish, BUILD, ROOT  # noqa: E402
 
 
 def log(name):
-    p = os.path.join(BUILD, "arduino-neg", name + ".log")
+    p = os.path.join(BUILD, "arduino-sketches", name + ".log")
     if not check(name + "_log", os.path.isfile(p), "no %s (make test builds it)" % p):
         return None
     text = open(p, encoding="utf-8", errors="replace").read()
     m = re.search(r"arduino-build\.sh exit status (\d+)\s*$", text)
     check(name + "_refused", m is not None and m.group(1) != "0",
           "the sketch built (exit status %s): it must not" % (m and m.group(1)))
-    check(name + "_no_elf", not os.path.exists(os.path.join(BUILD, "arduino-neg", name, name + ".ino.elf")),
+    check(name + "_no_elf", not os.path.exists(os.path.join(BUILD, "arduino-sketches", name, name + ".ino.elf")),
           "an ELF was produced")
     return text
 

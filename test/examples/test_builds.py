@@ -79,9 +79,9 @@ for board, (flash_max, ram_max) in sorted(BOARDS.items()):
         check(name + "_no_own_warning", not own, "%d warning(s) outside the platform: %s" % (len(own), own[:3]))
 
 # The canary: a sketch with one deliberate warning, built by the same script
-# (mk/arduino.mk, build/arduino-neg/warning_canary.log): it must build and its
+# (mk/arduino.mk, build/arduino-sketches/warning_canary.log): it must build and its
 # warning must reach the log and be reported as the sketch's own.
-canary = os.path.join(BUILD, "arduino-neg", "warning_canary.log")
+canary = os.path.join(BUILD, "arduino-sketches", "warning_canary.log")
 if check("canary_built", os.path.isfile(canary), "no %s (make test builds it)" % canary):
     text = open(canary, encoding="utf-8", errors="replace").read()
     own = own_warnings(text)
