@@ -13,13 +13,20 @@ FQBN_uno  := arduino:avr:uno
 FQBN_nano := arduino:avr:nano:cpu=atmega328
 FQBN_mega := arduino:avr:mega:cpu=atmega2560
 
-# build/examples/<board>/<Name>/<Name>.ino.elf, log in build.log beside it.
-# A failed build prints its log and stops make: the IDE would refuse it too.
+# build/examples/<board>/<Name>/build.log, ending "arduino-build.sh exit
+# status N", and beside it <Name>.ino.elf when the build succeeded. The log
+# target itself never fails, so one broken example does not stop `make test`
+# from running every test (test/examples/test_builds.py reports it, with the
+# log); the ELF target (make examples, make size, make upload) fails with the
+# log printed.
 define example_rule
-build/examples/$(1)/$(2)/$(2).ino.elf: $(wildcard examples/$(2)/*) $(LIB_FILES) mk/arduino-build.sh | tools-check
-	@mkdir -p build/examples/$(1)/$(2)
-	@mk/arduino-build.sh examples/$(2) build/examples/$(1)/$(2) $(FQBN_$(1)) > build/examples/$(1)/$(2)/build.log 2>&1 \
-	  || { cat build/examples/$(1)/$(2)/build.log; exit 1; }
+build/examples/$(1)/$(2)/build.log: $(wildcard examples/$(2)/*) $(LIB_FILES) mk/arduino-build.sh | tools-check
+	@mkdir -p build/examples/$(1)/$(2); rm -f build/examples/$(1)/$(2)/$(2).ino.elf
+	@rc=0; mk/arduino-build.sh examples/$(2) build/examples/$(1)/$(2) $(FQBN_$(1)) > $$@.tmp 2>&1 || rc=$$$$?; \
+	  echo "arduino-build.sh exit status $$$$rc" >> $$@.tmp; mv $$@.tmp $$@; \
+	  [ $$$$rc = 0 ] || echo "examples: $(2) failed to build for $(1): see $$@" >&2
+build/examples/$(1)/$(2)/$(2).ino.elf: build/examples/$(1)/$(2)/build.log
+	@[ -f $$@ ] || { cat $$<; echo "examples: no $$@ (build failed, log above)" >&2; exit 1; }
 endef
 $(foreach b,$(ARDUINO_BOARDS),$(foreach e,$(EXAMPLE_NAMES),$(eval $(call example_rule,$(b),$(e)))))
 
@@ -45,4 +52,5 @@ $(foreach s,$(SKETCH_TESTS),$(eval $(call sketch_test_rule,$(s))))
 .PHONY: examples examples-uno
 examples: $(EXAMPLE_ELFS)
 examples-uno: $(EXAMPLE_UNO_ELFS)
-TEST_EXTRA += $(EXAMPLE_ELFS) $(SKETCH_TEST_LOGS)
+EXAMPLE_LOGS := $(foreach b,$(ARDUINO_BOARDS),$(foreach e,$(EXAMPLE_NAMES),build/examples/$(b)/$(e)/build.log))
+TEST_EXTRA += $(EXAMPLE_LOGS) $(SKETCH_TEST_LOGS)

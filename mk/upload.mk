@@ -28,9 +28,12 @@ upload-check:
 upload: upload-check $(UPLOAD_HEX)
 	avrdude -c arduino -p atmega328p -b $(UPLOAD_BAUD) -P $(PORT) -D -U flash:w:$(UPLOAD_HEX):i
 
-$(BUILD)/upload/%.hex: $(UPLOAD_ELF) | upload-check
+# Always converted again (it is cheap): a hex can never be older than the
+# ELF it is flashed for, even under make -o.
+.PHONY: upload-force
+$(BUILD)/upload/%.hex: $(UPLOAD_ELF) upload-force | upload-check
 	@mkdir -p $(dir $@)
-	avr-objcopy -O ihex -R .eeprom $< $@
+	avr-objcopy -O ihex -R .eeprom $(UPLOAD_ELF) $@
 
 # avr-size: text + data is flash, data + bss is static RAM (the stack comes
 # out of what is left of the 2048 bytes on the UNO).

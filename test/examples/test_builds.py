@@ -2,7 +2,8 @@
 """Every example builds, as the IDE would, for the UNO, the Nano and the Mega.
 
 The builds themselves are make targets (mk/arduino.mk, arduino-builder with
--warnings all, logs in build/examples/<board>/<Name>/build.log). Here: every
+-warnings all, logs in build/examples/<board>/<Name>/build.log ending with
+the exit status). Here: every
 example has its ELF for every board, its log reports the flash and RAM use
 within the board's limits, and no warning comes from anything but the Arduino
 platform's own files (its core and bundled libraries under
@@ -65,10 +66,13 @@ for board, (flash_max, ram_max) in sorted(BOARDS.items()):
         elf = os.path.join(d, e + ".ino.elf")
         log = os.path.join(d, "build.log")
         name = "build_%s_%s" % (board, e)
-        if not check(name, os.path.isfile(elf) and os.path.isfile(log),
-                     "no %s or its build.log (make examples)" % elf):
+        if not check(name + "_log", os.path.isfile(log), "no %s (make test builds it)" % log):
             continue
         text = open(log, encoding="utf-8", errors="replace").read()
+        errors = [l for l in text.splitlines() if " error: " in l or l.startswith("collect2")]
+        if not check(name, "arduino-build.sh exit status 0" in text and os.path.isfile(elf),
+                     "build failed (%s): %s" % (log, errors[:3] or text[-400:])):
+            continue
         m = re.search(r"Sketch uses (\d+) bytes .*Maximum is (\d+) bytes", text)
         r = re.search(r"Global variables use (\d+) bytes .*Maximum is (\d+) bytes", text)
         check(name + "_size", m and r and int(m.group(2)) == flash_max and int(r.group(2)) == ram_max
