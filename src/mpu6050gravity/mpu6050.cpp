@@ -128,7 +128,7 @@ const char *mpuStatusName(MpuStatus status)
 }
 
 MPU6050Device::MPU6050Device()
-    : address_(MPU6050_ADDRESS_AD0_LOW), whoAmI_(0), lastRegValue_(0), ready_(false),
+    : address_(MPU6050_ADDRESS_AD0_LOW), acceptIds_(0), whoAmI_(0), lastRegValue_(0), ready_(false),
       lastTwi_(TwiStatus::Ok), accelRange_(MpuAccelRange::G2), gyroRange_(MpuGyroRange::Dps250),
       dlpf_(0), divider_(0), pwrMgmt1_(kPwrMgmt1AfterReset), fifoFrame_(0),
       fifoOverflowSeen_(false), pollTimeout_(2000), calibration_(), last_(), intMode_(0),
@@ -190,6 +190,7 @@ MpuStatus MPU6050Device::begin(const Mpu6050Config &config)
     selectRisingEdge();
     twiBegin(config.busClock, config.internalPullups);
     address_ = config.address;
+    acceptIds_ = config.acceptIds;
     fifoFrame_ = 0;
     fifoOverflowSeen_ = false;
 
@@ -211,10 +212,44 @@ MpuStatus MPU6050Device::begin(const Mpu6050Config &config)
     if (!idAccepted(v, config.acceptIds)) return MpuStatus::BadWhoAmI;
     pwrMgmt1_ = kPwrMgmt1AfterReset;
     ready_ = true;   // the bus works and the part is ours: setters allowed from here
-    return configure(config);
+    return configure(config, true);
 }
 
-MpuStatus MPU6050Device::configure(const Mpu6050Config &config)
+bool MPU6050Device::acceptsId(uint8_t id) const { return idAccepted(id, acceptIds_); }
+
+MpuStatus MPU6050Device::restore(const Mpu6050Config &config, bool &wasAsleep)
+{
+    wasAsleep = false;
+    if (!ready_) return MpuStatus::NotReady;
+    if (config.dlpf > 6) return MpuStatus::BadArgument;
+    if (intMode_ != 0) {
+        intMode_ = 0;
+        enableAvrInterrupt(false);
+    }
+    twiAbort();   // a burst left running by the fault
+    uint8_t v = 0;
+    MpuStatus st = fromTwi(twiReadByte(address_, MPU6050_REG_WHO_AM_I, v));
+    if (st != MpuStatus::Ok) return st;
+    if (!idAccepted(v, acceptIds_)) {
+        lastRegValue_ = v;
+        return MpuStatus::BadWhoAmI;
+    }
+    st = fromTwi(twiReadByte(address_, MPU6050_REG_PWR_MGMT_1, v));
+    if (st != MpuStatus::Ok) return st;
+    // RM 4.28: SLEEP set (0x40 is the reset value) means the part has
+    // restarted; the clock is then written while it still sleeps and it is
+    // woken last, as in begin().
+    wasAsleep = (v & kSleep) != 0;
+    pwrMgmt1_ = static_cast<uint8_t>(v & (kSleep | 0x07u));
+    return configure(config, false);
+}
+
+void MPU6050Device::abortRead()
+{
+    if (readPending_) twiAbort();   // burstDone() records Timeout
+}
+
+MpuStatus MPU6050Device::configure(const Mpu6050Config &config, bool waitGyro)
 {
     // Clock source while still asleep (RM 4.28: PLL recommended).
     MpuStatus st = setClockSource(config.clock);
@@ -236,7 +271,7 @@ MpuStatus MPU6050Device::configure(const Mpu6050Config &config)
     // Wake last, so the first sample uses the final configuration.
     st = setSleep(false);
     if (st != MpuStatus::Ok) return st;
-    _delay_ms(kGyroStartup_ms);
+    if (waitGyro) _delay_ms(kGyroStartup_ms);
     return MpuStatus::Ok;
 }
 

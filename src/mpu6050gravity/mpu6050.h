@@ -168,6 +168,34 @@ public:
     MpuStatus begin(uint8_t address = MPU6050_ADDRESS_AD0_LOW, uint8_t acceptIds = 0);
     MpuStatus begin(const Mpu6050Config &config);
 
+    // Re-initialise after a fault without DEVICE_RESET and without
+    // re-calibrating: WHO_AM_I must be accepted (by begin()'s acceptIds),
+    // PWR_MGMT_1 is read (wasAsleep: SLEEP was set, e.g. the part reset
+    // itself to its 0x40 default, RM 4.28), then begin()'s configuration is
+    // written again (clock, SIGNAL_PATH_RESET, SMPLRT_DIV, CONFIG, ranges,
+    // INT_PIN_CFG, INT_ENABLE = 0, wake). The calibration is kept; the
+    // data-ready interrupt is left off (enableDataReadyInterrupt() again);
+    // the FIFO is not restarted. It does not wait for the gyro start-up
+    // (PS 6.1: 30 ms after waking): when wasAsleep, the caller must not
+    // trust samples of the next 30 ms. At most 11 blocking transactions of
+    // twiTimeoutBound_us(1) each: 8.0 ms at 400 kHz (15.4 ms at 100 kHz)
+    // when every one times out; about 0.6 ms in the simulator when the part
+    // answers, the first NACK ends it within one bound. Returns Ok, NotReady (begin()
+    // never succeeded), BadArgument (config), BadWhoAmI
+    // (lastRegisterValue() has the ID read), or a bus error.
+    MpuStatus restore(const Mpu6050Config &config, bool &wasAsleep);
+    // true when begin()'s acceptIds accept this WHO_AM_I value.
+    bool acceptsId(uint8_t id) const;
+    // PWR_MGMT_1 as the driver last wrote it (0x01 after begin(): PLL on
+    // the X gyro, awake): a different value read back means the part was
+    // reset or reconfigured behind the driver's back.
+    uint8_t expectedPwrMgmt1() const { return pwrMgmt1_; }
+    // true while an AutoRead burst is in flight.
+    bool readPending() const { return readPending_; }
+    // End an AutoRead burst in flight now (TWI abort): pollSample() then
+    // reports Timeout once. Nothing happens when none is running.
+    void abortRead();
+
     // WHO_AM_I as read by the last begin() (0 before; also set on BadWhoAmI).
     uint8_t whoAmI() const { return whoAmI_; }
     uint8_t address() const { return address_; }
@@ -306,9 +334,10 @@ public:
 private:
     static void burstDone(TwiStatus result, void *context);
     MpuStatus fromTwi(TwiStatus st);
-    MpuStatus configure(const Mpu6050Config &config);
+    MpuStatus configure(const Mpu6050Config &config, bool waitGyro);
 
     uint8_t address_;
+    uint8_t acceptIds_;
     uint8_t whoAmI_;
     uint8_t lastRegValue_;
     bool ready_;

@@ -2,6 +2,12 @@
 #include "pipeline.h"
 
 #include <avr/interrupt.h>
+#include <string.h>
+
+// Arduino's micros() (wiring.c, always linked in a sketch: its init() lives
+// in the same file). A weak reference: a bare-metal program without one
+// links, and the pipeline then has no clock unless PipelineConfig gives one.
+extern "C" unsigned long micros(void) __attribute__((weak));
 
 MPU6050Gravity *MPU6050Gravity::active_ = nullptr;
 
@@ -42,12 +48,38 @@ uint16_t estFlags(uint8_t f)
     return (uint16_t)(f & 0x3F);
 }
 
+// Fault handling constants (pipeline.h). Counts of sample periods T.
+const uint8_t kGapPeriods = 3;        // no sample for 3 T: probe the sensor
+const uint8_t kPolledLostPeriods = 10;  // polled mode without a sample for 10 T: lost
+const uint8_t kHealthSamples = 25;    // WHO_AM_I and PWR_MGMT_1 every 25 samples
+const uint8_t kFreezeRepeats = 10;    // exact repeats in a row that make a freeze
+const uint8_t kNoiseArm = 16;         // noisy still samples that arm the repeat rule
+const uint8_t kSkipRestart = 25;      // skipped samples in a row that restart the attitude
+const uint32_t kRetry_us = 10000;     // re-initialisation tries while lost
+const uint32_t kWarmup_us = 30000;    // gyro start-up after waking (PS 6.1)
+const uint8_t kLostRetryCalls = 64;   // no clock: re-init try every 64 update() calls
+
+bool fullScale(int16_t v) { return v == INT16_MAX || v == INT16_MIN; }
+
+// A bus failure (as opposed to a refused ID or a bad argument).
+bool isBusError(MpuStatus st)
+{
+    return st == MpuStatus::NoAck || st == MpuStatus::DataNack || st == MpuStatus::BusError ||
+           st == MpuStatus::Timeout || st == MpuStatus::Busy;
+}
+
 }  // namespace
 
 MPU6050Gravity::MPU6050Gravity()
     : haveFeed_(false), lsbPerG_(16384), period_us_(1000), processed_(0), t_ms_(0),
-      t_frac_us_(0), pendingFlags_(MG_INITIALISING), lastDropped_(0)
+      t_frac_us_(0), pendingFlags_(MG_INITIALISING), lastDropped_(0), state_(PipelineState::Idle),
+      haveClock_(false), noiseSeen_(false), noiseCount_(0), errorRun_(0), repeatRun_(0),
+      skipRun_(0), healthCount_(0), lostCalls_(0), restartPending_(false), pendingSeen_(false),
+      yawOffset_(0), droppedBase_(0), lastSample_us_(0), lastSlot_us_(0), lastProbe_us_(0),
+      warmStart_us_(0)
 {
+    memset(&faults_, 0, sizeof faults_);
+    prev_ = Mpu6050Raw();
     feedLinear_[0] = feedLinear_[1] = feedLinear_[2] = 0;
     comp_ = GcResult();
     result_ = MotionResult();
@@ -64,6 +96,15 @@ MpuStatus MPU6050Gravity::begin(const PipelineConfig &config)
 {
     config_ = config;
     if (active_ == this) active_ = nullptr;
+    state_ = PipelineState::Idle;
+    if (!config_.clock_us && micros) config_.clock_us = reinterpret_cast<uint32_t (*)()>(micros);
+    haveClock_ = config_.clock_us != nullptr;
+    memset(&faults_, 0, sizeof faults_);
+    noiseSeen_ = false;
+    noiseCount_ = errorRun_ = repeatRun_ = skipRun_ = healthCount_ = lostCalls_ = 0;
+    restartPending_ = pendingSeen_ = false;
+    yawOffset_ = 0;
+    droppedBase_ = 0;
     MpuStatus st = device_.begin(config.sensor);
     if (st != MpuStatus::Ok) return st;
 
@@ -100,28 +141,278 @@ MpuStatus MPU6050Gravity::begin(const PipelineConfig &config)
     active_ = this;
     st = device_.enableDataReadyInterrupt(MpuIntMode::AutoRead);
     lastDropped_ = 0;
+    if (st != MpuStatus::Ok) return st;
+    state_ = PipelineState::Running;
+    const uint32_t now = now_us();
+    lastSample_us_ = lastSlot_us_ = lastProbe_us_ = now;
     return st;
+}
+
+uint32_t MPU6050Gravity::now_us() const
+{
+    return haveClock_ ? config_.clock_us() : 0u;
 }
 
 uint32_t MPU6050Gravity::droppedSamples() const
 {
-    return (uint32_t)device_.overrunCount() + device_.droppedCount();
+    return (uint32_t)droppedBase_ + device_.overrunCount() + device_.droppedCount();
 }
 
 bool MPU6050Gravity::update()
 {
+    if (state_ == PipelineState::Idle) return false;
+    uint32_t now = now_us();
+    if (state_ == PipelineState::Lost) {
+        if (haveClock_) {
+            if (now - lastProbe_us_ >= kRetry_us) tryRestore(now);
+        } else if (++lostCalls_ >= kLostRetryCalls) {
+            lostCalls_ = 0;
+            tryRestore(now);
+        }
+        if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
+        now = lastSample_us_;   // restored: tryRestore() took the time after its bus traffic
+    }
     Mpu6050Raw s;
     const MpuStatus st = device_.pollSample(s);
-    if (st == MpuStatus::NoData) return false;
-    if (st != MpuStatus::Ok) {
-        pendingFlags_ |= MG_SENSOR_ERROR;
-        return false;
+    if (st == MpuStatus::Ok) {
+        if (state_ == PipelineState::Polled) state_ = PipelineState::Running;   // the pulse is back
+        return takeSample(s, now, false);
     }
+    if (st != MpuStatus::NoData) {
+        if (st == MpuStatus::Timeout) ++faults_.timeouts;
+        busError(now);
+        return heldResult(now, MG_SENSOR_ERROR);
+    }
+    if (!haveClock_) return false;
+    const uint32_t quiet = now - lastSample_us_;
+    if (state_ == PipelineState::Polled) {
+        if (quiet >= (uint32_t)kPolledLostPeriods * period_us_) {
+            enterLost(now);
+        } else if (!device_.readPending() && now - lastProbe_us_ >= period_us_ / 4u) {
+            lastProbe_us_ = now;
+            const MpuStatus ps = device_.readSampleIfReady(s);
+            if (ps == MpuStatus::Ok) {
+                ++faults_.polled;
+                return takeSample(s, now, true);
+            }
+            if (ps != MpuStatus::NoData) busError(now);
+        }
+    } else if (quiet >= (uint32_t)kGapPeriods * period_us_ && now - lastProbe_us_ >= period_us_) {
+        probe(now);
+    }
+    return heldResult(now, state_ == PipelineState::Lost ? MG_SENSOR_ERROR : 0);
+}
+
+// A result without a new sample, once per sample period after the last one
+// (the first one two periods after the last sample, so jitter never makes one).
+bool MPU6050Gravity::heldResult(uint32_t now, uint16_t flags)
+{
+    pendingFlags_ |= flags;
+    if (!haveClock_) return false;
+    if (now - lastSlot_us_ < 2u * period_us_) return false;
+    lastSlot_us_ += period_us_;
+    ++faults_.stale;
+    pendingFlags_ |= MG_STALE;
+    advanceTime();
+    return true;
+}
+
+void MPU6050Gravity::advanceTime()
+{
+    // Time from the sample count and the configured period (exact, no clock).
+    uint32_t frac = (uint32_t)t_frac_us_ + period_us_;
+    while (frac >= 1000) {
+        frac -= 1000;
+        ++t_ms_;
+    }
+    t_frac_us_ = (uint16_t)frac;
+}
+
+void MPU6050Gravity::busError(uint32_t now)
+{
+    ++faults_.busErrors;
+    pendingFlags_ |= MG_SENSOR_ERROR;
+    if (++errorRun_ >= 2) enterLost(now);
+}
+
+void MPU6050Gravity::enterLost(uint32_t now)
+{
+    pendingFlags_ |= MG_SENSOR_ERROR;
+    if (state_ == PipelineState::Lost) return;
+    ++faults_.lost;
+    state_ = PipelineState::Lost;
+    // Stop the pulse-started reads; INT_ENABLE = 0 may not get through.
+    device_.disableDataReadyInterrupt();
+    droppedBase_ = (uint16_t)(droppedBase_ + device_.overrunCount() + device_.droppedCount());
+    lastDropped_ = 0;
+    lostCalls_ = 0;
+    // Try again at once (the next update()): a reset part answers.
+    lastProbe_us_ = now - kRetry_us;
+}
+
+void MPU6050Gravity::tryRestore(uint32_t now)
+{
+    lastProbe_us_ = now;
+    bool wasAsleep = false;
+    MpuStatus st = device_.restore(config_.sensor, wasAsleep);
+    if (st == MpuStatus::BadWhoAmI) {
+        ++faults_.badId;
+        return;
+    }
+    if (st != MpuStatus::Ok) {
+        if (isBusError(st)) ++faults_.busErrors;
+        return;
+    }
+    st = device_.enableDataReadyInterrupt(MpuIntMode::AutoRead);
+    if (st != MpuStatus::Ok) {
+        ++faults_.busErrors;
+        return;
+    }
+    if (wasAsleep) ++faults_.resets;
+    ++faults_.recoveries;
+    errorRun_ = 0;
+    repeatRun_ = 0;
+    skipRun_ = 0;
+    healthCount_ = 0;
+    restartPending_ = true;
+    const uint32_t t = now_us();
+    lastSample_us_ = t;
+    lastProbe_us_ = t;
+    warmStart_us_ = t;
+    state_ = wasAsleep ? PipelineState::Warmup : PipelineState::Running;
+}
+
+// No sample for kGapPeriods: find out why.
+void MPU6050Gravity::probe(uint32_t now)
+{
+    lastProbe_us_ = now;
+    if (device_.readPending()) {
+        // A burst takes well under one period (1310 us bound at 400 kHz):
+        // still in flight at two probes one period apart, it is stuck.
+        if (pendingSeen_) {
+            device_.abortRead();   // pollSample() reports Timeout next
+            pendingSeen_ = false;
+        } else {
+            pendingSeen_ = true;
+        }
+        return;
+    }
+    pendingSeen_ = false;
+    uint8_t pm = 0;
+    MpuStatus st = device_.readRegister(MPU6050_REG_PWR_MGMT_1, pm);
+    if (st != MpuStatus::Ok) {
+        ++faults_.busErrors;
+        enterLost(now);
+        return;
+    }
+    if (pm != device_.expectedPwrMgmt1()) {
+        // RM 4.28: the part restarted (0x40: every register at its default,
+        // asleep) or was changed behind us. restore() counts the reset.
+        enterLost(now);
+        return;
+    }
+    if (state_ == PipelineState::Warmup) return;
+    ++faults_.noInt;
+    state_ = PipelineState::Polled;
+}
+
+// Every kHealthSamples samples, right after a burst (the bus is idle and the
+// next data-ready is most of a period away).
+void MPU6050Gravity::healthCheck(uint32_t now)
+{
+    uint8_t v = 0;
+    MpuStatus st = device_.readRegister(MPU6050_REG_WHO_AM_I, v);
+    if (st == MpuStatus::Ok && !device_.acceptsId(v)) {
+        ++faults_.badId;
+        enterLost(now);
+        return;
+    }
+    if (st == MpuStatus::Ok) st = device_.readRegister(MPU6050_REG_PWR_MGMT_1, v);
+    if (st != MpuStatus::Ok) {
+        ++faults_.busErrors;
+        enterLost(now);
+        return;
+    }
+    if (v != device_.expectedPwrMgmt1()) enterLost(now);
+}
+
+void MPU6050Gravity::restartAttitude()
+{
+    // The estimator starts again from the accelerometer; yaw (gyro only)
+    // continues from where it was.
+    yawOffset_ = (bangle_t)(yawOffset_ + estimator_.yaw());
+    estimator_.reset();
+    haveFeed_ = false;
+    pendingFlags_ |= MG_INITIALISING;
+    restartPending_ = false;
+}
+
+bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
+{
+    lastSample_us_ = now;
+    lastSlot_us_ = now;
+    errorRun_ = 0;
+    pendingSeen_ = false;
+    ++processed_;
+    uint16_t flags = polled ? MG_NO_INT : 0;
     const uint16_t dropped = (uint16_t)(device_.overrunCount() + device_.droppedCount());
     if (dropped != lastDropped_) {
-        pendingFlags_ |= MG_DROPPED;
+        flags |= MG_DROPPED;
         lastDropped_ = dropped;
     }
+    const Mpu6050Raw last = prev_;
+    prev_ = s;
+    if (state_ == PipelineState::Warmup) {
+        if (now - warmStart_us_ < kWarmup_us) {
+            pendingFlags_ |= flags | MG_SENSOR_ERROR | MG_STALE;
+            advanceTime();
+            return true;
+        }
+        state_ = PipelineState::Running;
+    }
+    if (++healthCount_ >= kHealthSamples) {
+        healthCount_ = 0;
+        healthCheck(now);
+        if (state_ == PipelineState::Lost) {
+            pendingFlags_ |= flags | MG_STALE;
+            advanceTime();
+            return true;
+        }
+    }
+    // Outliers: an axis at full scale (PS 6.1, 6.2: 16-bit ADCs) is a spike
+    // or a clipped reading; either way not a rate or a force to integrate.
+    uint16_t sat = 0;
+    if (fullScale(s.ax) || fullScale(s.ay) || fullScale(s.az)) sat |= MG_SATURATED;
+    if (fullScale(s.gx) || fullScale(s.gy) || fullScale(s.gz)) sat |= MG_GYRO_SATURATED;
+    if (sat) {
+        ++faults_.outliers;
+        if (skipRun_ < 255) ++skipRun_;
+        pendingFlags_ |= flags | sat | MG_STALE;
+        advanceTime();
+        return true;
+    }
+    // Frozen data: a real part never repeats all seven words (noise).
+    const bool repeat = s.ax == last.ax && s.ay == last.ay && s.az == last.az && s.temp == last.temp &&
+                        s.gx == last.gx && s.gy == last.gy && s.gz == last.gz;
+    if (noiseSeen_ && repeat) {
+        ++faults_.repeats;
+        if (skipRun_ < 255) ++skipRun_;
+        if (repeatRun_ < 255) ++repeatRun_;
+        if (repeatRun_ == kFreezeRepeats) ++faults_.freezes;
+        if (repeatRun_ >= kFreezeRepeats) flags |= MG_SENSOR_ERROR;
+        pendingFlags_ |= flags | MG_STALE;
+        advanceTime();
+        return true;
+    }
+    if (!noiseSeen_ && estimator_.still() &&
+        (s.gx != last.gx || s.gy != last.gy || s.gz != last.gz)) {
+        if (++noiseCount_ >= kNoiseArm) noiseSeen_ = true;
+    }
+    if (repeatRun_ >= kFreezeRepeats || skipRun_ >= kSkipRestart) restartPending_ = true;
+    repeatRun_ = 0;
+    skipRun_ = 0;
+    if (restartPending_) restartAttitude();
+    pendingFlags_ |= flags;
     process(s);
     return true;
 }
@@ -145,7 +436,8 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     // 3. Compensation with alpha = roll, beta = -pitch (compensation.h).
     const bangle_t alpha = estimator_.alpha();
     const bangle_t beta = estimator_.beta();
-    const bangle_t mu = config_.muFromYaw ? estimator_.yaw() : (bangle_t)0;
+    const bangle_t yaw = (bangle_t)(estimator_.yaw() + yawOffset_);
+    const bangle_t mu = config_.muFromYaw ? yaw : (bangle_t)0;
     uint8_t gf;
     if (config_.mode == GcMode::Paper && mu == 0) {
         gf = gcComputeMatrixMu0(matrix_, alpha, beta);
@@ -176,18 +468,11 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
 
     // 4. Velocity and displacement in world axes.
     const int32_t lin[3] = {comp_.linear.x, comp_.linear.y, comp_.linear.z};
-    if (integrator_.update(lin, estimator_.yaw(), estimator_.still()) & INT_SATURATED) {
+    if (integrator_.update(lin, yaw, estimator_.still()) & INT_SATURATED) {
         flags |= MG_SATURATED;
     }
 
-    ++processed_;
-    // Time from the sample count and the configured period (exact, no clock).
-    uint32_t frac = (uint32_t)t_frac_us_ + period_us_;
-    while (frac >= 1000) {
-        frac -= 1000;
-        ++t_ms_;
-    }
-    t_frac_us_ = (uint16_t)frac;
+    advanceTime();
     pendingFlags_ |= flags;
 }
 
@@ -198,7 +483,7 @@ const MotionResult &MPU6050Gravity::result()
     r.t_ms = t_ms_;
     r.roll_cdeg = estimator_.roll_cdeg();
     r.pitch_cdeg = estimator_.pitch_cdeg();
-    r.yaw_cdeg = estimator_.yaw_cdeg();
+    r.yaw_cdeg = fxAngleToCentideg((bangle_t)(estimator_.yaw() + yawOffset_));
     r.alpha_cdeg = fxAngleToCentideg(estimator_.alpha());
     r.beta_cdeg = fxAngleToCentideg(estimator_.beta());
     r.mu_cdeg = config_.muFromYaw ? r.yaw_cdeg : 0;

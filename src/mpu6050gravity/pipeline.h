@@ -47,10 +47,86 @@ static const uint16_t MG_GYRO_SATURATED = 0x0020;  // a gyro axis at full scale
 static const uint16_t MG_CLAMPED = 0x0040;         // paper model: an angle beyond 85 deg was clamped
 static const uint16_t MG_SATURATED = 0x0080;       // an accelerometer axis at full scale, or an output clamped
 static const uint16_t MG_DROPPED = 0x0100;         // a sample was lost before this result
-static const uint16_t MG_SENSOR_ERROR = 0x0200;    // a read failed (bus error, NACK, time-out)
+static const uint16_t MG_SENSOR_ERROR = 0x0200;    // a read failed (bus error, NACK, time-out), or the
+                                                   // sensor is lost, reset, frozen, of another ID, warming up
+static const uint16_t MG_STALE = 0x0400;           // no new valid sample went into this result: none arrived
+                                                   // for a sample period, or it was an exact repeat (frozen
+                                                   // data) or an outlier (an axis at full scale); outputs held
+static const uint16_t MG_NO_INT = 0x0800;          // the data-ready pulse is missing: samples are polled over
+                                                   // the bus (valid data, timing within a quarter period)
 // A result with any of these is not a measurement to trust.
 static const uint16_t MG_BAD = MG_INITIALISING | MG_GIMBAL | MG_GYRO_SATURATED | MG_CLAMPED |
-                               MG_SATURATED | MG_SENSOR_ERROR;
+                               MG_SATURATED | MG_SENSOR_ERROR | MG_STALE;
+// Any sensor or bus fault in this result (MG_NO_INT alone is not MG_BAD).
+static const uint16_t MG_FAULT = MG_SENSOR_ERROR | MG_STALE | MG_NO_INT;
+
+// Fault handling (update()), with a clock (PipelineConfig::clock_us; by
+// default Arduino's micros() when the core is linked). Times for the default
+// 500 Hz (period T = 2 ms); all scale with T where T is named.
+//  - Bus: every transaction is bounded (twi_master.h: a 1-byte register
+//    read or write within twiTimeoutBound_us(1) = 725 us at 400 kHz, the
+//    14-byte burst within 1310 us, aborted when still pending 2 periods
+//    after the last sample). One update() call blocks at most about 8 ms
+//    (a re-initialisation whose 11 transactions all time out); usually
+//    < 0.1 ms.
+//  - Failed reads (absent, NACKed data, time-out): MG_SENSOR_ERROR at once;
+//    two in a row, or a failed probe, and the sensor is "lost".
+//  - Missing samples: no sample for 3 T -> probe: PWR_MGMT_1 read back (a
+//    value other than expectedPwrMgmt1(), e.g. the 0x40 reset default:
+//    sensor reset -> lost) and INT_STATUS polled (DATA_RDY set without a
+//    pulse: no interrupt -> polled mode, MG_NO_INT, the sample is taken).
+//    Polled mode ends when a pulse-started read completes again; no sample
+//    for 10 T in polled mode -> lost.
+//  - Health check every 25 samples (50 ms), right after a burst so it never
+//    meets the next one: WHO_AM_I (not accepted: lost) and PWR_MGMT_1 (not
+//    as written: reset, lost).
+//  - Lost: a re-initialisation (MPU6050Device::restore(), configuration
+//    and calibration kept) is tried at once and then every 10 ms; when it
+//    succeeds the attitude restarts from the accelerometer (MG_INITIALISING
+//    on the next result; yaw continues from its last value), after a 30 ms
+//    gyro start-up (PS 6.1) when the part had been asleep (reset). The
+//    first good result follows the fault's end within 10 ms + 30 ms + 2 T.
+//  - Outliers: a sample with one of the six axes at -32768 or +32767 (a
+//    spike, or a saturated sensor) is kept out of the estimator and the
+//    integrator (MG_STALE plus MG_SATURATED or MG_GYRO_SATURATED).
+//  - Frozen data: once the sensor has shown noise (16 still samples whose
+//    gyro differs from the previous one: a real MPU-6050 always does, a
+//    noise-free simulation never does, so there the rule is off), a
+//    sample equal to the previous one in all seven words is a repeat:
+//    skipped (MG_STALE); 10 repeats in a row (20 ms) is a freeze
+//    (MG_SENSOR_ERROR until the data change).
+//  - After 25 skipped samples in a row (50 ms), or a freeze, the attitude
+//    restarts from the accelerometer with the next good sample.
+//  - Output never stops: while no sample arrives, update() returns true
+//    once per sample period with a held, MG_STALE result (t_ms advancing),
+//    so rows keep their rate.
+// Without a clock none of the time-based rules run (failed reads are still
+// flagged and the re-initialisation is tried every 64 update() calls).
+
+// Fault counters since begin() (each wraps at 65536).
+struct PipelineFaults {
+    uint16_t busErrors;    // failed bus operations: burst reads, probes, health checks, re-inits
+    uint16_t lost;         // times the sensor was declared lost
+    uint16_t recoveries;   // successful re-initialisations
+    uint16_t resets;       // sensor resets seen (PWR_MGMT_1 not as written)
+    uint16_t badId;        // WHO_AM_I not accepted (health check or re-init)
+    uint16_t freezes;      // frozen-data episodes
+    uint16_t repeats;      // samples skipped as exact repeats
+    uint16_t outliers;     // samples skipped with an axis at full scale
+    uint16_t noInt;        // times the data-ready pulse was found missing
+    uint16_t polled;       // samples taken by polling INT_STATUS
+    uint16_t stale;        // held results made because no sample arrived in time
+    uint16_t timeouts;     // bursts aborted by the pipeline
+};
+
+// Where the pipeline is (state()).
+enum class PipelineState : uint8_t {
+    Idle = 0,    // begin() not (yet) successful
+    Running,     // samples from the data-ready interrupt
+    Polled,      // pulse missing: samples by polling INT_STATUS
+    Lost,        // sensor not usable: re-initialisation tried every 10 ms
+    Warmup       // re-initialised after a reset: 30 ms gyro start-up
+};
 
 // One output sample, in the units of the names.
 struct MotionResult {
@@ -79,9 +155,13 @@ struct PipelineConfig {
     bool useStoredCalibration;      // begin() loads the EEPROM record instead, when there is one [false]
     uint16_t eepromAddress;         // where that record lives [0]
     EstimatorSettings estimator;    // time constant, rejection, stillness (period and scales are set by begin())
+    // Microsecond clock for the fault handling (wraps at 2^32), e.g.
+    // Arduino's micros(); nullptr: micros() when the program links one,
+    // else no clock (see the fault handling above). [nullptr]
+    uint32_t (*clock_us)();
     PipelineConfig()
         : mode(GcMode::Exact), muFromYaw(false), calibrationSamples(512), calibrateAccel(true),
-          useStoredCalibration(false), eepromAddress(0)
+          useStoredCalibration(false), eepromAddress(0), clock_us(nullptr)
     {
         // 500 Hz: DLPF 2 (94 Hz accelerometer bandwidth), divider 1.
         sensor.dlpf = 2;
@@ -102,11 +182,14 @@ public:
     MpuStatus begin();
     MpuStatus begin(const PipelineConfig &config);
 
-    // Process the newest sample if one has arrived: true when a sample was
-    // processed (result() is new), false otherwise (no sample yet, or a read
-    // error, counted in errorCount() and flagged in the next result). Call
-    // it often: a sample is 2 ms at the default 500 Hz; samples the loop is
-    // too slow for are counted as dropped.
+    // Process the newest sample if one has arrived: true when result() is
+    // new: a sample was processed, or (with a clock) no sample arrived for a
+    // sample period and a held result flagged MG_STALE stands in for it;
+    // false otherwise (no sample yet, or a read error, counted in
+    // errorCount() and flagged in the next result). Never blocks for long
+    // (see the fault handling above: at most about 8 ms, usually < 0.1 ms).
+    // Call it often: a sample is 2 ms at the default 500 Hz; samples the
+    // loop is too slow for are counted as dropped.
     bool update();
 
     // The latest result, converted to units (divisions: call at the rate
@@ -122,7 +205,11 @@ public:
     // made them, nobody read them in time), reads that failed.
     uint32_t processedSamples() const { return processed_; }
     uint32_t droppedSamples() const;
-    uint16_t errorCount() const { return device_.errorCount(); }
+    // Failed bus operations (faults().busErrors).
+    uint16_t errorCount() const { return faults_.busErrors; }
+    // Every fault counter (see PipelineFaults), and where the pipeline is.
+    const PipelineFaults &faults() const { return faults_; }
+    PipelineState state() const { return state_; }
 
     // Calibration: the one in use, and EEPROM storage of it.
     const Mpu6050Calibration &calibration() const { return device_.calibration(); }
@@ -142,6 +229,16 @@ public:
 
 private:
     void process(const Mpu6050Raw &s);
+    bool takeSample(const Mpu6050Raw &s, uint32_t now, bool polled);
+    bool heldResult(uint32_t now, uint16_t flags);
+    void advanceTime();
+    void busError(uint32_t now);
+    void enterLost(uint32_t now);
+    void tryRestore(uint32_t now);
+    void probe(uint32_t now);
+    void healthCheck(uint32_t now);
+    void restartAttitude();
+    uint32_t now_us() const;
 
     PipelineConfig config_;
     MPU6050Device device_;
@@ -159,6 +256,27 @@ private:
     uint16_t pendingFlags_;
     uint16_t lastDropped_;
     MotionResult result_;
+
+    // Fault handling.
+    PipelineFaults faults_;
+    PipelineState state_;
+    bool haveClock_;
+    bool noiseSeen_;          // the sensor has shown noise: the repeat rule is on
+    uint8_t noiseCount_;
+    uint8_t errorRun_;        // failed reads in a row
+    uint8_t repeatRun_;       // exact repeats in a row
+    uint8_t skipRun_;         // skipped samples in a row
+    uint8_t healthCount_;     // samples since the last health check
+    uint8_t lostCalls_;       // update() calls since the last re-init try (no clock)
+    bool restartPending_;     // restart the attitude with the next good sample
+    bool pendingSeen_;        // a burst was found in flight by the previous probe
+    bangle_t yawOffset_;      // yaw carried over attitude restarts
+    uint16_t droppedBase_;    // dropped samples of earlier interrupt sessions
+    uint32_t lastSample_us_;  // when the last sample was taken
+    uint32_t lastSlot_us_;    // when the last result (sample or held) was made
+    uint32_t lastProbe_us_;   // last probe, poll or re-init try
+    uint32_t warmStart_us_;
+    Mpu6050Raw prev_;         // the previous sample, raw
 };
 
 #endif

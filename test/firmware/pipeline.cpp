@@ -3,14 +3,26 @@
 // `make upload` flashes it to a UNO.
 //
 // Output: comment lines start with '#'; then a CSV header and one row per
-// 10 samples (50 rows a second at the default 500 Hz):
+// 10 results (50 rows a second at the default 500 Hz):
 //   t_ms,roll,pitch,yaw,alpha,beta,mu,x_sum,y_sum,z_sum,lin_x,lin_y,lin_z,
-//   vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors
+//   vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors,
+//   lost,recoveries,resets,badid,freezes,repeats,outliers,noint,polled,stale,timeouts
 // angles in centi-degrees, accelerations in mg, velocity mm/s, position mm,
-// flags the MG_* bits of pipeline.h (decimal). Each processed sample also
-// writes 1 to GPIOR0 (a marker for `build/mpusim --markers`).
+// flags the MG_* bits of pipeline.h (decimal), then the counters of
+// MPU6050Gravity (processedSamples, droppedSamples, errorCount and the
+// PipelineFaults fields). Markers for `build/mpusim --markers` (GPIOR0):
+// 1 after each sample taken from the sensor (so the n-th 1 is the instant
+// of sample n), 3 just before each row is printed.
+//
+// Timer1 ticks every millisecond (CTC, OCR1A): it is the pipeline's clock
+// (micros() below, which the library uses when a program links one, as every
+// Arduino sketch does) and it wakes the idle loop, so update() runs even
+// when no data-ready interrupt comes. Built with -DPIPELINE_WATCHDOG the
+// watchdog (reset mode, 2 s: begin() with its calibration takes about
+// 1.2 s) is kicked from the main loop.
 #include <avr/interrupt.h>
 #include <avr/sleep.h>
+#include <avr/wdt.h>
 #include <util/delay.h>
 
 #include "MPU6050Gravity.h"
@@ -25,6 +37,34 @@
 #endif
 
 static MPU6050Gravity imu;
+
+static volatile uint32_t clockMs;
+
+ISR(TIMER1_COMPA_vect) { clockMs = clockMs + 1; }
+
+// Microseconds since the clock started: milliseconds from the compare
+// interrupt plus TCNT1 at 0.5 us a count (prescaler 8 at 16 MHz,
+// ATmega328P 15.11.2); a compare flag not yet serviced adds its millisecond.
+extern "C" unsigned long micros(void)
+{
+    const uint8_t sreg = SREG;
+    cli();
+    uint32_t ms = clockMs;
+    const uint16_t t = TCNT1;
+    if ((TIFR1 & _BV(OCF1A)) && t < 1000u) ++ms;
+    SREG = sreg;
+    return ms * 1000u + (t >> 1);
+}
+
+static void clockBegin()
+{
+    TCCR1A = 0;
+    TCCR1B = _BV(WGM12) | _BV(CS11);   // CTC on OCR1A, clk/8
+    OCR1A = 1999;                      // 2000 counts: 1 ms
+    TCNT1 = 0;
+    TIFR1 = _BV(OCF1A);
+    TIMSK1 = _BV(OCIE1A);
+}
 
 static void field(int32_t v)
 {
@@ -56,7 +96,19 @@ static void printRow(const MotionResult &r)
     field(r.flags);
     field((int32_t)imu.processedSamples());
     field((int32_t)imu.droppedSamples());
-    fw_put_u32(imu.errorCount());
+    field(imu.errorCount());
+    const PipelineFaults &f = imu.faults();
+    field(f.lost);
+    field(f.recoveries);
+    field(f.resets);
+    field(f.badId);
+    field(f.freezes);
+    field(f.repeats);
+    field(f.outliers);
+    field(f.noInt);
+    field(f.polled);
+    field(f.stale);
+    fw_put_u32(f.timeouts);
     fw_newline();
 }
 
@@ -64,6 +116,12 @@ int main(void)
 {
     fw_uart_begin(115200);
     fw_uart_buffered(true);
+#ifdef PIPELINE_WATCHDOG
+    wdt_enable(WDTO_2S);
+#else
+    wdt_disable();
+#endif
+    clockBegin();
     sei();
 
     PipelineConfig cfg;
@@ -78,23 +136,29 @@ int main(void)
         fw_puts_P(PSTR("# begin failed: "));
         fw_puts_P(mpuStatusName(st));
         fw_newline();
+        wdt_reset();
         _delay_ms(100);
     }
     fw_puts_P(PSTR("t_ms,roll,pitch,yaw,alpha,beta,mu,x_sum,y_sum,z_sum,lin_x,lin_y,lin_z,"
-                   "vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors\n"));
+                   "vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors,"
+                   "lost,recoveries,resets,badid,freezes,repeats,outliers,noint,polled,stale,timeouts\n"));
     uint8_t n = 0;
     set_sleep_mode(SLEEP_MODE_IDLE);
     for (;;) {
+        wdt_reset();
+        const uint32_t before = imu.processedSamples();
         if (imu.update()) {
-            // GPIOR0 marks each processed sample (build/mpusim --markers):
-            // the tests take the simulated time of every sample from it.
-            fw_mark(1);
+            // GPIOR0 marks each sample taken (build/mpusim --markers): the
+            // tests take the simulated time of every sample from it.
+            if (imu.processedSamples() != before) fw_mark(1);
             if (++n >= PIPELINE_DECIMATE) {
                 n = 0;
+                fw_mark(3);
                 printRow(imu.result());
             }
         } else {
-            // Nothing to do until the next interrupt (data-ready, TWI, UART).
+            // Nothing to do until the next interrupt (data-ready, TWI, UART,
+            // the 1 ms clock).
             sleep_mode();
         }
     }
