@@ -51,43 +51,366 @@ static uint16_t mulQ15(uint16_t a, uint16_t b)
     return roundQ30(fxMulUU(a, b));
 }
 
-// (r y) << up, rounded to its high word: one normalised element.
-static uint16_t scaleEl(uint16_t r, uint16_t y, uint8_t up)
-{
-    return (uint16_t)(((fxMulUU(r, y) << up) + 0x8000UL) >> 16);
-}
-
-// One column of M: the vector (f0 f1, f2 f3, f4 f5) (products of Q15
-// magnitudes of sines and cosines; signs in bits 0..2 of neg) divided by its
-// length, stored at elements idx, idx + 3, idx + 6.
+// Column normalisation: out[i] = (f[2i] f[2i+1]) / |v| in Q15 (0..32768),
+// v = (f0 f1, f2 f3, f4 f5), for Q15 magnitudes f of sines and cosines.
 // Sab^2 = (ca cb)^2 + (sa cb)^2 + (sb ca)^2 is exactly 1 - sa^2 sb^2 (and
 // likewise for Sam, Sbm), so this is the sin/cos form of (6)-(8), (14)-(16),
 // (22)-(24); it never subtracts nearly equal numbers, and the length comes
 // from the same rounded components it divides, so the column has unit length
-// to the rounding of its elements.
+// to the rounding of its elements. Steps:
+//   n = f f' (Q30); block scaling r = round((n << k) / 2^16), k in 1..4 so
+//   that the largest r lies in [2^14, 2^15] (15 significant bits whatever the
+//   length); len2 = sum r^2 in [2^28, 3 * 2^30]; y = 1/sqrt(len2) as fxRsqrt
+//   (mantissa y, shift sh in -1..1); out = round(((r y) << (sh + 1)) / 2^16).
 // Precondition: the largest product is at least 2^26 (true for |angles| <=
 // 85 deg: the length is at least sqrt(1 - sin^4 85deg) = 0.123, the largest
 // component at least 0.123 / sqrt 3 = 0.071 > 2^-4).
-static void normColumn(GcMatrix &mat, uint8_t idx, uint16_t bit, uint16_t f0, uint16_t f1,
-                       uint16_t f2, uint16_t f3, uint16_t f4, uint16_t f5, uint8_t neg)
+#ifdef __AVR__
+// In assembly (the C form below took about 1,000 cycles on the AVR).
+// Bit-identical to the C form: it keeps only bytes 1..3 of each product,
+// which is all that reaches bit 15 after the shifts (no carry runs out of
+// byte 0: nothing else is added there), and its 1/sqrt is fxRsqrt's
+// rsqrtNormalised step for step (fixed_point.cpp, same table).
+extern "C" void fx_gc_normalise(const uint16_t *f, uint16_t *out);
+
+// Bytes 1..3 of the product of the next two uint16 at Z+ (loaded into
+// r18..r21): B1, and B2:B3 (an even register pair). r17 is zero.
+#define GC_PROD(B1, B2, B3)                                                     \
+    "ld   r18, Z+\n\t"                                                        \
+    "ld   r19, Z+\n\t"                                                        \
+    "ld   r20, Z+\n\t"                                                        \
+    "ld   r21, Z+\n\t"                                                        \
+    "mul  r18, r20\n\t"                                                       \
+    "mov  " B1 ", r1\n\t"                                                     \
+    "mul  r19, r21\n\t"                                                       \
+    "movw " B2 ", r0\n\t"                                                     \
+    "mul  r18, r21\n\t"                                                       \
+    "add  " B1 ", r0\n\t"                                                     \
+    "adc  " B2 ", r1\n\t"                                                     \
+    "adc  " B3 ", r17\n\t"                                                    \
+    "mul  r19, r20\n\t"                                                       \
+    "add  " B1 ", r0\n\t"                                                     \
+    "adc  " B2 ", r1\n\t"                                                     \
+    "adc  " B3 ", r17\n\t"
+
+// L (r21:r20:r19:r18) += RL:RH squared, with T0..T3 as scratch.
+#define GC_SQUARE_ADD(RL, RH, T0, T1, T2, T3)                                   \
+    "mul  " RL ", " RL "\n\t"                                                 \
+    "movw " T0 ", r0\n\t"                                                     \
+    "mul  " RH ", " RH "\n\t"                                                 \
+    "movw " T2 ", r0\n\t"                                                     \
+    "mul  " RL ", " RH "\n\t"                                                 \
+    "add  " T1 ", r0\n\t"                                                     \
+    "adc  " T2 ", r1\n\t"                                                     \
+    "adc  " T3 ", r17\n\t"                                                    \
+    "add  " T1 ", r0\n\t"                                                     \
+    "adc  " T2 ", r1\n\t"                                                     \
+    "adc  " T3 ", r17\n\t"                                                    \
+    "add  r18, " T0 "\n\t"                                                    \
+    "adc  r19, " T1 "\n\t"                                                    \
+    "adc  r20, " T2 "\n\t"                                                    \
+    "adc  r21, " T3 "\n\t"
+
+// One output: round(((RL:RH * y) << up) / 2^16) to Y+; y = r31:r30,
+// up = r16; bytes 1..3 of the product in r18, r20:r21, r19 counts.
+#define GC_SCALE_OUT(RL, RH)                                                    \
+    "mul  " RL ", r30\n\t"                                                    \
+    "mov  r18, r1\n\t"                                                        \
+    "mul  " RH ", r31\n\t"                                                    \
+    "movw r20, r0\n\t"                                                        \
+    "mul  " RL ", r31\n\t"                                                    \
+    "add  r18, r0\n\t"                                                        \
+    "adc  r20, r1\n\t"                                                        \
+    "adc  r21, r17\n\t"                                                       \
+    "mul  " RH ", r30\n\t"                                                    \
+    "add  r18, r0\n\t"                                                        \
+    "adc  r20, r1\n\t"                                                        \
+    "adc  r21, r17\n\t"                                                       \
+    "mov  r19, r16\n\t"                                                       \
+    "tst  r19\n\t"                                                            \
+    "breq 2f\n"                                                               \
+    "1:\n\t"                                                                  \
+    "lsl  r18\n\t"                                                            \
+    "rol  r20\n\t"                                                            \
+    "rol  r21\n\t"                                                            \
+    "dec  r19\n\t"                                                            \
+    "brne 1b\n"                                                               \
+    "2:\n\t"                                                                  \
+    "lsl  r18\n\t"                                                            \
+    "adc  r20, r17\n\t"                                                       \
+    "adc  r21, r17\n\t"                                                       \
+    "st   Y+, r20\n\t"                                                        \
+    "st   Y+, r21\n\t"
+
+__asm__(".section .text.fx_gc_normalise,\"ax\",@progbits\n\t"
+        ".global fx_gc_normalise\n\t"
+        ".type fx_gc_normalise, @function\n"
+        "fx_gc_normalise:\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "movw r28, r22\n\t"            // Y = out
+        "movw r30, r24\n\t"            // Z = f
+        "clr  r17\n\t"                 // zero (r1 holds MUL results)
+        // n0, n1, n2: bytes 1..3 in r22/r25:r24, r23/r27:r26, r16/r15:r14.
+        GC_PROD("r22", "r24", "r25")
+        GC_PROD("r23", "r26", "r27")
+        GC_PROD("r16", "r14", "r15")
+        // k from the top byte of the largest (= of the OR): 1 if it is at
+        // least 0x20 (n >= 2^29), 2 if 0x10, 3 if 0x08, else 4.
+        "mov  r18, r25\n\t"
+        "or   r18, r27\n\t"
+        "or   r18, r15\n\t"
+        "ldi  r19, 1\n\t"
+        "cpi  r18, 0x20\n\t"
+        "brsh 3f\n\t"
+        "inc  r19\n\t"
+        "cpi  r18, 0x10\n\t"
+        "brsh 3f\n\t"
+        "inc  r19\n\t"
+        "cpi  r18, 0x08\n\t"
+        "brsh 3f\n\t"
+        "inc  r19\n"
+        "3:\n\t"
+        "lsl  r22\n\t"
+        "rol  r24\n\t"
+        "rol  r25\n\t"
+        "lsl  r23\n\t"
+        "rol  r26\n\t"
+        "rol  r27\n\t"
+        "lsl  r16\n\t"
+        "rol  r14\n\t"
+        "rol  r15\n\t"
+        "dec  r19\n\t"
+        "brne 3b\n\t"
+        // r = high word + bit 15: r0 = r25:r24, r1 = r27:r26, r2 = r15:r14.
+        "lsl  r22\n\t"
+        "adc  r24, r17\n\t"
+        "adc  r25, r17\n\t"
+        "lsl  r23\n\t"
+        "adc  r26, r17\n\t"
+        "adc  r27, r17\n\t"
+        "lsl  r16\n\t"
+        "adc  r14, r17\n\t"
+        "adc  r15, r17\n\t"
+        // len2 = r0^2 + r1^2 + r2^2 in r21..r18.
+        "clr  r18\n\t"
+        "clr  r19\n\t"
+        "movw r20, r18\n\t"
+        GC_SQUARE_ADD("r24", "r25", "r22", "r23", "r12", "r13")
+        GC_SQUARE_ADD("r26", "r27", "r22", "r23", "r12", "r13")
+        GC_SQUARE_ADD("r14", "r15", "r22", "r23", "r12", "r13")
+        // Normalise len2 into (2^28, 2^30] as fxRsqrt does; up = sh + 1 in
+        // r16: len2 > 2^30: / 4 (sh = -1); then while <= 2^28: * 4, sh + 1
+        // (at most once here: len2 >= 2^28).
+        "ldi  r16, 1\n\t"
+        "cpi  r18, 1\n\t"
+        "cpc  r19, r17\n\t"
+        "cpc  r20, r17\n\t"
+        "ldi  r30, 0x40\n\t"
+        "cpc  r21, r30\n\t"
+        "brlo 4f\n\t"
+        "lsr  r21\n\t"
+        "ror  r20\n\t"
+        "ror  r19\n\t"
+        "ror  r18\n\t"
+        "lsr  r21\n\t"
+        "ror  r20\n\t"
+        "ror  r19\n\t"
+        "ror  r18\n\t"
+        "clr  r16\n"
+        "4:\n\t"
+        "cpi  r18, 1\n\t"
+        "cpc  r19, r17\n\t"
+        "cpc  r20, r17\n\t"
+        "ldi  r30, 0x10\n\t"
+        "cpc  r21, r30\n\t"
+        "brsh 5f\n\t"
+        "lsl  r18\n\t"
+        "rol  r19\n\t"
+        "rol  r20\n\t"
+        "rol  r21\n\t"
+        "lsl  r18\n\t"
+        "rol  r19\n\t"
+        "rol  r20\n\t"
+        "rol  r21\n\t"
+        "inc  r16\n"
+        "5:\n\t"
+        // 1/sqrt: w = (x - 1) >> 16 in r13:r12; i = w >> 9 (8..31) in r13,
+        // frac = bits 1..8 of w in r22.
+        "movw r12, r20\n\t"
+        "movw r22, r18\n\t"
+        "subi r22, 1\n\t"
+        "sbci r23, 0\n\t"
+        "sbc  r12, r17\n\t"
+        "sbc  r13, r17\n\t"
+        "mov  r22, r12\n\t"
+        "lsr  r13\n\t"
+        "ror  r22\n\t"
+        "ldi  r30, lo8(fx_rsqrt_table - 16)\n\t"
+        "ldi  r31, hi8(fx_rsqrt_table - 16)\n\t"
+        "add  r30, r13\n\t"
+        "adc  r31, r17\n\t"
+        "add  r30, r13\n\t"
+        "adc  r31, r17\n\t"
+        "lpm  r12, Z+\n\t"             // t0
+        "lpm  r13, Z+\n\t"
+        "lpm  r10, Z+\n\t"             // t1
+        "lpm  r11, Z\n\t"
+        "movw r30, r12\n\t"
+        "sub  r12, r10\n\t"            // t0 - t1
+        "sbc  r13, r11\n\t"
+        "mul  r12, r22\n\t"            // ((t0 - t1) frac + 128) >> 8
+        "lsl  r0\n\t"
+        "mov  r10, r1\n\t"
+        "clr  r11\n\t"
+        "adc  r10, r11\n\t"
+        "adc  r11, r11\n\t"
+        "mul  r13, r22\n\t"
+        "add  r10, r0\n\t"
+        "adc  r11, r1\n\t"
+        "sub  r30, r10\n\t"            // y0 = 32768 + t0 - that, r31:r30
+        "sbc  r31, r11\n\t"
+        "subi r31, 0x80\n\t"
+        // p1 = (x >> 16) y0 + byte1(x) * (y0 >> 8), r13..r10.
+        "mul  r20, r30\n\t"
+        "movw r10, r0\n\t"
+        "mul  r21, r31\n\t"
+        "movw r12, r0\n\t"
+        "mul  r20, r31\n\t"
+        "add  r11, r0\n\t"
+        "adc  r12, r1\n\t"
+        "adc  r13, r17\n\t"
+        "mul  r21, r30\n\t"
+        "add  r11, r0\n\t"
+        "adc  r12, r1\n\t"
+        "adc  r13, r17\n\t"
+        "mul  r19, r31\n\t"
+        "add  r10, r0\n\t"
+        "adc  r11, r1\n\t"
+        "adc  r12, r17\n\t"
+        "adc  r13, r17\n\t"
+        // p2 = (p1 >> 16) y0 + byte1(p1) * (y0 >> 8), r21..r18.
+        "mul  r12, r30\n\t"
+        "movw r18, r0\n\t"
+        "mul  r13, r31\n\t"
+        "movw r20, r0\n\t"
+        "mul  r12, r31\n\t"
+        "add  r19, r0\n\t"
+        "adc  r20, r1\n\t"
+        "adc  r21, r17\n\t"
+        "mul  r13, r30\n\t"
+        "add  r19, r0\n\t"
+        "adc  r20, r1\n\t"
+        "adc  r21, r17\n\t"
+        "mul  r11, r31\n\t"
+        "add  r18, r0\n\t"
+        "adc  r19, r1\n\t"
+        "adc  r20, r17\n\t"
+        "adc  r21, r17\n\t"
+        // e = 2^28 - p2: bytes 1, 2 (= e >> 8, |e| < 2^20), times 8, into
+        // r19:r18 (signed).
+        "clr  r10\n\t"
+        "clr  r11\n\t"
+        "clr  r12\n\t"
+        "sub  r10, r18\n\t"
+        "sbc  r11, r19\n\t"
+        "sbc  r12, r20\n\t"
+        "lsl  r11\n\t"
+        "rol  r12\n\t"
+        "lsl  r11\n\t"
+        "rol  r12\n\t"
+        "lsl  r11\n\t"
+        "rol  r12\n\t"
+        "mov  r18, r11\n\t"
+        "mov  r19, r12\n\t"
+        "movw r20, r30\n\t"            // y0 (MULSU takes r16..r23)
+        // corr = (e5 y0 + 2^23) >> 24: byte 3 of the signed product.
+        "mul  r18, r20\n\t"
+        "movw r10, r0\n\t"
+        "mulsu r19, r21\n\t"
+        "movw r12, r0\n\t"
+        "mul  r18, r21\n\t"
+        "add  r11, r0\n\t"
+        "adc  r12, r1\n\t"
+        "adc  r13, r17\n\t"
+        "mulsu r19, r20\n\t"
+        "sbc  r13, r17\n\t"
+        "add  r11, r0\n\t"
+        "adc  r12, r1\n\t"
+        "adc  r13, r17\n\t"
+        "clr  r1\n\t"
+        "ldi  r18, 0x80\n\t"
+        "add  r12, r18\n\t"
+        "adc  r13, r17\n\t"
+        // y = y0 + corr, clamped to [32768, 65535].
+        "mov  r18, r13\n\t"
+        "tst  r18\n\t"
+        "brmi 6f\n\t"
+        "add  r30, r18\n\t"
+        "adc  r31, r17\n\t"
+        "brcc 7f\n\t"
+        "ldi  r30, 0xFF\n\t"
+        "ldi  r31, 0xFF\n\t"
+        "rjmp 7f\n"
+        "6:\n\t"
+        "add  r30, r18\n\t"
+        "ldi  r19, 0xFF\n\t"
+        "adc  r31, r19\n\t"
+        "sbrc r31, 7\n\t"
+        "rjmp 7f\n\t"
+        "ldi  r30, 0\n\t"
+        "ldi  r31, 0x80\n"
+        "7:\n\t"
+        GC_SCALE_OUT("r24", "r25")
+        GC_SCALE_OUT("r26", "r27")
+        GC_SCALE_OUT("r14", "r15")
+        "clr  r1\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "pop  r15\n\t"
+        "pop  r14\n\t"
+        "pop  r13\n\t"
+        "pop  r12\n\t"
+        "pop  r11\n\t"
+        "pop  r10\n\t"
+        "ret\n\t"
+        ".size fx_gc_normalise, .-fx_gc_normalise\n\t"
+        ".text\n");
+
+static inline void normalise(const uint16_t f[6], uint16_t out[3])
 {
-    uint32_t n0 = fxMulUU(f0, f1), n1 = fxMulUU(f2, f3), n2 = fxMulUU(f4, f5);   // Q30
-    uint32_t mx = n0 > n1 ? n0 : n1;
-    if (n2 > mx) mx = n2;
-    // Block scaling: r = (n << k) / 2^16 with k in 1..4 so that the largest r
-    // lies in [2^14, 2^15]: 15 significant bits whatever the length.
+    fx_gc_normalise(f, out);
+}
+#else
+static void normalise(const uint16_t f[6], uint16_t out[3])
+{
+    uint32_t n[3];
+    uint32_t mx = 0;
+    for (uint8_t i = 0; i < 3; ++i) {
+        n[i] = fxMulUU(f[2 * i], f[2 * i + 1]);   // Q30
+        if (n[i] > mx) mx = n[i];
+    }
     uint8_t k = 4;
     do {
-        n0 <<= 1;
-        n1 <<= 1;
-        n2 <<= 1;
+        for (uint8_t i = 0; i < 3; ++i) n[i] <<= 1;
         mx <<= 1;
     } while (--k && mx < 0x40000000UL);
-    const uint16_t r0 = (uint16_t)((n0 + 0x8000UL) >> 16);
-    const uint16_t r1 = (uint16_t)((n1 + 0x8000UL) >> 16);
-    const uint16_t r2 = (uint16_t)((n2 + 0x8000UL) >> 16);
-    // Squared length, each square <= 2^30, the sum in [2^28, 3 * 2^30].
-    const uint32_t len2 = fxMulUU(r0, r0) + fxMulUU(r1, r1) + fxMulUU(r2, r2);
+    uint16_t r[3];
+    uint32_t len2 = 0;
+    for (uint8_t i = 0; i < 3; ++i) {
+        r[i] = (uint16_t)((n[i] + 0x8000UL) >> 16);
+        len2 += fxMulUU(r[i], r[i]);
+    }
     int8_t sh;
     const uint16_t y = fxRsqrt(len2, sh);   // 1/sqrt(len2 / 2^30) = y / 2^15 * 2^sh
     // r / sqrt(len2) in Q15 = r * y * 2^sh / 2^15 = (r * y) << (sh + 1) >> 16.
@@ -95,9 +418,20 @@ static void normColumn(GcMatrix &mat, uint8_t idx, uint16_t bit, uint16_t f0, ui
     // every element is at most 1, so the shifted product stays below
     // 2^31 + 2^15.
     const uint8_t up = (uint8_t)(sh + 1);
-    setEl(mat, idx, bit, scaleEl(r0, y, up), neg & 1);
-    setEl(mat, (uint8_t)(idx + 3), (uint16_t)(bit << 3), scaleEl(r1, y, up), neg & 2);
-    setEl(mat, (uint8_t)(idx + 6), (uint16_t)(bit << 6), scaleEl(r2, y, up), neg & 4);
+    for (uint8_t i = 0; i < 3; ++i)
+        out[i] = (uint16_t)(((fxMulUU(r[i], y) << up) + 0x8000UL) >> 16);
+}
+#endif
+
+// One normalised column c (elements c, c + 3, c + 6) from three factor
+// pairs; bit = 1 << c; signs in bits 0..2 of neg.
+static void normColumn(GcMatrix &mat, uint8_t c, uint16_t bit, const uint16_t f[6], uint8_t neg)
+{
+    uint16_t m[3];
+    normalise(f, m);
+    setEl(mat, c, bit, m[0], neg & 1);
+    setEl(mat, (uint8_t)(c + 3), (uint16_t)(bit << 3), m[1], neg & 2);
+    setEl(mat, (uint8_t)(c + 6), (uint16_t)(bit << 6), m[2], neg & 4);
 }
 
 static bool sinNeg(uint8_t s) { return (s & FX_SIN_NEGATIVE) != 0; }
@@ -130,12 +464,15 @@ static uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle
         uint16_t sm, cm;
         const bool nm = sinNeg(fxSinCosMag(mu, sm, cm));
         // Column x, (22)-(24): (1/Dx)(1, -tg mu, tg beta) = (cb cm, -sm cb, sb cm) / Sbm.
-        normColumn(mat, 0, 0x001, cb, cm, sm, cb, sb, cm, (uint8_t)((nm ? 0 : 2) | (nb ? 4 : 0)));
+        const uint16_t fx[6] = {cb, cm, sm, cb, sb, cm};
+        normColumn(mat, 0, 0x001, fx, (uint8_t)((nm ? 0 : 2) | (nb ? 4 : 0)));
         // Column y, (14)-(16): (1/Dy)(-tg mu, 1, tg alpha) = (-sm ca, ca cm, sa cm) / Sam.
-        normColumn(mat, 1, 0x002, sm, ca, ca, cm, sa, cm, (uint8_t)((nm ? 0 : 1) | (na ? 4 : 0)));
+        const uint16_t fy[6] = {sm, ca, ca, cm, sa, cm};
+        normColumn(mat, 1, 0x002, fy, (uint8_t)((nm ? 0 : 1) | (na ? 4 : 0)));
     }
     // Column z, (6)-(8): (1/Dz)(-tg beta, -tg alpha, 1) = (-sb ca, -sa cb, ca cb) / Sab.
-    normColumn(mat, 2, 0x004, sb, ca, sa, cb, ca, cb, (uint8_t)((nb ? 0 : 1) | (na ? 0 : 2)));
+    const uint16_t fz[6] = {sb, ca, sa, cb, ca, cb};
+    normColumn(mat, 2, 0x004, fz, (uint8_t)((nb ? 0 : 1) | (na ? 0 : 2)));
     mat.mode = GcMode::Paper;
     mat.flags = flags;
     return flags;
@@ -340,7 +677,7 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear)
 
 // a * (+-m) for an int16 a and a Q15 magnitude m in [0, 32768] with its
 // sign: exact, |result| <= 2^30.
-static int32_t mulSigned(int16_t a, uint16_t m, bool negative)
+static inline __attribute__((always_inline)) int32_t mulSigned(int16_t a, uint16_t m, bool negative)
 {
     const int32_t p = fxMulSU(a, m);
     return negative ? -p : p;

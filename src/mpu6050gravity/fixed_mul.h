@@ -17,6 +17,14 @@
 
 #include <stdint.h>
 
+// The 1/sqrt start table of fixed_point.cpp (see there), in flash on the AVR:
+// also read by the assembly column normalisation in compensation.cpp.
+#ifdef __AVR__
+extern "C" const uint16_t fx_rsqrt_table[25] __attribute__((__progmem__));
+#else
+extern "C" const uint16_t fx_rsqrt_table[25];
+#endif
+
 // a * b, exact, for any uint16 a, b (result < 2^32).
 static inline __attribute__((always_inline)) uint32_t fxMulUU(uint16_t a, uint16_t b)
 {

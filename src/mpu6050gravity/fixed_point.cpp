@@ -51,8 +51,9 @@ static const uint16_t kSinTable[130] FX_SIN_TABLE_NAME PROGMEM = {
 // 32767 so that the start value stays below 2.0 in a uint16; Newton's step
 // removes that 3e-5. Linear interpolation error at most 3 h^2 = 2.9e-3
 // (relative 1.5e-3, at 1/4); one Newton step (rsqrtNormalised) takes it to
-// 1.5 * (1.5e-3)^2 = 3.4e-6.
-static const uint16_t kRsqrtTable[25] PROGMEM = {
+// 1.5 * (1.5e-3)^2 = 3.4e-6. Shared with the column normalisation of
+// compensation.cpp (declared in fixed_mul.h).
+const uint16_t fx_rsqrt_table[25] PROGMEM = {
     32767, 29020, 25849, 23121, 20742, 18643, 16773, 15093, 13573, 12189, 10923, 9757,
     8681, 7682, 6752, 5883, 5069, 4305, 3585, 2905, 2262, 1653, 1075, 524,
     0,
@@ -274,7 +275,7 @@ static uint16_t rsqrtNormalised(uint32_t x)
     const uint16_t w = (uint16_t)((x - 1) >> 16);
     const uint8_t i = (uint8_t)((uint8_t)(w >> 8) >> 1);
     const uint8_t frac = (uint8_t)(w >> 1);
-    const uint32_t pair = FX_RD_PAIR(&kRsqrtTable[i - 8]);
+    const uint32_t pair = FX_RD_PAIR(&fx_rsqrt_table[i - 8]);
     const uint16_t t0 = (uint16_t)pair, t1 = (uint16_t)(pair >> 16);
     // The table falls with x: y0 = 1 + t0 - (t0 - t1) frac / 256, in
     // (32768, 65535] (t0 <= 32767; steps <= 3748).
