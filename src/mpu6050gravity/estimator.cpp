@@ -1,16 +1,73 @@
 // Complementary-filter angle estimator (see estimator.h).
 #include "estimator.h"
+#include "fixed_mul.h"
+
+#ifdef __AVR__
+#include <avr/pgmspace.h>
+#define EST_RD16(p) pgm_read_word(p)
+#else
+#define PROGMEM
+#define EST_RD16(p) (*(p))
+#endif
 
 namespace {
 
 // 90 and 180 deg in 2^32-per-turn units.
 const uint32_t kAngle90 = 0x40000000UL;
 const uint32_t kAngle180 = 0x80000000UL;
-// cos(85 deg) and cos(80 deg) in Q14: the secant is clamped at 85 deg (its
-// value there, 11.5, keeps every product in range), and above 80 deg the
-// accelerometer's roll (atan2 of two small components) is not used.
-const q14_t kCos85 = 1428;
+// cos(80 deg) in Q14: above 80 deg of pitch the accelerometer's roll (from
+// two small components) is not used.
 const q14_t kCos80 = 2845;
+// 85 deg as a binary angle: past it the secant is clamped and the estimate
+// flagged (EST_GIMBAL).
+const bangle_t GIMBAL_LIMIT = 15474;
+
+// sec(theta) in Q12 for theta = k * 90/256 deg, k = 0..256, clamped at 85
+// deg, rounded (printed by tools/gen_sec_table.py; test/pipeline/
+// test_tables.py compares the two). Linear interpolation between entries
+// is within 0.13 % of the secant at 85 deg (h^2/8 sec'' with h = 0.35 deg)
+// and far closer below: the secant needs no square root or division per
+// sample.
+const uint16_t kSecQ12[257] PROGMEM = {
+    4096, 4096, 4096, 4097, 4097, 4098, 4099, 4100, 4101, 4102, 4104, 4105,
+    4107, 4109, 4111, 4113, 4116, 4118, 4121, 4124, 4127, 4130, 4134, 4137,
+    4141, 4145, 4149, 4153, 4157, 4162, 4166, 4171, 4176, 4181, 4187, 4192,
+    4198, 4204, 4210, 4216, 4223, 4229, 4236, 4243, 4250, 4257, 4265, 4272,
+    4280, 4288, 4297, 4305, 4314, 4323, 4332, 4341, 4350, 4360, 4370, 4380,
+    4390, 4401, 4411, 4422, 4433, 4445, 4456, 4468, 4480, 4493, 4505, 4518,
+    4531, 4544, 4558, 4572, 4586, 4600, 4614, 4629, 4644, 4660, 4675, 4691,
+    4708, 4724, 4741, 4758, 4775, 4793, 4811, 4830, 4848, 4867, 4887, 4906,
+    4926, 4947, 4967, 4988, 5010, 5032, 5054, 5077, 5100, 5123, 5147, 5171,
+    5196, 5221, 5246, 5272, 5299, 5326, 5353, 5381, 5409, 5438, 5468, 5498,
+    5528, 5559, 5591, 5623, 5656, 5689, 5723, 5757, 5793, 5828, 5865, 5902,
+    5940, 5979, 6018, 6058, 6099, 6141, 6183, 6227, 6271, 6316, 6362, 6409,
+    6457, 6505, 6555, 6606, 6658, 6711, 6765, 6820, 6876, 6933, 6992, 7052,
+    7113, 7176, 7240, 7306, 7373, 7441, 7511, 7583, 7656, 7731, 7808, 7887,
+    7967, 8050, 8134, 8221, 8310, 8401, 8495, 8591, 8689, 8790, 8894, 9001,
+    9110, 9223, 9338, 9458, 9580, 9706, 9836, 9970, 10108, 10250, 10396, 10547,
+    10703, 10865, 11031, 11203, 11381, 11565, 11756, 11954, 12158, 12371, 12591, 12820,
+    13058, 13305, 13563, 13831, 14110, 14402, 14706, 15025, 15357, 15706, 16071, 16455,
+    16857, 17281, 17727, 18198, 18695, 19220, 19777, 20368, 20995, 21664, 22378, 23141,
+    23959, 24837, 25784, 26807, 27915, 29120, 30435, 31876, 33461, 35214, 37161, 39339,
+    41789, 44566, 46996, 46996, 46996, 46996, 46996, 46996, 46996, 46996, 46996, 46996,
+    46996, 46996, 46996, 46996, 46996,
+
+};
+
+// sec(|pitch|) in Q12 from the table: |a| in [0, 16384] (binary angle).
+uint16_t secQ12(bangle_t pitch)
+{
+    const uint16_t u = (uint16_t)(pitch < 0 ? -(int32_t)pitch : pitch);   // 0..16384
+    const uint16_t i = u >> 6;                                           // 0..256
+    if (i >= 256) return EST_RD16(&kSecQ12[256]);
+    const uint16_t s0 = EST_RD16(&kSecQ12[i]);
+    const uint16_t s1 = EST_RD16(&kSecQ12[i + 1]);
+    // (s1 - s0) reaches 2,500 near 85 deg: times a 6-bit fraction that is
+    // more than 16 bits, so the product is formed in 32 (a 16-bit product
+    // here wrapped on the AVR and not on the host: caught by the identity
+    // test).
+    return (uint16_t)(s0 + (uint16_t)((fxMulUU((uint16_t)(s1 - s0), (uint16_t)(u & 63)) + 32u) >> 6));
+}
 
 int32_t absSat(int32_t v) { return v < 0 ? (v == INT32_MIN ? INT32_MAX : -v) : v; }
 
@@ -38,7 +95,7 @@ int32_t scaleSetting(uint32_t value, uint32_t lsb, uint32_t divisor)
 }  // namespace
 
 AngleEstimator::AngleEstimator()
-    : rejectCounts_(0), rejectSamples_(0), holdSamples_(0), stillGyroQ8_(0), stillAccel_(0), stillSamples_(0),
+    : rejectCounts_(0), rejectSamples_(0), holdSamples_(0), stillGyro_(0), stillAccel_(0), stillSamples_(0),
       biasShift_(0), roll_(0), pitch_(0), yaw_(0), rejectCount_(0), holdCount_(0), stillCount_(0),
       flags_(EST_INITIALISING)
 {
@@ -47,6 +104,8 @@ AngleEstimator::AngleEstimator()
     errGain_ = rollErrGain_ = rateGain_;
     for (uint8_t i = 0; i < 3; ++i) {
         bias_q16_[i] = 0;
+        biasWhole_[i] = 0;
+        biasFrac_[i] = 0;
         frac_[i] = 0;
     }
 }
@@ -91,8 +150,11 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
     rejectSamples_ = n > 65535UL ? 65535u : (uint16_t)n;
     n = ((uint32_t)s.rejectHold_ms * 1000UL + perMs / 2) / perMs;
     holdSamples_ = n > 65535UL ? 65535u : (uint16_t)n;
-    // cdps * (lsb_x10 / 10) / 100 counts, in 1/256 count.
-    stillGyroQ8_ = scaleSetting((uint32_t)s.stillGyro_cdps * 256UL, s.gyroLsbPerDps_x10, 1000);
+    // cdps * (lsb_x10 / 10) / 100 counts.
+    {
+        const int32_t c = scaleSetting(s.stillGyro_cdps, s.gyroLsbPerDps_x10, 1000);
+        stillGyro_ = (int16_t)(c > INT16_MAX ? INT16_MAX : c);
+    }
     stillAccel_ = scaleSetting(s.stillAccel_mg, s.accelLsbPerG, 1000);
     n = ((uint32_t)s.stillTime_ms * 1000UL + perMs / 2) / perMs;
     stillSamples_ = n == 0 ? 1u : (n > 65535UL ? 65535u : (uint16_t)n);
@@ -120,6 +182,17 @@ void AngleEstimator::reset()
 void AngleEstimator::setGyroBias(const int16_t b[3])
 {
     for (uint8_t i = 0; i < 3; ++i) bias_q16_[i] = (int32_t)b[i] * 65536L;
+    splitBias();
+}
+
+void AngleEstimator::splitBias()
+{
+    // bias = whole + frac / 256 counts, whole = floor (arithmetic shift).
+    for (uint8_t i = 0; i < 3; ++i) {
+        const int32_t b = bias_q16_[i];
+        biasWhole_[i] = (int16_t)(b >> 16);
+        biasFrac_[i] = (uint8_t)(b >> 8);
+    }
 }
 
 int32_t AngleEstimator::gyroBias_q8(uint8_t axis) const
@@ -155,30 +228,26 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     // bias removed exactly (a rounded bias would leave up to half a count:
     // 0.23 deg/min of yaw drift at +-250 deg/s).
     int16_t w[3];
-    int32_t wq8[3];   // the same in 1/256 count, for the stillness test
     for (uint8_t i = 0; i < 3; ++i) {
         if (g[i] == INT16_MAX || g[i] == INT16_MIN) flags |= EST_GYRO_SATURATED;
-        const int32_t v = (int32_t)g[i] * 256L - ((bias_q16_[i] + 128) >> 8);
-        wq8[i] = v;
-        int32_t whole = v >> 8;                         // floor
-        const uint16_t acc = (uint16_t)(frac_[i] + (uint8_t)v);
-        if (acc >= 256u) ++whole;
+        // bias = biasWhole_ + biasFrac_ / 256 counts (from the tracked
+        // 1/65536-count bias, split when it changes): the fraction is
+        // accumulated and subtracts one more count at each carry.
+        const uint16_t acc = (uint16_t)(frac_[i] + biasFrac_[i]);
         frac_[i] = (uint8_t)acc;
-        w[i] = whole > INT16_MAX ? INT16_MAX : (whole < INT16_MIN ? INT16_MIN : (int16_t)whole);
+        const int32_t v = (int32_t)g[i] - biasWhole_[i] - (acc >> 8);
+        w[i] = v > INT16_MAX ? INT16_MAX : (v < -INT16_MAX ? (int16_t)-INT16_MAX : (int16_t)v);
     }
 
     // Trigonometry of the current estimate (16-bit angles: 0.0055 deg).
     q14_t sr, cr, sp, cp;
     sinCosQ14(roll(), sr, cr);
     sinCosQ14(pitch(), sp, cp);        // cp >= 0: |pitch| <= 90 deg
-    if (cp < kCos85) {
-        cp = kCos85;
-        flags |= EST_GIMBAL;
-    }
-    // sec(pitch) = 1 / cp: fxRsqrt of cp^2 (Q28 -> uq30) gives the mantissa
-    // m (Q15) and shift with sec = m / 2^(15 - shift), shift in [0, 3].
-    int8_t sh;
-    const uint16_t secM = fxRsqrt((uint32_t)((int32_t)cp * cp) * 4u, sh);
+    const bangle_t p16 = pitch();
+    if (p16 > GIMBAL_LIMIT || p16 < -GIMBAL_LIMIT) flags |= EST_GIMBAL;
+    FxGain sec;                        // sec(pitch) in Q12, clamped at 85 deg
+    sec.mant = secQ12(p16);
+    sec.shift = 16;
 
     // Euler-angle kinematics of R = Rz(yaw) Ry(pitch) Rx(roll):
     //   yaw'   = (q sin roll + r cos roll) / cos pitch
@@ -187,18 +256,15 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     // Rates in Q10 counts (1/1024 count): the secant reaches 11.5, so Q14
     // would overflow an int32 near the gimbal point at full-scale rates.
     // t = q sin roll + r cos roll, an exact 16x16-bit sum in Q14.
-    const int32_t t = (int32_t)w[1] * sr + (int32_t)w[2] * cr;
-    // yaw' = t sec / 2^4 (Q14 -> Q10) = t m / 2^(19 - shift).
-    FxGain sec;
-    sec.mant = secM;
-    sec.shift = (uint8_t)(19 - sh);
-    const int32_t yawRate = fxMulGain(t, sec);
-    const int32_t rollRate = (int32_t)w[0] * 1024L + fxMulQ14(yawRate, sp);
-    const int32_t pitchRate = ((int32_t)w[1] * cr - (int32_t)w[2] * sr) >> 4;
+    const int32_t t = fxMulSS(w[1], sr) + fxMulSS(w[2], cr);
+    // yaw' = t sec: Q14 x Q12 / 2^16 = Q10.
+    const int32_t yawRate = fxMulGainInline(t, sec);
+    const int32_t rollRate = fxMulSS(w[0], 1024) + fxMulQ14(yawRate, sp);
+    const int32_t pitchRate = (fxMulSS(w[1], cr) - fxMulSS(w[2], sr)) >> 4;
 
-    roll_ += (uint32_t)fxMulGain(rollRate, rateGain_);
-    pitch_ += (uint32_t)fxMulGain(pitchRate, rateGain_);
-    yaw_ += (uint32_t)fxMulGain(yawRate, rateGain_);
+    roll_ += (uint32_t)fxMulGainInline(rollRate, rateGain_);
+    pitch_ += (uint32_t)fxMulGainInline(pitchRate, rateGain_);
+    yaw_ += (uint32_t)fxMulGainInline(yawRate, rateGain_);
     // Pitch past +-90 deg: the same attitude is (roll + 180, 180 - pitch,
     // yaw + 180) with |pitch| <= 90 deg.
     if ((int32_t)pitch_ > (int32_t)kAngle90 || (int32_t)pitch_ < -(int32_t)kAngle90) {
@@ -249,29 +315,30 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
         // changes the blend gain by at most that much and leaves the
         // equilibrium (error zero) exact. sin(e) ~ e pulls the right way for
         // any error below 180 deg.
-        const int32_t den = (int32_t)a[1] * sr + (int32_t)a[2] * cr;   // Q14 counts
+        const int32_t den = fxMulSS(a[1], sr) + fxMulSS(a[2], cr);   // Q14 counts
         if (den > 0) {
-            // den / 2^14 in counts (below 2^16 * 1.42: clamped to int16,
-            // which only a reading above 2 g reaches).
-            const int32_t dc = den >> 14;
+            // den / 2^14 in counts, clamped to int16 (only a reading above
+            // 2 g reaches the clamp); floor by a byte move and two shifts.
+            const int32_t dc = (den >> 16) * 4 + (int32_t)((uint16_t)den >> 14);
             const int16_t d16 = dc > INT16_MAX ? INT16_MAX : (int16_t)dc;
-            const int32_t ep = -((int32_t)a[0] * cp) - (int32_t)d16 * sp;
-            pitch_ += (uint32_t)fxMulGain(ep, errGain_);
+            const int32_t ep = -fxMulSS(a[0], cp) - fxMulSS(d16, sp);
+            pitch_ += (uint32_t)fxMulGainInline(ep, errGain_);
         }
         if (cp >= kCos80) {
-            // Divide by cos pitch too: |f_yz| = |f| cos pitch.
-            // er in Q14 counts; (er / 16) * 16 * sec / 2^4 through the
-            // 16x16-bit path (|er / 16| * 16 < 2^30), then the gain for Q10.
-            const int32_t er = (int32_t)a[1] * cr - (int32_t)a[2] * sr;
-            const int32_t erSec = fxMulGain((er >> 4) * 16, sec);        // Q10 counts
-            roll_ += (uint32_t)fxMulGain(erSec, rollErrGain_);
+            // Divide by cos pitch too (|f_yz| = |f| cos pitch): er in Q14
+            // counts times sec in Q12 gives Q10 counts.
+            const int32_t er = fxMulSS(a[1], cr) - fxMulSS(a[2], sr);
+            roll_ += (uint32_t)fxMulGainInline(fxMulGainInline(er, sec), rollErrGain_);
         }
     }
 
     // Stillness: every body rate and the linear acceleration small for
     // stillSamples_ samples in a row. Then track the bias (EMA).
     bool quiet = lin != nullptr && linMax < stillAccel_;
-    for (uint8_t i = 0; i < 3 && quiet; ++i) quiet = absSat(wq8[i]) < stillGyroQ8_;
+    for (uint8_t i = 0; i < 3 && quiet; ++i) {
+        const int16_t m = w[i] < 0 ? (int16_t)-w[i] : w[i];   // w >= -INT16_MAX: clamped above
+        quiet = m < stillGyro_;
+    }
     if (!quiet) {
         stillCount_ = 0;
     } else if (stillCount_ < stillSamples_) {
@@ -286,6 +353,7 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
                 const int32_t d = (int32_t)g[i] * 65536L - bias_q16_[i];
                 bias_q16_[i] += d >> biasShift_;   // arithmetic shift: floor
             }
+            splitBias();
         }
     }
     flags_ = flags;

@@ -119,6 +119,8 @@ public:
     bool still() const { return (flags_ & EST_STILL) != 0; }
 
 private:
+    void splitBias();
+
     // Settings, converted.
     FxGain rateGain_;        // Q10 counts per sample -> binary-angle-32 units
     FxGain errGain_;         // k = T / (tau + T), from a Q14-count tilt error
@@ -126,7 +128,7 @@ private:
     int32_t rejectCounts_;   // linear-acceleration threshold, counts (0: off)
     uint16_t rejectSamples_; // recovery after this many rejected samples
     uint16_t holdSamples_;   // rejection held this many samples after the threshold
-    int32_t stillGyroQ8_;    // stillness threshold, 1/256 count
+    int16_t stillGyro_;      // stillness threshold, counts
     int32_t stillAccel_;     // counts
     uint16_t stillSamples_;
     uint8_t biasShift_;      // EMA of the bias: 2^-biasShift per still sample (0: off)
@@ -134,6 +136,8 @@ private:
     // State.
     uint32_t roll_, pitch_, yaw_;   // 2^32 per turn
     int32_t bias_q16_[3];           // gyro bias, 1/65536 count
+    int16_t biasWhole_[3];          // the bias as whole counts (floor) ...
+    uint8_t biasFrac_[3];           // ... plus this many 1/256 count
     uint8_t frac_[3];               // sigma-delta remainder of the bias, 1/256 count
     uint16_t rejectCount_;
     uint16_t holdCount_;

@@ -55,7 +55,7 @@ int32_t fxMulGain(int32_t a, FxGain g)
     const int32_t t = ph + (int32_t)(pl >> 16);
     const uint8_t s2 = (uint8_t)(g.shift - 16);
     if (s2 >= 32) return 0;                // |t| < 2^31 <= half a unit
-    const int32_t u = t >> (s2 - 1);       // one variable shift (a bit loop on the AVR)
+    const int32_t u = fxShrVar(t, (uint8_t)(s2 - 1));
     return (u >> 1) + (u & 1);
 }
 
@@ -81,13 +81,19 @@ int32_t fxMulQ14(int32_t a, int16_t b)
     const int32_t ph = fxMulSS(hi, b);
     const int32_t pl = fxMulSU(b, lo);
     // Round half up: floor((pl + 2^13) / 2^14); pl + 2^13 cannot overflow
-    // since |lo b| <= 65535 * 32768 < 2^31 - 2^13.
-    const int32_t low = (pl + 8192) >> 14;   // arithmetic shift: floor
-    if (ph > (INT32_MAX >> 2) - 32768 || ph < (INT32_MIN >> 2) + 32768) {
-        // Near the limits (only |b| > 1.0 gets there): the saturating sum.
-        return sumSat64(ph, 2, low);
+    // since |lo b| <= 65535 * 32768 < 2^31 - 2^13. With X = pl + 2^13,
+    // floor(X / 2^14) = 4 floor(X / 2^16) + floor((X mod 2^16) / 2^14): a
+    // byte move and a 2-bit shift instead of a 14-step loop.
+    const int32_t x = pl + 8192;
+    const int32_t xHi = x >> 16;                             // arithmetic: floor
+    const uint8_t xLo = (uint8_t)((uint16_t)x >> 14);        // 0..3
+    const int32_t top = ph + xHi;                            // |.| < 2^31 - 2^16
+    if (top > (INT32_MAX >> 2) || top < (INT32_MIN >> 2)) {
+        // Beyond the int32 range after the factor 4 (only |b| > 1.0 gets
+        // there): the saturating sum.
+        return sumSat64(top, 2, xLo);
     }
-    return ph * 4 + low;
+    return top * 4 + xLo;
 }
 
 int32_t fxMulGain16(int16_t a, FxGain g)

@@ -15,6 +15,7 @@
 #define MPU6050GRAVITY_FIXED_WIDE_H
 
 #include <stdint.h>
+#include "fixed_mul.h"
 
 // A positive gain mant / 2^shift. mant in [32768, 65535] when normalised by
 // fxGainFromRatio (16 significant bits: relative error at most 2^-16 =
@@ -42,6 +43,31 @@ int32_t fxMulGain16(int16_t a, FxGain g);
 // [-32767, 32767] (INT16_MIN is taken as -32767), shift in [16, 62]: the
 // product with |b| rounded half up, negated when b < 0.
 int32_t fxMulS16(int32_t a, int16_t b, uint8_t shift);
+
+// v >> s (arithmetic: floor) for s in [0, 31], by whole bytes first: a
+// variable shift is a loop of one bit per pass on the AVR (about 7 cycles a
+// bit for an int32), a constant shift by 8 is a register move.
+static inline __attribute__((always_inline)) int32_t fxShrVar(int32_t v, uint8_t s)
+{
+    if (s & 16) v >>= 16;
+    if (s & 8) v >>= 8;
+    return v >> (s & 7);
+}
+
+// fxMulGain inlined for the per-sample path: the same result (it calls
+// fxMulGain itself for shift <= 16), without a call, and with the partial
+// products in inline MUL instructions.
+static inline __attribute__((always_inline)) int32_t fxMulGainInline(int32_t a, FxGain g)
+{
+    if (g.shift <= 16) return fxMulGain(a, g);
+    const int16_t hi = (int16_t)((uint32_t)a >> 16);
+    const uint16_t lo = (uint16_t)a;
+    const int32_t t = fxMulSU(hi, g.mant) + (int32_t)(fxMulUU(lo, g.mant) >> 16);
+    const uint8_t s2 = (uint8_t)(g.shift - 16);
+    if (s2 >= 32) return 0;
+    const int32_t u = fxShrVar(t, (uint8_t)(s2 - 1));
+    return (u >> 1) + (u & 1);
+}
 
 // round(a * b / 2^14) for any int32 a and a Q14 factor b (e.g. a sine from
 // fxSinQ14, [-16384, 16384]), halves rounded toward +infinity; saturated at

@@ -88,7 +88,7 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
             vel_[i] = addSat(vel_[i], fxMulGain16(acc[i], velGain_), flags);
         }
         // Semi-implicit Euler: the position takes the updated velocity.
-        pos_[i] = addSat(pos_[i], fxMulGain(vel_[i], posGain_), flags);
+        pos_[i] = addSat(pos_[i], fxMulGainInline(vel_[i], posGain_), flags);
     }
     if (still) flags |= INT_ZERO_VELOCITY;
     flags_ = flags;

@@ -6,7 +6,7 @@
 // Inputs: a PRNG-driven attitude that wanders (rates up to about +-200
 // deg/s, so the kinematics, the wrap of pitch and the accelerometer
 // correction all run), accelerometer readings near 1 g with noise and, one
-// sample in four, a linear acceleration that trips the rejection. Drawn
+// sample in 256, a linear acceleration that trips the rejection. Drawn
 // outside the brackets; results go to a volatile sink.
 #include <math.h>
 #include "fw_support.h"
@@ -98,7 +98,9 @@ int main()
         acc[1] = (int16_t)(((int32_t)sr * cp >> 14) + rndIn(100));
         acc[2] = (int16_t)(((int32_t)cr * cp >> 14) + rndIn(100));
         int32_t lin[3] = {rndIn(300), rndIn(300), rndIn(300)};
-        if ((rnd() & 3) == 0) lin[0] += 4000;
+        // A push now and then: the rejection holds 100 samples after it,
+        // so about a third of the samples run without the accelerometer.
+        if ((rnd() & 255) == 0) lin[0] += 4000;
 
         fw_mark(S_ESTIMATE);
         const uint8_t fl = est.update(acc, gyro, lin);

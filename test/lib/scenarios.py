@@ -1,7 +1,19 @@
 """Scenarios the pipeline tests share, generated (seeded) into build/test-tmp."""
+import math
 import random
 
 import pipeline_run as pr
+
+
+def body_rate(droll, dpitch, dyaw, roll, pitch):
+    """Largest body-axis rate (deg/s) for Euler rates (deg/s) at an attitude:
+    p = roll' - yaw' sin(pitch), q = pitch' cos(roll) + yaw' sin(roll) cos(pitch),
+    r = -pitch' sin(roll) + yaw' cos(roll) cos(pitch)."""
+    r, p = math.radians(roll), math.radians(pitch)
+    wx = droll - dyaw * math.sin(p)
+    wy = dpitch * math.cos(r) + dyaw * math.sin(r) * math.cos(p)
+    wz = -dpitch * math.sin(r) + dyaw * math.cos(r) * math.cos(p)
+    return max(abs(wx), abs(wy), abs(wz))
 
 
 def dynamic_keys():
@@ -15,9 +27,17 @@ def dynamic_keys():
         np_ = rnd.uniform(-50, 50)
         ny = yaw + rnd.uniform(-180, 180)
         rate = rnd.uniform(50, 200)
-        span = max(abs(nr - roll), abs(np_ - pitch), abs(ny - yaw))
-        dt = max(span / rate, 0.05)
-        max_rate = max(max_rate, span / dt)
+        # The duration that keeps the body rate (what the gyro measures, from
+        # the Euler rates) at `rate` at most along the whole segment.
+        dt = 0.05
+        for k in range(21):
+            f = k / 20.0
+            r_, p_ = roll + (nr - roll) * f, pitch + (np_ - pitch) * f
+            w = body_rate((nr - roll), (np_ - pitch), (ny - yaw), r_, p_)
+            dt = max(dt, w / rate)
+        max_rate = max(max_rate, max(body_rate((nr - roll) / dt, (np_ - pitch) / dt, (ny - yaw) / dt,
+                                               roll + (nr - roll) * k / 20.0,
+                                               pitch + (np_ - pitch) * k / 20.0) for k in range(21)))
         t += dt
         roll, pitch, yaw = nr, np_, ny
         keys.append((t, roll, pitch, yaw, 0, 0, 0))

@@ -16,7 +16,7 @@ import scenarios
 
 path, end, max_rate, nkeys = scenarios.dynamic60()
 print("# dynamic: %d keyframes, %.1f s, fastest rotation %.0f deg/s" % (nkeys, end, max_rate))
-check("dynamic: scenario reaches 200 deg/s", 190 <= max_rate <= 200.5, "max rate %.1f" % max_rate)
+check("dynamic: scenario reaches 200 deg/s (body rate)", 190 <= max_rate <= 200.5, "max rate %.1f" % max_rate)
 
 
 def errors(run):

@@ -1,0 +1,128 @@
+// Bit-identity check of the wide products, the estimator and the
+// integrator: the same source runs on the ATmega328P (build/mpusim, UART at
+// 1 Mbaud) and on the host (build/host-filter/filter_vectors_host);
+// test/pipeline/test_filter_identity.py compares the outputs byte for byte.
+//
+// Inputs from a xorshift32 generator in fixed-width types (the same stream on
+// both targets): fxMulGain / fxMulGainInline / fxMulQ14 / fxMulGain16 over
+// the full input ranges and every shift, fxGainFromRatio over random
+// ratios, then 6,000 estimator and integrator steps on a wandering attitude
+// with pushes, stillness and the gimbal region.
+#include <stdint.h>
+#include "mpu6050gravity/estimator.h"
+#include "mpu6050gravity/fixed_wide.h"
+#include "mpu6050gravity/integrator.h"
+
+#ifdef __AVR__
+#include "fw_support.h"
+static void outC(char c) { fw_putc(c); }
+static void outI(int32_t v) { fw_put_i32(v); }
+#else
+#include <stdio.h>
+static void outC(char c) { putchar(c); }
+static void outI(int32_t v) { printf("%ld", (long)v); }
+#endif
+
+static uint32_t g_rng = 0x2545F491UL;
+static uint32_t rnd()
+{
+    g_rng ^= g_rng << 13;
+    g_rng ^= g_rng >> 17;
+    g_rng ^= g_rng << 5;
+    return g_rng;
+}
+
+static void sp(int32_t v)
+{
+    outC(' ');
+    outI(v);
+}
+
+int main()
+{
+#ifdef __AVR__
+    fw_uart_begin(1000000);
+#endif
+    // Products: every shift 0..62, random operands (a full-range int32).
+    for (uint16_t i = 0; i < 3000; ++i) {
+        const int32_t a = (int32_t)rnd();
+        FxGain g;
+        g.mant = (uint16_t)rnd();
+        g.shift = (uint8_t)(i % 63);
+        const int16_t b = (int16_t)rnd();
+        outC('m');
+        sp(fxMulGain(a, g));
+        sp(fxMulGainInline(a, g));
+        sp(fxMulQ14(a, b));
+        sp(fxMulGain16((int16_t)a, g));
+        sp(fxMulS16(a, b, (uint8_t)(16 + i % 47)));
+        outC('\n');
+    }
+    // Gains from ratios.
+    for (uint16_t i = 0; i < 1000; ++i) {
+        const uint64_t num = ((uint64_t)rnd() << (rnd() & 31)) >> (rnd() & 15);
+        const uint32_t den = rnd() >> (rnd() & 31);
+        FxGain g;
+        const bool ok = fxGainFromRatio(num, den, (int8_t)((int16_t)(rnd() & 63) - 32), g);
+        outC('g');
+        sp(ok);
+        sp(g.mant);
+        sp(g.shift);
+        outC('\n');
+    }
+    // Estimator and integrator on a wandering stream.
+    EstimatorSettings es;
+    es.samplePeriod_us = 2000;
+    AngleEstimator est;
+    est.begin(es);
+    const int16_t bias[3] = {37, -12, 5};
+    est.setGyroBias(bias);
+    MotionIntegrator integ;
+    integ.begin(2000, 16384);
+    int16_t gyro[3] = {0, 0, 0};
+    for (uint16_t i = 0; i < 6000; ++i) {
+        const bool quietPhase = (i / 500) % 3 == 2;
+        for (uint8_t j = 0; j < 3; ++j) {
+            if (quietPhase) {
+                gyro[j] = (int16_t)(bias[j] + (int16_t)(rnd() % 21) - 10);
+            } else {
+                int32_t v = (int32_t)gyro[j] + (int32_t)(rnd() % 4001) - 2000;
+                if (v > 32767) v = 32767;
+                if (v < -32768) v = -32768;
+                gyro[j] = (int16_t)v;
+            }
+        }
+        const int16_t sr = fxSinQ14(est.roll()), cr = fxCosQ14(est.roll());
+        const int16_t spp = fxSinQ14(est.pitch()), cp = fxCosQ14(est.pitch());
+        int16_t acc[3];
+        acc[0] = (int16_t)(-spp + (int16_t)(rnd() % 201) - 100);
+        acc[1] = (int16_t)(((int32_t)sr * cp >> 14) + (int16_t)(rnd() % 201) - 100);
+        acc[2] = (int16_t)(((int32_t)cr * cp >> 14) + (int16_t)(rnd() % 201) - 100);
+        int32_t lin[3] = {(int32_t)(rnd() % 401) - 200, (int32_t)(rnd() % 401) - 200,
+                          (int32_t)(rnd() % 401) - 200};
+        if ((rnd() & 127) == 0) lin[(uint8_t)(rnd() % 3)] += 20000;
+        const uint8_t fe = est.update(acc, gyro, (i % 211) ? lin : nullptr);
+        const uint8_t fi = integ.update(lin, est.yaw(), (fe & EST_STILL) != 0);
+        outC('e');
+        sp((int32_t)est.roll32());
+        sp((int32_t)est.pitch32());
+        sp((int32_t)est.yaw32());
+        sp(fe);
+        sp(est.gyroBias_q8(0));
+        sp(integ.velocity_um_s(0));
+        sp(integ.position_um(1));
+        sp(integ.accelWorld(2));
+        sp(fi);
+        outC('\n');
+    }
+    outC('d');
+    outC('o');
+    outC('n');
+    outC('e');
+    outC('\n');
+#ifdef __AVR__
+    fw_stop();
+#else
+    return 0;
+#endif
+}
