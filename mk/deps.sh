@@ -5,7 +5,7 @@
 set -eu
 PKGS="gcc-avr avr-libc binutils-avr simavr libsimavr-dev libelf-dev pkg-config
       arduino-core-avr arduino-builder arduino-ctags avrdude
-      g++ make python3 gnuplot-nox doxygen zip unzip clang"
+      g++ make python3 gnuplot-nox doxygen zip unzip clang libclang-rt-14-dev"
 missing=""
 for p in $PKGS; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \

@@ -110,6 +110,33 @@ static bool parseAngle(long line, int col, const std::string &f, bangle_t &out)
     return true;
 }
 
+// One data row "ax,ay,az,alpha_deg,beta_deg,mu_deg" (no line end): the three
+// counts and the three binary angles, or false after printing
+// "gc-eval: line N: <what>" on stderr.
+static bool parseRow(long lineNo, const std::string &line, int16_t a[3], bangle_t ang[3])
+{
+    std::vector<std::string> fields;
+    size_t start = 0;
+    for (;;) {
+        const size_t comma = line.find(',', start);
+        fields.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    if (fields.size() != 6) {
+        char buf[96];
+        snprintf(buf, sizeof buf, "%zu fields, expected 6 (ax,ay,az,alpha_deg,beta_deg,mu_deg)",
+                 fields.size());
+        return fail(lineNo, buf);
+    }
+    for (auto &f : fields) trim(f);
+    for (int i = 0; i < 3; ++i)
+        if (!parseCount(lineNo, i + 1, fields[i], a[i])) return false;
+    for (int i = 0; i < 3; ++i)
+        if (!parseAngle(lineNo, i + 4, fields[i + 3], ang[i])) return false;
+    return true;
+}
+
 int main(int argc, char **argv)
 {
     GcMode mode = GcMode::Paper;
@@ -151,28 +178,9 @@ int main(int argc, char **argv)
             if (h == kHeader) continue;
         }
         if (line.empty()) return fail(lineNo, "empty line") ? 0 : 1;
-        std::vector<std::string> fields;
-        size_t start = 0;
-        for (;;) {
-            const size_t comma = line.find(',', start);
-            fields.push_back(line.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-            if (comma == std::string::npos) break;
-            start = comma + 1;
-        }
-        if (fields.size() != 6) {
-            char buf[96];
-            snprintf(buf, sizeof buf, "%zu fields, expected 6 (ax,ay,az,alpha_deg,beta_deg,mu_deg)",
-                     fields.size());
-            fail(lineNo, buf);
-            return 1;
-        }
-        for (auto &f : fields) trim(f);
         int16_t a[3];
         bangle_t ang[3];
-        for (int i = 0; i < 3; ++i)
-            if (!parseCount(lineNo, i + 1, fields[i], a[i])) return 1;
-        for (int i = 0; i < 3; ++i)
-            if (!parseAngle(lineNo, i + 4, fields[i + 3], ang[i])) return 1;
+        if (!parseRow(lineNo, line, a, ang)) return 1;
         GcResult r;
         const uint8_t flags = gcCompensate(r, mode, a[0], a[1], a[2], ang[0], ang[1], ang[2], 16384);
         char buf[96];
