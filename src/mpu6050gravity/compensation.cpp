@@ -675,23 +675,6 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear)
     return 0;
 }
 
-// a * (+-m) for an int16 a and a Q15 magnitude m in [0, 32768] with its
-// sign: exact, |result| <= 2^30.
-static inline __attribute__((always_inline)) int32_t mulSigned(int16_t a, uint16_t m, bool negative)
-{
-    const int32_t p = fxMulSU(a, m);
-    return negative ? -p : p;
-}
-
-// floor((v + 2^14) / 2^15) of a value given modulo 2^32 whose true value
-// lies in [-2^31, 2^31): the high word times 2 plus bit 15 (byte moves;
-// uint32 -> int16 and int32 conversions modulo 2^16 / 2^32, GCC).
-static int32_t roundQ15(uint32_t v)
-{
-    v += 0x4000UL;
-    return (int32_t)(int16_t)(uint16_t)(v >> 16) * 2 + (uint8_t)((uint8_t)(v >> 8) >> 7);
-}
-
 // Exact mode without forming the matrix: level = Ry(pitch) Rx(roll) f, with
 // E as in computeExact, factored through w = sa fy + ca fz:
 //   level.x = cb fx - sb w,  level.y = ca fy - sa fz,  level.z = sb fx + cb w
@@ -700,6 +683,193 @@ static int32_t roundQ15(uint32_t v)
 // h = w17 >> 1 in int16), so sb w17 = 2 sb h + l sb stays a 16x16 product;
 // that rounding adds at most 0.5 count. The sums are formed modulo 2^32:
 // each true value is within 2^31 (|level| <= |f| < 2^16 counts).
+// m = (sa, ca, sb, cb) magnitudes, neg bit 0..3 = their signs.
+#ifdef __AVR__
+// In assembly: the C form below spent most of its 900 cycles on the signs
+// and register moves. Same arithmetic, step for step (bit-identical).
+extern "C" void fx_gc_level(const int16_t *f, const uint16_t *m, uint8_t neg, int32_t *out);
+
+// P (r27:r24) = F (signed, r16..r21 pair) times m at Z+MOFF (unsigned, into
+// r22:r23), negated when bit NEGBIT of r11 is set. r10 is zero.
+#define GC_SPROD(FL, FH, MOFF, NEGBIT)                                          \
+    "ldd  r22, Z+" MOFF "\n\t"                                                \
+    "ldd  r23, Z+" MOFF "+1\n\t"                                              \
+    "mul  " FL ", r22\n\t"                                                    \
+    "movw r24, r0\n\t"                                                        \
+    "mulsu " FH ", r23\n\t"                                                   \
+    "movw r26, r0\n\t"                                                        \
+    "mul  " FL ", r23\n\t"                                                    \
+    "add  r25, r0\n\t"                                                        \
+    "adc  r26, r1\n\t"                                                        \
+    "adc  r27, r10\n\t"                                                       \
+    "mulsu " FH ", r22\n\t"                                                   \
+    "sbc  r27, r10\n\t"                                                       \
+    "add  r25, r0\n\t"                                                        \
+    "adc  r26, r1\n\t"                                                        \
+    "adc  r27, r10\n\t"                                                       \
+    "sbrs r11, " NEGBIT "\n\t"                                                \
+    "rjmp 1f\n\t"                                                             \
+    "com  r27\n\t"                                                            \
+    "com  r26\n\t"                                                            \
+    "com  r25\n\t"                                                            \
+    "neg  r24\n\t"                                                            \
+    "sbci r25, 0xFF\n\t"                                                      \
+    "sbci r26, 0xFF\n\t"                                                      \
+    "sbci r27, 0xFF\n"                                                        \
+    "1:\n\t"
+
+#define GC_ACC_SET "movw r12, r24\n\t" "movw r14, r26\n\t"
+#define GC_ACC_ADD "add  r12, r24\n\t" "adc  r13, r25\n\t" "adc  r14, r26\n\t" "adc  r15, r27\n\t"
+#define GC_ACC_SUB "sub  r12, r24\n\t" "sbc  r13, r25\n\t" "sbc  r14, r26\n\t" "sbc  r15, r27\n\t"
+#define GC_P_TWICE "lsl  r24\n\t" "rol  r25\n\t" "rol  r26\n\t" "rol  r27\n\t"
+// P = the magnitude at Z+MOFF as an int32 (0..32768).
+#define GC_P_MAG(MOFF)                                                          \
+    "ldd  r24, Z+" MOFF "\n\t"                                                \
+    "ldd  r25, Z+" MOFF "+1\n\t"                                              \
+    "clr  r26\n\t"                                                            \
+    "clr  r27\n\t"
+
+// floor((acc + 2^14) / 2^15): bytes r14, r15, r25 and sign r24.
+#define GC_ROUND15                                                              \
+    "ldi  r24, 0x40\n\t"                                                      \
+    "add  r13, r24\n\t"                                                       \
+    "adc  r14, r10\n\t"                                                       \
+    "adc  r15, r10\n\t"                                                       \
+    "clr  r25\n\t"                                                            \
+    "sbrc r15, 7\n\t"                                                         \
+    "com  r25\n\t"                                                            \
+    "lsl  r13\n\t"                                                            \
+    "rol  r14\n\t"                                                            \
+    "rol  r15\n\t"                                                            \
+    "rol  r25\n\t"                                                            \
+    "clr  r24\n\t"                                                            \
+    "sbrc r25, 7\n\t"                                                         \
+    "com  r24\n\t"
+
+#define GC_STORE(OFF)                                                           \
+    "std  Y+" OFF ", r14\n\t"                                                 \
+    "std  Y+" OFF "+1, r15\n\t"                                               \
+    "std  Y+" OFF "+2, r25\n\t"                                               \
+    "std  Y+" OFF "+3, r24\n\t"
+
+__asm__(".section .text.fx_gc_level,\"ax\",@progbits\n\t"
+        ".global fx_gc_level\n\t"
+        ".type fx_gc_level, @function\n"
+        "fx_gc_level:\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "clr  r10\n\t"
+        "mov  r11, r20\n\t"            // sign bits
+        "movw r28, r18\n\t"            // Y = out
+        "movw r30, r22\n\t"            // Z = m
+        "movw r26, r24\n\t"            // X = f: fx r17:r16, fy r19:r18, fz r21:r20
+        "ld   r16, X+\n\t"
+        "ld   r17, X+\n\t"
+        "ld   r18, X+\n\t"
+        "ld   r19, X+\n\t"
+        "ld   r20, X+\n\t"
+        "ld   r21, X\n\t"
+        // level.y = round(ca fy - sa fz)
+        GC_SPROD("r18", "r19", "2", "1")
+        GC_ACC_SET
+        GC_SPROD("r20", "r21", "0", "0")
+        GC_ACC_SUB
+        GC_ROUND15
+        GC_STORE("4")
+        // w17 = round(sa fy + ca fz); T = its bit 0, h = w17 >> 1 in r19:r18
+        GC_SPROD("r18", "r19", "0", "0")
+        GC_ACC_SET
+        GC_SPROD("r20", "r21", "2", "1")
+        GC_ACC_ADD
+        GC_ROUND15
+        "bst  r14, 0\n\t"
+        "asr  r25\n\t"
+        "ror  r15\n\t"
+        "ror  r14\n\t"
+        "movw r18, r14\n\t"
+        // level.x = round(cb fx - (2 sb h + l sb))
+        GC_SPROD("r16", "r17", "6", "3")
+        GC_ACC_SET
+        GC_SPROD("r18", "r19", "4", "2")
+        GC_P_TWICE
+        GC_ACC_SUB
+        "brtc 2f\n\t"
+        GC_P_MAG("4")
+        "sbrc r11, 2\n\t"
+        "rjmp 3f\n\t"
+        GC_ACC_SUB
+        "rjmp 2f\n"
+        "3:\n\t"
+        GC_ACC_ADD
+        "2:\n\t"
+        GC_ROUND15
+        GC_STORE("0")
+        // level.z = round(sb fx + (2 cb h + l cb))
+        GC_SPROD("r16", "r17", "4", "2")
+        GC_ACC_SET
+        GC_SPROD("r18", "r19", "6", "3")
+        GC_P_TWICE
+        GC_ACC_ADD
+        "brtc 2f\n\t"
+        GC_P_MAG("6")
+        "sbrc r11, 3\n\t"
+        "rjmp 3f\n\t"
+        GC_ACC_ADD
+        "rjmp 2f\n"
+        "3:\n\t"
+        GC_ACC_SUB
+        "2:\n\t"
+        GC_ROUND15
+        GC_STORE("8")
+        "clr  r1\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "pop  r15\n\t"
+        "pop  r14\n\t"
+        "pop  r13\n\t"
+        "pop  r12\n\t"
+        "pop  r11\n\t"
+        "pop  r10\n\t"
+        "ret\n\t"
+        ".size fx_gc_level, .-fx_gc_level\n\t"
+        ".text\n");
+
+static void levelExact(GcVector &out, int16_t fx, int16_t fy, int16_t fz, bangle_t alpha,
+                       bangle_t beta)
+{
+    uint16_t m[4];
+    const uint8_t neg = (uint8_t)(fxSinCosMag(alpha, m[0], m[1]) | (fxSinCosMag(beta, m[2], m[3]) << 2));
+    const int16_t f[3] = {fx, fy, fz};
+    fx_gc_level(f, m, neg, &out.x);   // x, y, z: three consecutive int32
+}
+#else
+// a * (+-m) for an int16 a and a Q15 magnitude m in [0, 32768] with its
+// sign: exact, |result| <= 2^30.
+static int32_t mulSigned(int16_t a, uint16_t m, bool negative)
+{
+    const int32_t p = fxMulSU(a, m);
+    return negative ? -p : p;
+}
+
+// floor((v + 2^14) / 2^15) of a value given modulo 2^32 whose true value
+// lies in [-2^31, 2^31): the high word times 2 plus bit 15 (uint32 -> int16
+// and int32 conversions modulo 2^16 / 2^32, GCC).
+static int32_t roundQ15(uint32_t v)
+{
+    v += 0x4000UL;
+    return (int32_t)(int16_t)(uint16_t)(v >> 16) * 2 + (uint8_t)((uint8_t)(v >> 8) >> 7);
+}
+
 static void levelExact(GcVector &out, int16_t fx, int16_t fy, int16_t fz, bangle_t alpha,
                        bangle_t beta)
 {
@@ -713,28 +883,43 @@ static void levelExact(GcVector &out, int16_t fx, int16_t fy, int16_t fz, bangle
     const int16_t h = (int16_t)(w17 >> 1);            // arithmetic shift (GCC): floor
     const bool l = (w17 & 1) != 0;
     // sb w17 and cb w17 as 2 (s h) + l s.
-    const uint32_t sbw = (uint32_t)mulSigned(h, sb, nsb) * 2u + (l ? (uint32_t)(nsb ? -(int32_t)sb : (int32_t)sb) : 0u);
-    const uint32_t cbw = (uint32_t)mulSigned(h, cb, ncb) * 2u + (l ? (uint32_t)(ncb ? -(int32_t)cb : (int32_t)cb) : 0u);
+    const uint32_t sbw = (uint32_t)mulSigned(h, sb, nsb) * 2u +
+                         (l ? (uint32_t)(nsb ? -(int32_t)sb : (int32_t)sb) : 0u);
+    const uint32_t cbw = (uint32_t)mulSigned(h, cb, ncb) * 2u +
+                         (l ? (uint32_t)(ncb ? -(int32_t)cb : (int32_t)cb) : 0u);
     // Ry: x = cb fx - sb w, z = sb fx + cb w.
     out.x = roundQ15((uint32_t)mulSigned(fx, cb, ncb) - sbw);
     out.z = roundQ15((uint32_t)mulSigned(fx, sb, nsb) + cbw);
+}
+#endif
+
+// The end of gcCompensate: linear = (sum.x, sum.y, sum.z - lsbPerG) as
+// gcLinear, written out (a call and a struct copy cost more than the
+// subtraction), and the flags.
+static inline uint8_t finish(GcResult &out, int16_t lsbPerG, uint8_t flags)
+{
+    out.linear.x = out.sum.x;
+    out.linear.y = out.sum.y;
+    int32_t z = out.sum.z;
+    if (lsbPerG > 0) z -= lsbPerG;
+    else flags |= GC_BAD_SCALE;
+    out.linear.z = z;
+    out.flags = flags;
+    return flags;
 }
 
 uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                      bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
 {
-    uint8_t flags;
+    uint8_t flags = 0;
     if (mode == GcMode::Exact) {
         levelExact(out.sum, ax, ay, az, alpha, beta);
-        flags = 0;
     } else {
         GcMatrix mat;
         flags = computePaper(mat, alpha, beta, mu);
         gcApply(mat, ax, ay, az, out.sum);
     }
-    flags |= gcLinear(out.sum, lsbPerG, out.linear);
-    out.flags = flags;
-    return flags;
+    return finish(out, lsbPerG, flags);
 }
 
 // round(g * m / 2^15) with the sign applied afterwards, for g in [1, 32767]
