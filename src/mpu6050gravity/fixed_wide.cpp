@@ -102,7 +102,7 @@ int32_t fxMulGain16(int16_t a, FxGain g)
     const int32_t p = fxMulSU(a, g.mant);
     if (g.shift == 0) return p;
     if (g.shift >= 32) return 0;
-    const int32_t u = p >> (g.shift - 1);
+    const int32_t u = fxShrVar(p, (uint8_t)(g.shift - 1));
     return (u >> 1) + (u & 1);
 }
 

@@ -4,12 +4,38 @@
 
 namespace {
 
-int32_t addSat(int32_t a, int32_t b, uint8_t &flags)
+// a + b saturated at the int32 limits, INT_SATURATED in flags when it is.
+inline int32_t addSat(int32_t a, int32_t b, uint8_t &flags)
 {
-    uint8_t sat = 0;
-    const int32_t r = fxAddSat32(a, b, sat);
-    if (sat) flags |= INT_SATURATED;
+    int32_t r;
+    if (__builtin_add_overflow(a, b, &r)) {
+        flags |= INT_SATURATED;
+        return a < 0 ? INT32_MIN : INT32_MAX;
+    }
     return r;
+}
+
+// v clamped to int16, INT_SATURATED in flags when it is.
+inline int16_t sat16(int32_t v, uint8_t &flags)
+{
+    if (v > INT16_MAX) {
+        flags |= INT_SATURATED;
+        return INT16_MAX;
+    }
+    if (v < INT16_MIN) {
+        flags |= INT_SATURATED;
+        return INT16_MIN;
+    }
+    return (int16_t)v;
+}
+
+// round(v / 2^14) (halves up) for |v| < 2^31 - 2^13: a byte move and a
+// 2-bit shift instead of a 14-step loop (floor(x / 2^14) = 4 floor(x / 2^16)
+// + floor((x mod 2^16) / 2^14)).
+inline int32_t roundQ14(int32_t v)
+{
+    const int32_t x = v + 8192;
+    return (x >> 16) * 4 + (int32_t)((uint16_t)x >> 14);
 }
 
 int32_t divRound1000(int32_t v)
@@ -55,14 +81,9 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     // The horizontal components as 16-bit counts (+-2 g at the +-2 g range,
     // where the sensor's own axes saturate; clamped and flagged beyond), so
     // the turn below is four 16x16-bit products.
-    int16_t lx, ly, lz;
-    {
-        uint8_t sat = 0;
-        lx = fxSat16(lin[0], sat);
-        ly = fxSat16(lin[1], sat);
-        lz = fxSat16(lin[2], sat);
-        if (sat) flags |= INT_SATURATED;
-    }
+    const int16_t lx = sat16(lin[0], flags);
+    const int16_t ly = sat16(lin[1], flags);
+    const int16_t lz = sat16(lin[2], flags);
     // Levelled frame to world: turn by the heading, Rz(yaw). One table walk
     // gives |sin| and |cos| in Q15 (fxSinCosMag).
     uint16_t sm, cm;
@@ -70,15 +91,11 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     // Q15 magnitudes up to 32768 do not fit int16: halve them (Q14).
     const int16_t sy = (int16_t)((neg & FX_SIN_NEGATIVE) ? -(int16_t)((sm + 1u) >> 1) : (int16_t)((sm + 1u) >> 1));
     const int16_t cy = (int16_t)((neg & FX_COS_NEGATIVE) ? -(int16_t)((cm + 1u) >> 1) : (int16_t)((cm + 1u) >> 1));
-    // Q14 products rounded back to counts: (v + 2^13) >> 14 (floor).
+    // Q14 products rounded back to counts (|sum| <= 2^30: no overflow).
     int16_t acc[3];
-    {
-        uint8_t sat = 0;
-        acc[0] = fxSat16((fxMulSS(lx, cy) - fxMulSS(ly, sy) + 8192) >> 14, sat);
-        acc[1] = fxSat16((fxMulSS(lx, sy) + fxMulSS(ly, cy) + 8192) >> 14, sat);
-        acc[2] = lz;
-        if (sat) flags |= INT_SATURATED;
-    }
+    acc[0] = sat16(roundQ14(fxMulSS(lx, cy) - fxMulSS(ly, sy)), flags);
+    acc[1] = sat16(roundQ14(fxMulSS(lx, sy) + fxMulSS(ly, cy)), flags);
+    acc[2] = lz;
 
     for (uint8_t i = 0; i < 3; ++i) {
         accWorld_[i] = acc[i];
