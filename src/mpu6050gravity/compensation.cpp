@@ -685,9 +685,9 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear)
 // each true value is within 2^31 (|level| <= |f| < 2^16 counts).
 // m = (sa, ca, sb, cb) magnitudes, neg bit 0..3 = their signs.
 #ifdef __AVR__
-// In assembly: the C form below spent most of its 900 cycles on the signs
-// and register moves. Same arithmetic, step for step (bit-identical).
-extern "C" void fx_gc_level(const int16_t *f, const uint16_t *m, uint8_t neg, int32_t *out);
+// In assembly: the C form below spent most of its 900 cycles on the signs,
+// register saves and moves. Same arithmetic, step for step (bit-identical);
+// the offsets below follow GcResult: sum at 0, linear at 12, flags at 24.
 
 // P (r27:r24) = F (signed, r16..r21 pair) times m at Z+MOFF (unsigned, into
 // r22:r23), negated when bit NEGBIT of r11 is set. r10 is zero.
@@ -752,10 +752,70 @@ extern "C" void fx_gc_level(const int16_t *f, const uint16_t *m, uint8_t neg, in
     "std  Y+" OFF "+2, r25\n\t"                                               \
     "std  Y+" OFF "+3, r24\n\t"
 
-__asm__(".section .text.fx_gc_level,\"ax\",@progbits\n\t"
-        ".global fx_gc_level\n\t"
-        ".type fx_gc_level, @function\n"
-        "fx_gc_level:\n\t"
+// The levelling itself: f = (fx r17:r16, fy r19:r18, fz r21:r20), m at Z,
+// sign bits in r11, r10 = 0; level.x, .y, .z to Y+0, Y+4, Y+8.
+#define GC_LEVEL_CORE \
+        GC_SPROD("r18", "r19", "2", "1") \
+        GC_ACC_SET \
+        GC_SPROD("r20", "r21", "0", "0") \
+        GC_ACC_SUB \
+        GC_ROUND15 \
+        GC_STORE("4") \
+        GC_SPROD("r18", "r19", "0", "0") \
+        GC_ACC_SET \
+        GC_SPROD("r20", "r21", "2", "1") \
+        GC_ACC_ADD \
+        GC_ROUND15 \
+        "bst  r14, 0\n\t" \
+        "asr  r25\n\t" \
+        "ror  r15\n\t" \
+        "ror  r14\n\t" \
+        "movw r18, r14\n\t" \
+        GC_SPROD("r16", "r17", "6", "3") \
+        GC_ACC_SET \
+        GC_SPROD("r18", "r19", "4", "2") \
+        GC_P_TWICE \
+        GC_ACC_SUB \
+        "brtc 2f\n\t" \
+        GC_P_MAG("4") \
+        "sbrc r11, 2\n\t" \
+        "rjmp 3f\n\t" \
+        GC_ACC_SUB \
+        "rjmp 2f\n" \
+        "3:\n\t" \
+        GC_ACC_ADD \
+        "2:\n\t" \
+        GC_ROUND15 \
+        GC_STORE("0") \
+        GC_SPROD("r16", "r17", "4", "2") \
+        GC_ACC_SET \
+        GC_SPROD("r18", "r19", "6", "3") \
+        GC_P_TWICE \
+        GC_ACC_ADD \
+        "brtc 2f\n\t" \
+        GC_P_MAG("6") \
+        "sbrc r11, 3\n\t" \
+        "rjmp 3f\n\t" \
+        GC_ACC_ADD \
+        "rjmp 2f\n" \
+        "3:\n\t" \
+        GC_ACC_SUB \
+        "2:\n\t" \
+        GC_ROUND15 \
+        GC_STORE("8")
+
+// gcCompensate in Exact mode, in assembly, with gcCompensate's own argument
+// registers (out r25:r24, mode r22, ax r21:r20, ay r19:r18, az r17:r16,
+// alpha r15:r14, beta r13:r12, mu r11:r10, lsbPerG r9:r8), so that
+// gcCompensate reaches it by a jump. out->sum holds f and out->linear the
+// four magnitudes until they are overwritten (no stack frame).
+extern "C" uint8_t fx_gc_exact(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
+                               bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG);
+
+__asm__(".section .text.fx_gc_exact,\"ax\",@progbits\n\t"
+        ".global fx_gc_exact\n\t"
+        ".type fx_gc_exact, @function\n"
+        "fx_gc_exact:\n\t"
         "push r10\n\t"
         "push r11\n\t"
         "push r12\n\t"
@@ -766,70 +826,85 @@ __asm__(".section .text.fx_gc_level,\"ax\",@progbits\n\t"
         "push r17\n\t"
         "push r28\n\t"
         "push r29\n\t"
+        "movw r28, r24\n\t"            // Y = out
+        "std  Y+0, r20\n\t"            // f = (ax, ay, az) in out->sum
+        "std  Y+1, r21\n\t"
+        "std  Y+2, r18\n\t"
+        "std  Y+3, r19\n\t"
+        "std  Y+4, r16\n\t"
+        "std  Y+5, r17\n\t"
+        // fxSinCosMag(alpha, sa, ca), fxSinCosMag(beta, sb, cb) into
+        // out->linear (Y+12..19); it keeps r2..r17 and Y.
+        "movw r24, r14\n\t"
+        "movw r22, r28\n\t"
+        "subi r22, -12\n\t"
+        "sbci r23, -1\n\t"
+        "movw r20, r28\n\t"
+        "subi r20, -14\n\t"
+        "sbci r21, -1\n\t"
+        "call _Z11fxSinCosMagiRjS_\n\t"
+        "mov  r11, r24\n\t"
+        "movw r24, r12\n\t"
+        "movw r22, r28\n\t"
+        "subi r22, -16\n\t"
+        "sbci r23, -1\n\t"
+        "movw r20, r28\n\t"
+        "subi r20, -18\n\t"
+        "sbci r21, -1\n\t"
+        "call _Z11fxSinCosMagiRjS_\n\t"
+        "lsl  r24\n\t"
+        "lsl  r24\n\t"
+        "or   r11, r24\n\t"            // sign bits: sa, ca, sb, cb
         "clr  r10\n\t"
-        "mov  r11, r20\n\t"            // sign bits
-        "movw r28, r18\n\t"            // Y = out
-        "movw r30, r22\n\t"            // Z = m
-        "movw r26, r24\n\t"            // X = f: fx r17:r16, fy r19:r18, fz r21:r20
-        "ld   r16, X+\n\t"
-        "ld   r17, X+\n\t"
-        "ld   r18, X+\n\t"
-        "ld   r19, X+\n\t"
-        "ld   r20, X+\n\t"
-        "ld   r21, X\n\t"
-        // level.y = round(ca fy - sa fz)
-        GC_SPROD("r18", "r19", "2", "1")
-        GC_ACC_SET
-        GC_SPROD("r20", "r21", "0", "0")
-        GC_ACC_SUB
-        GC_ROUND15
-        GC_STORE("4")
-        // w17 = round(sa fy + ca fz); T = its bit 0, h = w17 >> 1 in r19:r18
-        GC_SPROD("r18", "r19", "0", "0")
-        GC_ACC_SET
-        GC_SPROD("r20", "r21", "2", "1")
-        GC_ACC_ADD
-        GC_ROUND15
-        "bst  r14, 0\n\t"
-        "asr  r25\n\t"
-        "ror  r15\n\t"
-        "ror  r14\n\t"
-        "movw r18, r14\n\t"
-        // level.x = round(cb fx - (2 sb h + l sb))
-        GC_SPROD("r16", "r17", "6", "3")
-        GC_ACC_SET
-        GC_SPROD("r18", "r19", "4", "2")
-        GC_P_TWICE
-        GC_ACC_SUB
-        "brtc 2f\n\t"
-        GC_P_MAG("4")
-        "sbrc r11, 2\n\t"
-        "rjmp 3f\n\t"
-        GC_ACC_SUB
-        "rjmp 2f\n"
-        "3:\n\t"
-        GC_ACC_ADD
-        "2:\n\t"
-        GC_ROUND15
-        GC_STORE("0")
-        // level.z = round(sb fx + (2 cb h + l cb))
-        GC_SPROD("r16", "r17", "4", "2")
-        GC_ACC_SET
-        GC_SPROD("r18", "r19", "6", "3")
-        GC_P_TWICE
-        GC_ACC_ADD
-        "brtc 2f\n\t"
-        GC_P_MAG("6")
-        "sbrc r11, 3\n\t"
-        "rjmp 3f\n\t"
-        GC_ACC_ADD
-        "rjmp 2f\n"
-        "3:\n\t"
-        GC_ACC_SUB
-        "2:\n\t"
-        GC_ROUND15
-        GC_STORE("8")
+        "ldd  r16, Y+0\n\t"
+        "ldd  r17, Y+1\n\t"
+        "ldd  r18, Y+2\n\t"
+        "ldd  r19, Y+3\n\t"
+        "ldd  r20, Y+4\n\t"
+        "ldd  r21, Y+5\n\t"
+        "movw r30, r28\n\t"
+        "adiw r30, 12\n\t"             // Z = m
+        GC_LEVEL_CORE
         "clr  r1\n\t"
+        // linear = (x, y, z - lsbPerG); lsbPerG <= 0: GC_BAD_SCALE, z kept.
+        "ldd  r24, Y+0\n\t"
+        "std  Y+12, r24\n\t"
+        "ldd  r24, Y+1\n\t"
+        "std  Y+13, r24\n\t"
+        "ldd  r24, Y+2\n\t"
+        "std  Y+14, r24\n\t"
+        "ldd  r24, Y+3\n\t"
+        "std  Y+15, r24\n\t"
+        "ldd  r24, Y+4\n\t"
+        "std  Y+16, r24\n\t"
+        "ldd  r24, Y+5\n\t"
+        "std  Y+17, r24\n\t"
+        "ldd  r24, Y+6\n\t"
+        "std  Y+18, r24\n\t"
+        "ldd  r24, Y+7\n\t"
+        "std  Y+19, r24\n\t"
+        "ldd  r24, Y+8\n\t"
+        "ldd  r25, Y+9\n\t"
+        "ldd  r26, Y+10\n\t"
+        "ldd  r27, Y+11\n\t"
+        "clr  r18\n\t"
+        "cp   r1, r8\n\t"
+        "cpc  r1, r9\n\t"
+        "brge 8f\n\t"
+        "sub  r24, r8\n\t"
+        "sbc  r25, r9\n\t"
+        "sbc  r26, r1\n\t"
+        "sbc  r27, r1\n\t"
+        "rjmp 9f\n"
+        "8:\n\t"
+        "ldi  r18, 0x10\n"             // GC_BAD_SCALE
+        "9:\n\t"
+        "std  Y+20, r24\n\t"
+        "std  Y+21, r25\n\t"
+        "std  Y+22, r26\n\t"
+        "std  Y+23, r27\n\t"
+        "std  Y+24, r18\n\t"           // out->flags
+        "mov  r24, r18\n\t"
         "pop  r29\n\t"
         "pop  r28\n\t"
         "pop  r17\n\t"
@@ -841,17 +916,9 @@ __asm__(".section .text.fx_gc_level,\"ax\",@progbits\n\t"
         "pop  r11\n\t"
         "pop  r10\n\t"
         "ret\n\t"
-        ".size fx_gc_level, .-fx_gc_level\n\t"
+        ".size fx_gc_exact, .-fx_gc_exact\n\t"
         ".text\n");
 
-static void levelExact(GcVector &out, int16_t fx, int16_t fy, int16_t fz, bangle_t alpha,
-                       bangle_t beta)
-{
-    uint16_t m[4];
-    const uint8_t neg = (uint8_t)(fxSinCosMag(alpha, m[0], m[1]) | (fxSinCosMag(beta, m[2], m[3]) << 2));
-    const int16_t f[3] = {fx, fy, fz};
-    fx_gc_level(f, m, neg, &out.x);   // x, y, z: three consecutive int32
-}
 #else
 // a * (+-m) for an int16 a and a Q15 magnitude m in [0, 32768] with its
 // sign: exact, |result| <= 2^30.
@@ -908,19 +975,50 @@ static inline uint8_t finish(GcResult &out, int16_t lsbPerG, uint8_t flags)
     return flags;
 }
 
+// gcCompensate in Paper mode.
+#ifdef __AVR__
+// Same argument list as gcCompensate, under a fixed assembler name: the
+// dispatcher below jumps to it with the arguments untouched.
+static uint8_t compensatePaper(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
+                               bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
+    __asm__("fx_gc_paper") __attribute__((used, noinline));
+#endif
+static uint8_t compensatePaper(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
+                               bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
+{
+    (void)mode;
+    GcMatrix mat;
+    const uint8_t flags = computePaper(mat, alpha, beta, mu);
+    gcApply(mat, ax, ay, az, out.sum);
+    return finish(out, lsbPerG, flags);
+}
+
+#ifdef __AVR__
+// gcCompensate: a two-way jump on mode (r22) with every argument left in
+// place (avr-gcc 5.4 would not turn these calls into jumps: it saved and
+// moved all nine arguments first, about 60 cycles).
+__asm__(".section .text._Z12gcCompensateR8GcResult6GcModeiiiiiii,\"ax\",@progbits\n\t"
+        ".global _Z12gcCompensateR8GcResult6GcModeiiiiiii\n\t"
+        ".type _Z12gcCompensateR8GcResult6GcModeiiiiiii, @function\n"
+        "_Z12gcCompensateR8GcResult6GcModeiiiiiii:\n\t"
+        "cpi  r22, 1\n\t"   // GcMode::Exact
+        "brne 1f\n\t"
+        "jmp  fx_gc_exact\n"
+        "1:\n\t"
+        "jmp  fx_gc_paper\n\t"
+        ".size _Z12gcCompensateR8GcResult6GcModeiiiiiii, .-_Z12gcCompensateR8GcResult6GcModeiiiiiii\n\t"
+        ".text\n");
+#else
 uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                      bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
 {
-    uint8_t flags = 0;
     if (mode == GcMode::Exact) {
         levelExact(out.sum, ax, ay, az, alpha, beta);
-    } else {
-        GcMatrix mat;
-        flags = computePaper(mat, alpha, beta, mu);
-        gcApply(mat, ax, ay, az, out.sum);
+        return finish(out, lsbPerG, 0);
     }
-    return finish(out, lsbPerG, flags);
+    return compensatePaper(out, mode, ax, ay, az, alpha, beta, mu, lsbPerG);
 }
+#endif
 
 // round(g * m / 2^15) with the sign applied afterwards, for g in [1, 32767]
 // and a Q15 magnitude m in [0, 32768] (halves away from zero).
