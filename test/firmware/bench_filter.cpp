@@ -58,7 +58,32 @@ static void __attribute__((noinline)) floatFilter(FloatFilter &f, const int16_t 
     f.yaw += g[2] * toRad * dt;
 }
 
-enum : uint8_t { S_EMPTY = 1, S_ESTIMATE, S_INTEGRATE, S_ESTIMATE_FLOAT };
+// The whole per-sample pipeline as peers write it in float: the filter
+// above, then (28)-(30) in tan form with alpha = roll, beta = -pitch,
+// mu = 0, gravity removed from z_sum, and velocity and position integrated.
+// The baseline for "pipeline" (test/firmware/bench_pipeline.cpp).
+struct FloatPipeline {
+    FloatFilter f;
+    float v[3], x[3];
+};
+static void __attribute__((noinline)) floatPipeline(FloatPipeline &p, const int16_t a[3],
+                                                    const int16_t g[3])
+{
+    floatFilter(p.f, a, g);
+    const float ax = a[0] / 16384.0f, ay = a[1] / 16384.0f, az = a[2] / 16384.0f;
+    const float ta = tan(p.f.roll), tb = tan(-p.f.pitch);
+    const float dx = sqrt(1.0f + tb * tb), dy = sqrt(1.0f + ta * ta);
+    const float dz = sqrt(tb * tb + ta * ta + 1.0f);
+    const float lin[3] = {ax / dx - tb * az / dz, ay / dy - ta * az / dz,
+                          tb * ax / dx + ta * ay / dy + az / dz - 1.0f};
+    const float dt = 0.002f;
+    for (uint8_t i = 0; i < 3; ++i) {
+        p.v[i] += lin[i] * 9.80665f * dt;
+        p.x[i] += p.v[i] * dt;
+    }
+}
+
+enum : uint8_t { S_EMPTY = 1, S_ESTIMATE, S_INTEGRATE, S_ESTIMATE_FLOAT, S_PIPELINE_FLOAT };
 
 int main()
 {
@@ -67,6 +92,7 @@ int main()
     stage(S_ESTIMATE, PSTR("estimate"));
     stage(S_INTEGRATE, PSTR("integrate"));
     stage(S_ESTIMATE_FLOAT, PSTR("estimate_float"));
+    stage(S_PIPELINE_FLOAT, PSTR("pipeline_float"));
 
     EstimatorSettings es;
     es.samplePeriod_us = 2000;
@@ -75,6 +101,7 @@ int main()
     MotionIntegrator integ;
     integ.begin(2000, 16384);
     FloatFilter ff = {0, 0, 0};
+    FloatPipeline fp = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
     const int16_t flat[3] = {0, 0, 16384}, none[3] = {0, 0, 0};
     est.update(flat, none, nullptr);   // leaves EST_INITIALISING
 
@@ -116,6 +143,11 @@ int main()
         floatFilter(ff, acc, gyro);
         fw_mark(0);
         g_fsink = ff.roll + ff.pitch;
+
+        fw_mark(S_PIPELINE_FLOAT);
+        floatPipeline(fp, acc, gyro);
+        fw_mark(0);
+        g_fsink = fp.x[0];
     }
     fw_stop();
 }
