@@ -17,18 +17,34 @@
 
 #include <stdint.h>
 
-// The 1/sqrt start table of fixed_point.cpp (see there), in flash on the AVR:
-// also read by the assembly column normalisation in compensation.cpp.
 #ifdef __AVR__
-extern "C" const uint16_t fx_rsqrt_table[25] __attribute__((__progmem__));
+#include <avr/pgmspace.h>
+#define FX_FLASH __attribute__((__progmem__))
 #else
-extern "C" const uint16_t fx_rsqrt_table[25];
+#define FX_FLASH
 #endif
+
+// The tables of fixed_point.cpp (see there), in flash on the AVR: the
+// quarter-wave sin table (130 entries) and the 1/sqrt start table (25).
+// Plain names (C linkage): assembly code reads them too.
+extern "C" const uint16_t fx_sin_table[130] FX_FLASH;
+extern "C" const uint16_t fx_rsqrt_table[25] FX_FLASH;
+
+// Entries k and k + 1 of a table, entry k in the low half: one 4-byte
+// LPM Z+ run on the AVR (little-endian).
+static inline uint32_t fxTablePair(const uint16_t *p)
+{
+#ifdef __AVR__
+    return pgm_read_dword(p);
+#else
+    return (uint32_t)p[0] | ((uint32_t)p[1] << 16);
+#endif
+}
 
 // a * b, exact, for any uint16 a, b (result < 2^32).
 static inline __attribute__((always_inline)) uint32_t fxMulUU(uint16_t a, uint16_t b)
 {
-#if defined(__AVR__) && !defined(FX_PLAIN)
+#ifdef __AVR__
     uint32_t p;
     __asm__("mul  %A1, %A2\n\t"
             "movw %A0, r0\n\t"
@@ -58,7 +74,7 @@ static inline __attribute__((always_inline)) uint32_t fxMulUU(uint16_t a, uint16
 // extension of the top byte.
 static inline __attribute__((always_inline)) int32_t fxMulSS(int16_t a, int16_t b)
 {
-#if defined(__AVR__) && !defined(FX_PLAIN)
+#ifdef __AVR__
     int32_t p;
     uint8_t z;
     __asm__("clr  %1\n\t"
@@ -89,7 +105,7 @@ static inline __attribute__((always_inline)) int32_t fxMulSS(int16_t a, int16_t 
 // a * b, exact, for a signed int16 a and an unsigned uint16 b.
 static inline __attribute__((always_inline)) int32_t fxMulSU(int16_t a, uint16_t b)
 {
-#if defined(__AVR__) && !defined(FX_PLAIN)
+#ifdef __AVR__
     int32_t p;
     uint8_t z;
     __asm__("clr  %1\n\t"
@@ -121,7 +137,7 @@ static inline __attribute__((always_inline)) int32_t fxMulSU(int16_t a, uint16_t
 // the fraction byte half up; only the high byte of d * f needs a carry.
 static inline __attribute__((always_inline)) uint16_t fxMulHi8(uint16_t d, uint8_t f)
 {
-#if defined(__AVR__) && !defined(FX_PLAIN)
+#ifdef __AVR__
     uint16_t r;
     __asm__("mul  %A1, %2\n\t"
             "lsl  r0\n\t"          // C = bit 7 of the low byte: the rounding
@@ -138,6 +154,59 @@ static inline __attribute__((always_inline)) uint16_t fxMulHi8(uint16_t d, uint8
     return r;
 #else
     return (uint16_t)(((uint32_t)d * f + 128u) >> 8);
+#endif
+}
+
+// sin(x * 90deg / 16384) in Q15 for x in [0, 16384]: entry i = x >> 7 and a
+// 7-bit fraction f, s0 + round((s1 - s0) f / 128). The fraction is passed as
+// 2f in 1/256 so that the product's high byte is the result (fxMulHi8 rounds
+// the low byte half up: (d 2f + 128) >> 8 = (d f + 64) >> 7 exactly).
+// Index and fraction from byte moves (a constant 7-bit shift is a bit loop on
+// the AVR under -Os).
+static inline __attribute__((always_inline)) uint16_t fxQuarterSin(uint16_t x)
+{
+#ifdef __AVR__
+    // The same formula in 24 instructions: i = x >> 7 and 2f = (x << 1) & 255
+    // from one LSL/ROL pair, the entry pair by LPM Z+, the product by MUL.
+    // r1 is the zero register on entry (ABI) and is cleared again at the end.
+    uint16_t r, t0, t1;
+    const uint16_t *p = fx_sin_table;
+    __asm__("lsl  %A[x]\n\t"                 // 2f; C = bit 7 of the low byte
+            "rol  %B[x]\n\t"                 // i = (high byte << 1) | bit 7
+            "add  %A[p], %B[x]\n\t"          // p += 2 i bytes
+            "adc  %B[p], __zero_reg__\n\t"
+            "add  %A[p], %B[x]\n\t"
+            "adc  %B[p], __zero_reg__\n\t"
+            "lpm  %A[t0], Z+\n\t"            // s0
+            "lpm  %B[t0], Z+\n\t"
+            "lpm  %A[t1], Z+\n\t"            // s1
+            "lpm  %B[t1], Z\n\t"
+            "sub  %A[t1], %A[t0]\n\t"        // d = s1 - s0
+            "sbc  %B[t1], %B[t0]\n\t"
+            "mul  %A[t1], %A[x]\n\t"         // (d 2f + 128) >> 8
+            "lsl  r0\n\t"
+            "mov  %A[r], r1\n\t"
+            "clr  %B[r]\n\t"
+            "adc  %A[r], %B[r]\n\t"
+            "adc  %B[r], %B[r]\n\t"
+            "mul  %B[t1], %A[x]\n\t"
+            "add  %A[r], r0\n\t"
+            "adc  %B[r], r1\n\t"
+            "clr  r1\n\t"
+            "add  %A[r], %A[t0]\n\t"         // + s0
+            "adc  %B[r], %B[t0]\n\t"
+            : [r] "=&r"(r), [t0] "=&r"(t0), [t1] "=&r"(t1), [x] "+r"(x), [p] "+z"(p));
+    return r;
+#else
+    const uint8_t lo = (uint8_t)x;
+    const uint8_t i = (uint8_t)((uint8_t)((uint8_t)(x >> 8) << 1) | (uint8_t)(lo >> 7));
+    const uint8_t f2 = (uint8_t)(lo << 1);
+    const uint32_t pair = fxTablePair(&fx_sin_table[i]);
+    const uint16_t s0 = (uint16_t)pair;
+    const uint16_t s1 = (uint16_t)(pair >> 16);
+    // s1 - s0 in 0..402 except at x = 16384 (entry 129 < entry 128), where
+    // f2 = 0 makes the wrapped difference irrelevant.
+    return (uint16_t)(s0 + fxMulHi8((uint16_t)(s1 - s0), f2));
 #endif
 }
 
