@@ -65,8 +65,8 @@ static const uint16_t MG_FAULT = MG_SENSOR_ERROR | MG_STALE | MG_NO_INT;
 // 500 Hz (period T = 2 ms); all scale with T where T is named.
 //  - Bus: every transaction is bounded (twi_master.h: a 1-byte register
 //    read or write within twiTimeoutBound_us(1) = 725 us at 400 kHz, the
-//    14-byte burst within 1310 us, aborted when still pending 2 periods
-//    after the last sample). One update() call blocks at most about 8 ms
+//    14-byte burst started by the interrupt is aborted when two probes a
+//    period apart both find it in flight: about 4 T after the last sample). One update() call blocks at most about 8 ms
 //    (a re-initialisation whose 11 transactions all time out); usually
 //    < 0.1 ms.
 //  - Failed reads (absent, NACKed data, time-out): MG_SENSOR_ERROR at once;

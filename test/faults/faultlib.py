@@ -16,6 +16,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
 import testlib  # noqa: E402
 
 F_CPU = 16e6
+# The pipeline's sample rate: PipelineConfig's default (500 Hz, DLPF 2, divider 1);
+# the one constant to change when that default is raised to 1 kHz.
+RATE_HZ = 500
 # MG_* flags of src/mpu6050gravity/pipeline.h, written again on purpose.
 MG_INITIALISING = 0x0001
 MG_GIMBAL = 0x0008
@@ -69,7 +72,10 @@ class FaultRun:
         self.header = None
         self.rows = []
         self.malformed = []
-        for line in self.out.splitlines():
+        lines = self.out.split("\n")
+        # The time limit may cut the last row short: only whole lines count.
+        self.partial = lines.pop()
+        for line in lines:
             if not line or line.startswith("#"):
                 continue
             if self.header is None:

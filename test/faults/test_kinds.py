@@ -16,7 +16,7 @@ sys.path.insert(0, os.path.dirname(__file__))
 import faultlib as fl  # noqa: E402
 from testlib import check, finish  # noqa: E402
 
-T = 0.002          # sample period at the default 500 Hz
+T = 1.0 / fl.RATE_HZ   # sample period
 F0, F1 = 3.5, 4.0  # fault window
 END = 5.0
 KEYS = [(0, 0, 0, 0, 0, 0, 0), (1.6, 0, 0, 0, 0, 0, 0), (3.0, 15, -10, 0, 0, 0, 0),
