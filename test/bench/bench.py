@@ -9,10 +9,16 @@ between the two writes). The stage named "empty" brackets nothing: its
 minimum is the cost of the bracket itself and is subtracted from every
 sample of the other stages.
 
-Usage: bench.py [--out build/bench.csv] [--size OBJ ...] FIRMWARE.elf [...]
+Usage: bench.py [--out build/bench.csv] [--size OBJ ...] [--size-other OBJ ...]
+                FIRMWARE.elf [...]
 Writes CSV "stage,min_cycles,mean_cycles,max_cycles"; with --size, also the
 rows compensation_flash_bytes (text + data) and compensation_ram_bytes
-(data + bss) of the given objects, from avr-size.
+(data + bss) of the given objects, from avr-size: the objects the
+compensation links (fixed_point.o, compensation.o; libgcc and avr-libc
+helpers not included); with --size-other, the row math_other_flash_bytes of
+the rest of the math that the compensation does not link (the
+single-value sin/cos and fxRsqrt, atan2, saturation, projections), so that
+the split hides nothing.
 """
 import csv
 import os
@@ -108,7 +114,7 @@ def avr_size(objs):
     return text + data, data + bss
 
 
-def bench(elfs, size_objs=None, tmpdir=None):
+def bench(elfs, size_objs=None, tmpdir=None, other_objs=None):
     """Rows (name, min, mean, max, count) of every stage of every firmware."""
     tmpdir = tmpdir or os.path.join(ROOT, "build", "bench-tmp")
     os.makedirs(tmpdir, exist_ok=True)
@@ -124,21 +130,25 @@ def bench(elfs, size_objs=None, tmpdir=None):
         flash, ram = avr_size(size_objs)
         rows.append(("compensation_flash_bytes", flash, flash, flash, 1))
         rows.append(("compensation_ram_bytes", ram, ram, ram, 1))
+    if other_objs:
+        flash, _ = avr_size(other_objs)
+        rows.append(("math_other_flash_bytes", flash, flash, flash, 1))
     return rows
 
 
 def main(argv):
     out = os.path.join(ROOT, "build", "bench.csv")
-    size_objs, elfs = [], []
+    size_objs, other_objs, elfs = [], [], []
     i = 0
     while i < len(argv):
         a = argv[i]
         if a == "--out" and i + 1 < len(argv):
             out = argv[i + 1]; i += 2
-        elif a == "--size":
+        elif a in ("--size", "--size-other"):
+            dest = size_objs if a == "--size" else other_objs
             i += 1
             while i < len(argv) and argv[i].endswith(".o"):
-                size_objs.append(argv[i]); i += 1
+                dest.append(argv[i]); i += 1
         elif a.startswith("-"):
             sys.stderr.write("bench.py: unknown option %s\n" % a); return 2
         else:
@@ -146,7 +156,7 @@ def main(argv):
     if not elfs:
         sys.stderr.write(__doc__); return 2
     try:
-        rows = bench(elfs, size_objs)
+        rows = bench(elfs, size_objs, other_objs=other_objs)
     except BenchError as e:
         sys.stderr.write("bench.py: %s\n" % e)
         return 1

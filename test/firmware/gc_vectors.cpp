@@ -7,7 +7,11 @@
 // generated at build time), then pseudo-random inputs from a xorshift32
 // generator written in fixed-width types (identical on both targets): the
 // compensation in both modes with angles over the full circle (so clamping
-// and flags are covered), and sin/cos, 1/sqrt and atan2 directly.
+// and flags are covered), and sin/cos, 1/sqrt and atan2 directly; the
+// matrix path (gcComputeMatrix + gcApply, which gcCompensate does not take
+// in Exact mode), gcLinearBody, the projections and every sin/cos entry
+// point; last, gcApply on the extreme matrices (every element +-1.0) with
+// extreme inputs, where the assembly accumulator must carry 17 bits.
 #include <stdint.h>
 #include "mpu6050gravity/compensation.h"
 #include "mpu6050gravity/fixed_point.h"
@@ -98,6 +102,55 @@ int main()
         sp(fxAngleToCentideg(m));
         sp(fxAngleFromCentideg((int32_t)rnd() >> (i & 15)));
         outC('\n');
+        // The matrix path and the other entry points (line 'g').
+        GcMatrix mat;
+        GcVector v;
+        outC('g');
+        sp(i);
+        sp(gcComputeMatrix(mat, (i & 2) ? GcMode::Exact : GcMode::Paper, a, b, m));
+        gcApply(mat, ax, ay, az, v);
+        sp(v.x);
+        sp(v.y);
+        sp(v.z);
+        sp(gcLinearBody(ax, ay, az, a, b, g, v));
+        sp(v.x);
+        sp(v.y);
+        sp(v.z);
+        gcProjectionsX(mat, ax, v);
+        sp(v.x + v.y + v.z);
+        gcProjectionsZ(mat, az, v);
+        sp(v.x - v.y + v.z);
+        uint16_t sm, cm;
+        sp(fxSinCosMag(a, sm, cm));
+        sp(sm);
+        sp(cm);
+        sp(fxSinQ15(b));
+        sp(fxCosQ15(b));
+        sp(fxCosQ14(a));
+        outC('\n');
+    }
+    // Extreme matrices (line 'x'): every element +1.0 (all "ones" bits),
+    // +-1.0 alternating, -1.0 everywhere; inputs at the int16 limits.
+    {
+        static const int16_t kIn[6] = {-32768, 32767, -32768, -1, 1, 0};
+        GcMatrix mat;
+        for (uint8_t k = 0; k < 3; ++k) {
+            for (uint8_t e = 0; e < 9; ++e) {
+                (&mat.m[0][0])[e] = (k == 0) ? 0 : (k == 1 && (e & 1) == 0) ? 0 : INT16_MIN;
+            }
+            mat.ones = (k == 0) ? 0x1FF : (k == 1) ? 0x155 : 0;
+            for (uint8_t t = 0; t < 4; ++t) {
+                GcVector v;
+                gcApply(mat, kIn[t], kIn[t + 1], kIn[t + 2], v);
+                outC('x');
+                sp(k);
+                sp(t);
+                sp(v.x);
+                sp(v.y);
+                sp(v.z);
+                outC('\n');
+            }
+        }
     }
     outC('d');
     outC('o');

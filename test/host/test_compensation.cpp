@@ -210,7 +210,7 @@ int main()
     // ---- exact mode: random roll +-180, pitch +-90, full int16 ----
     {
         Rng rng(4242);
-        double worst = 0, worstBody = 0;
+        double worst = 0, worstBody = 0, worstMatrix = 0, worstPaths = 0;
         int flagged = 0;
         char where[160] = "";
         for (int i = 0; i < 20000; ++i) {
@@ -230,6 +230,16 @@ int main()
             // linear = level - (0, 0, g)
             const double lin[3] = {ref[0], ref[1], ref[2] - 16384};
             worst = fmax(worst, maxErr(res.linear, lin));
+            // The matrix path (gcComputeMatrix + gcApply, as the pipeline
+            // calls it): gcCompensate levels without the matrix, so the two
+            // may differ by their roundings, not more than 2 counts.
+            GcMatrix mat;
+            GcVector viaMatrix;
+            flagged |= gcComputeMatrix(mat, GcMode::Exact, roll, beta, 0);
+            gcApply(mat, ax, ay, az, viaMatrix);
+            worstMatrix = fmax(worstMatrix, maxErr(viaMatrix, ref));
+            const double direct[3] = {(double)res.sum.x, (double)res.sum.y, (double)res.sum.z};
+            worstPaths = fmax(worstPaths, maxErr(viaMatrix, direct));
             // linear_body = f - g (-sin pitch, sin roll cos pitch, cos roll cos pitch)
             GcVector body;
             flagged |= gcLinearBody(ax, ay, az, roll, beta, 16384, body);
@@ -240,7 +250,13 @@ int main()
         }
         printf("# random exact mode (roll +-180, pitch +-90): worst %.3f counts at %s; "
                "linear_body worst %.3f\n", worst, where, worstBody);
+        printf("# random exact mode, matrix path: worst %.3f counts; matrix path vs gcCompensate: "
+               "worst %.0f counts\n", worstMatrix, worstPaths);
         check("random_exact_vs_reference", worst <= kTolExact, "worst %.3f counts at %s", worst, where);
+        check("random_exact_matrix_path_vs_reference", worstMatrix <= kTolExact,
+              "worst %.3f counts (limit %.0f)", worstMatrix, kTolExact);
+        check("random_exact_paths_within_2_counts", worstPaths <= 2.0,
+              "gcComputeMatrix + gcApply and gcCompensate differ by up to %.0f counts", worstPaths);
         check("random_exact_never_flagged", flagged == 0, "flags 0x%02x", flagged);
         check("random_linear_body_vs_reference", worstBody <= 2.0, "worst %.3f counts (limit 2)", worstBody);
     }

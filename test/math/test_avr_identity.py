@@ -27,8 +27,12 @@ def main():
     n_rand = sum(1 for l in avr_lines if l[:1] in "PE")
     n_fx = sum(1 for l in avr_lines if l[:1] == "f")
     n_vec = sum(1 for l in avr_lines if l[:1] in "pe")
-    check("enough_inputs", n_rand >= 10000 and n_fx >= 10000 and n_vec >= 2 * 197,
-          "%d random compensations, %d fixed-point rows, %d vector rows" % (n_rand, n_fx, n_vec))
+    n_mat = sum(1 for l in avr_lines if l[:1] == "g")
+    n_ext = sum(1 for l in avr_lines if l[:1] == "x")
+    check("enough_inputs", n_rand >= 10000 and n_fx >= 10000 and n_vec >= 2 * 197 and n_mat >= 10000
+          and n_ext == 12,
+          "%d random compensations, %d fixed-point rows, %d vector rows, %d matrix-path rows, "
+          "%d extreme-matrix rows" % (n_rand, n_fx, n_vec, n_mat, n_ext))
     first = next((i for i, (a, b) in enumerate(zip(avr_lines, host_lines)) if a != b), None)
     why = "identical"
     if first is not None:

@@ -3,6 +3,7 @@
 repeatable cycle counts of the simulator (test/bench/bench.py on
 build/firmware/bench_gc.elf) and avr-size of the module's objects."""
 import os
+import subprocess
 import sys
 
 HERE = os.path.dirname(__file__)
@@ -38,6 +39,20 @@ def main():
     if "compensate_paper" in by and "compensate_paper_float" in by:
         check("paper_faster_than_float", by["compensate_paper"][3] < by["compensate_paper_float"][1],
               "fixed worst %d vs float best %d" % (by["compensate_paper"][3], by["compensate_paper_float"][1]))
+    # The counted objects must be all the compensation needs: every symbol
+    # they leave undefined is defined by one of them, or is a libgcc /
+    # avr-libc helper (names starting with "__").
+    nm = subprocess.run(["avr-nm"] + OBJS, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    defined, undefined = set(), set()
+    for line in nm.stdout.decode().splitlines():
+        f = line.split()
+        if len(f) == 2 and f[0] == "U":
+            undefined.add(f[1])
+        elif len(f) == 3 and f[1] in "TtDdRrBb":
+            defined.add(f[2])
+    missing = sorted(u for u in undefined - defined if not u.startswith("__"))
+    check("counted_objects_self_contained", nm.returncode == 0 and len(defined) > 5 and not missing,
+          "avr-nm exit %d; needed from elsewhere: %s" % (nm.returncode, missing[:5]))
     flash = by.get("compensation_flash_bytes", (0, -1))[1]
     ram = by.get("compensation_ram_bytes", (0, -1))[1]
     check("compensation_flash_le_2048_bytes", 0 < flash <= 2048, "%d bytes (fixed_point.o + compensation.o)" % flash)
