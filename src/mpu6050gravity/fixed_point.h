@@ -16,6 +16,15 @@
 // Saturation: functions that can exceed their output range clamp to the
 // nearest representable value and OR FX_SATURATED into a sticky status byte
 // the caller owns (`uint8_t &sat`); they never wrap. The caller clears it.
+//
+// Objects (so that a program links only what it calls): fixed_point.cpp has
+// the tables and fxSinCosMag (all the compensation takes), fixed_scalar.cpp
+// the single-value sin/cos and fxRsqrt, fixed_angle.cpp atan2 and the angle
+// conversions, fixed_sat.cpp the saturating arithmetic. The hot paths are
+// AVR assembly (MUL/MULS/MULSU, LPM Z+) with C twins for the host; the
+// identity firmware proves both give the same bits.
+// Cycle counts below: ATmega328P in build/mpusim, call included, worst case
+// over test/firmware/bench_gc.cpp's inputs (make bench).
 #ifndef MPU6050GRAVITY_FIXED_POINT_H
 #define MPU6050GRAVITY_FIXED_POINT_H
 
@@ -62,13 +71,16 @@ bangle_t fxAngleFromCentideg(int32_t cdeg);
 
 // Binary angle to centi-degrees: round(a * 36000 / 65536), halves rounded
 // toward +infinity. Range [-18000, 17999]. Exact to that rounding (0.5
-// centi-degree). Shifts only.
+// centi-degree). One 16x16-bit product (about 40 cycles).
 int16_t fxAngleToCentideg(bangle_t a);
 
 // ---- sin / cos ----------------------------------------------------------------
-// From a 129-entry quarter-wave table in flash (sin(k * 90deg / 128) in Q15,
-// centred for interpolation) with linear interpolation between entries.
-// About 70 cycles on the AVR for both values.
+// From a quarter-wave table in flash (sin(k * 90deg / 128) in Q15, k =
+// 0..128, centred for interpolation, plus one guard entry) with linear
+// interpolation between entries: index and fraction from byte moves, the
+// entry pair by one LPM Z+ run, one 16x8-bit product per value.
+// Cycles: fxSinCosMag 126 (both values), fxSinQ14/fxCosQ14 and
+// fxSinQ15/fxCosQ15 about 85 (one value), fxSinCosQ15 230.
 //
 // fxSinCosMag: the magnitudes |sin a|, |cos a| in Q15 ([0, 32768]) and the
 //   signs as a bit set (FX_SIN_NEGATIVE, FX_COS_NEGATIVE): the cheapest form
@@ -93,9 +105,11 @@ q14_t fxCosQ14(bangle_t a);
 // fxRsqrt(x): 1/sqrt(x) for x in uq30_t (x / 2^30), x in [1, 2^32 - 1].
 // Returns the mantissa m (Q15, in [32768, 65535], i.e. [1, 2)) and sets
 // `shift` so that 1/sqrt(x / 2^30) = (m / 32768) * 2^shift, shift in [-1, 15].
-// Method: normalise x into (1/4, 1] by steps of 4, 25-entry table with linear
-// interpolation, one Newton step.
-// Error: at most 2 LSB of the mantissa (relative 6.1e-5; measured 0.5).
+// Method: normalise x into (1/4, 1] by byte steps (4^4) then steps of 4,
+// 25-entry table with linear interpolation (start within 1.5e-3), one Newton
+// step from 16x16-bit products (the low-by-low halves from one 8x8 MUL).
+// Error: at most 2 LSB of the mantissa (relative 6.1e-5; measured 0.51).
+// Cycles: 315 worst (x = 1: three byte steps), 270 for x in (2^28, 2^32).
 // x = 0 (1/sqrt undefined): returns 0 (never a valid mantissa), shift = 0.
 uint16_t fxRsqrt(uq30_t x, int8_t &shift);
 
