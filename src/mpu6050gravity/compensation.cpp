@@ -71,7 +71,9 @@ static uint16_t mulQ15(uint16_t a, uint16_t b)
 // which is all that reaches bit 15 after the shifts (no carry runs out of
 // byte 0: nothing else is added there), and its 1/sqrt is fxRsqrt's
 // rsqrtNormalised step for step (fixed_point.cpp, same table).
-extern "C" void fx_gc_normalise(const uint16_t *f, uint16_t *out);
+// Stores the signed elements (sign bits 0..2 of neg) at col[0], col[3],
+// col[6] as setEl does, and returns which of them are +1.0 (bits 0..2).
+extern "C" uint8_t fx_gc_normalise(const uint16_t *f, int16_t *col, uint8_t neg);
 
 // Bytes 1..3 of the product of the next two uint16 at Z+ (loaded into
 // r18..r21): B1, and B2:B3 (an even register pair). r17 is zero.
@@ -111,9 +113,11 @@ extern "C" void fx_gc_normalise(const uint16_t *f, uint16_t *out);
     "adc  r20, " T2 "\n\t"                                                    \
     "adc  r21, " T3 "\n\t"
 
-// One output: round(((RL:RH * y) << up) / 2^16) to Y+; y = r31:r30,
-// up = r16; bytes 1..3 of the product in r18, r20:r21, r19 counts.
-#define GC_SCALE_OUT(RL, RH)                                                    \
+// One output: m = round(((RL:RH * y) << up) / 2^16), y = r31:r30, up = r16;
+// bytes 1..3 of the product in r18, r20:r21, r19 counts. Then stored at
+// Y+OFF as setEl does: m >= 32768 is +1.0 (bit K of r11, element 0) or, with
+// sign bit K of r10, -1.0 (INT16_MIN); otherwise +-m.
+#define GC_SCALE_OUT(RL, RH, OFF, K)                                            \
     "mul  " RL ", r30\n\t"                                                    \
     "mov  r18, r1\n\t"                                                        \
     "mul  " RH ", r31\n\t"                                                    \
@@ -139,8 +143,25 @@ extern "C" void fx_gc_normalise(const uint16_t *f, uint16_t *out);
     "lsl  r18\n\t"                                                            \
     "adc  r20, r17\n\t"                                                       \
     "adc  r21, r17\n\t"                                                       \
-    "st   Y+, r20\n\t"                                                        \
-    "st   Y+, r21\n\t"
+    "sbrs r21, 7\n\t"                                                         \
+    "rjmp 3f\n\t"                                                             \
+    "ldi  r20, 0\n\t"                                                         \
+    "ldi  r21, 0x80\n\t"                                                      \
+    "sbrc r10, " K "\n\t"                                                     \
+    "rjmp 4f\n\t"                                                             \
+    "ldi  r21, 1 << " K "\n\t"                                                \
+    "or   r11, r21\n\t"                                                       \
+    "clr  r21\n\t"                                                            \
+    "rjmp 4f\n"                                                               \
+    "3:\n\t"                                                                  \
+    "sbrs r10, " K "\n\t"                                                     \
+    "rjmp 4f\n\t"                                                             \
+    "com  r21\n\t"                                                            \
+    "neg  r20\n\t"                                                            \
+    "sbci r21, 0xFF\n"                                                        \
+    "4:\n\t"                                                                  \
+    "std  Y+" OFF ", r20\n\t"                                                 \
+    "std  Y+" OFF "+1, r21\n\t"
 
 __asm__(".section .text.fx_gc_normalise,\"ax\",@progbits\n\t"
         ".global fx_gc_normalise\n\t"
@@ -156,7 +177,8 @@ __asm__(".section .text.fx_gc_normalise,\"ax\",@progbits\n\t"
         "push r17\n\t"
         "push r28\n\t"
         "push r29\n\t"
-        "movw r28, r22\n\t"            // Y = out
+        "push r20\n\t"                 // the sign bits, until the stores
+        "movw r28, r22\n\t"            // Y = col
         "movw r30, r24\n\t"            // Z = f
         "clr  r17\n\t"                 // zero (r1 holds MUL results)
         // n0, n1, n2: bytes 1..3 in r22/r25:r24, r23/r27:r26, r16/r15:r14.
@@ -369,10 +391,13 @@ __asm__(".section .text.fx_gc_normalise,\"ax\",@progbits\n\t"
         "ldi  r30, 0\n\t"
         "ldi  r31, 0x80\n"
         "7:\n\t"
-        GC_SCALE_OUT("r24", "r25")
-        GC_SCALE_OUT("r26", "r27")
-        GC_SCALE_OUT("r14", "r15")
+        "pop  r10\n\t"
+        "clr  r11\n\t"
+        GC_SCALE_OUT("r24", "r25", "0", "0")
+        GC_SCALE_OUT("r26", "r27", "6", "1")
+        GC_SCALE_OUT("r14", "r15", "12", "2")
         "clr  r1\n\t"
+        "mov  r24, r11\n\t"
         "pop  r29\n\t"
         "pop  r28\n\t"
         "pop  r17\n\t"
@@ -387,10 +412,6 @@ __asm__(".section .text.fx_gc_normalise,\"ax\",@progbits\n\t"
         ".size fx_gc_normalise, .-fx_gc_normalise\n\t"
         ".text\n");
 
-static inline void normalise(const uint16_t f[6], uint16_t out[3])
-{
-    fx_gc_normalise(f, out);
-}
 #else
 static void normalise(const uint16_t f[6], uint16_t out[3])
 {
@@ -427,11 +448,18 @@ static void normalise(const uint16_t f[6], uint16_t out[3])
 // pairs; bit = 1 << c; signs in bits 0..2 of neg.
 static void normColumn(GcMatrix &mat, uint8_t c, uint16_t bit, const uint16_t f[6], uint8_t neg)
 {
+#ifdef __AVR__
+    const uint8_t one = fx_gc_normalise(f, &mat.m[0][c], neg);
+    if (one & 1) mat.ones |= bit;
+    if (one & 2) mat.ones |= (uint16_t)(bit << 3);
+    if (one & 4) mat.ones |= (uint16_t)(bit << 6);
+#else
     uint16_t m[3];
     normalise(f, m);
     setEl(mat, c, bit, m[0], neg & 1);
     setEl(mat, (uint8_t)(c + 3), (uint16_t)(bit << 3), m[1], neg & 2);
     setEl(mat, (uint8_t)(c + 6), (uint16_t)(bit << 6), m[2], neg & 4);
+#endif
 }
 
 static bool sinNeg(uint8_t s) { return (s & FX_SIN_NEGATIVE) != 0; }
