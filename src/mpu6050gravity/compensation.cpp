@@ -468,25 +468,48 @@ static bool cosNeg(uint8_t s) { return (s & FX_COS_NEGATIVE) != 0; }
 // Paper mode, (6)-(30): mu == 0 takes the short path (columns x and y need no
 // normalisation). One body for both entry points, so that they agree bit for
 // bit.
+// Elements that need no normalisation, for |angle| <= 85 deg: a cosine
+// (positive; +1.0 at 0 deg sets its bit) and a sine (|sin| <= sin 85deg =
+// 32643 / 32768: never +-1.0). Same results as setEl.
+static inline void putCos(GcMatrix &mat, uint8_t idx, uint16_t bit, uint16_t c)
+{
+    if (c >= 32768u) {
+        mat.ones |= bit;
+        c = 0;
+    }
+    (&mat.m[0][0])[idx] = (q15_t)c;
+}
+
+static inline void putSin(GcMatrix &mat, uint8_t idx, uint16_t s, bool negative)
+{
+    (&mat.m[0][0])[idx] = negative ? (q15_t) - (int16_t)s : (q15_t)s;
+}
+
 static uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu)
 {
     uint8_t flags = 0;
     alpha = clampAngle(alpha, GC_ALPHA_CLAMPED, flags);
     beta = clampAngle(beta, GC_BETA_CLAMPED, flags);
-    uint16_t sa, ca, sb, cb;
-    // Within +-85 deg the cosines are positive: only the sine signs matter.
-    const bool na = sinNeg(fxSinCosMag(alpha, sa, ca));
-    const bool nb = sinNeg(fxSinCosMag(beta, sb, cb));
+    // Column z, (6)-(8): (1/Dz)(-tg beta, -tg alpha, 1) = (-sb ca, -sa cb, ca cb) / Sab:
+    // the factor pairs fz = (sb, ca, sa, cb, ca, cb), filled by fxSinCosMag
+    // in place. Within +-85 deg the cosines are positive: only the sine
+    // signs matter.
+    uint16_t fz[6];
+    const bool na = sinNeg(fxSinCosMag(alpha, fz[2], fz[1]));
+    const bool nb = sinNeg(fxSinCosMag(beta, fz[0], fz[3]));
+    fz[4] = fz[1];
+    fz[5] = fz[3];
+    const uint16_t sa = fz[2], ca = fz[1], sb = fz[0], cb = fz[3];
     mat.ones = 0;
     if (mu == 0) {
         // Column x with mu = 0: Sbm = 1, so (1/Dx)(1, -tg mu, tg beta) = (cb, 0, sb).
         // Column y with mu = 0: (1/Dy)(-tg mu, 1, tg alpha) = (0, ca, sa).
-        setEl(mat, 0, 0x001, cb, false);
+        putCos(mat, 0, 0x001, cb);
         mat.m[1][0] = 0;
-        setEl(mat, 6, 0x040, sb, nb);
+        putSin(mat, 6, sb, nb);
         mat.m[0][1] = 0;
-        setEl(mat, 4, 0x010, ca, false);
-        setEl(mat, 7, 0x080, sa, na);
+        putCos(mat, 4, 0x010, ca);
+        putSin(mat, 7, sa, na);
     } else {
         mu = clampAngle(mu, GC_MU_CLAMPED, flags);
         uint16_t sm, cm;
@@ -498,8 +521,6 @@ static uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle
         const uint16_t fy[6] = {sm, ca, ca, cm, sa, cm};
         normColumn(mat, 1, 0x002, fy, (uint8_t)((nm ? 0 : 1) | (na ? 4 : 0)));
     }
-    // Column z, (6)-(8): (1/Dz)(-tg beta, -tg alpha, 1) = (-sb ca, -sa cb, ca cb) / Sab.
-    const uint16_t fz[6] = {sb, ca, sa, cb, ca, cb};
     normColumn(mat, 2, 0x004, fz, (uint8_t)((nb ? 0 : 1) | (na ? 0 : 2)));
     mat.mode = GcMode::Paper;
     mat.flags = flags;
