@@ -72,6 +72,9 @@ enum Mpu6050Register : uint8_t {
 #define MPU6050_INT_DATA_RDY 0x01
 #define MPU6050_INT_FIFO_OFLOW 0x10
 
+// Completed AutoRead samples held for pollSample() (a power of two).
+#define MPU6050_SAMPLE_QUEUE 4
+
 // Every driver call ends with one of these.
 enum class MpuStatus : uint8_t {
     Ok = 0,
@@ -269,9 +272,13 @@ public:
     // starts the burst read (or counts an overrun if one is still running
     // or the bus is busy).
     void handleDataReady();
-    // Main-loop side of AutoRead: Ok with the newest sample (stored for the
-    // getters too), NoData when no new sample completed, or the error of a
-    // failed burst read (Timeout, BusError, DataNack, NoAck), reported once.
+    // Main-loop side of AutoRead: Ok with the oldest sample not yet taken
+    // (stored for the getters too), NoData when there is none, or the error
+    // of a failed burst read (Timeout, BusError, DataNack, NoAck), reported
+    // once. Completed samples wait in a queue of MPU6050_SAMPLE_QUEUE, so a
+    // main loop that is late by a few sample periods (printing a line, say)
+    // still gets every sample, in order; past that the oldest is dropped
+    // and counted (droppedCount()).
     // While a read is pending each call counts one check for the time-out:
     // after setPollTimeout() checks (default 2000) it is aborted (Timeout).
     MpuStatus pollSample(Mpu6050Raw &out);
@@ -279,7 +286,7 @@ public:
     // Counters since enableDataReadyInterrupt() (wrap at 65536):
     uint16_t dataReadyCount() const;   // interrupts seen
     uint16_t overrunCount() const;     // interrupts that found a read still pending / the bus busy: sample not read
-    uint16_t droppedCount() const;     // completed samples replaced before pollSample() took them
+    uint16_t droppedCount() const;     // completed samples pushed out of the full queue before pollSample() took them
     uint16_t completedCount() const;   // burst reads completed Ok
     uint16_t errorCount() const;       // burst reads that ended in error
 
@@ -356,7 +363,8 @@ private:
     // Interrupt path (shared with the ISRs).
     volatile uint8_t intMode_;        // 0: off, 1 + MpuIntMode
     volatile bool readPending_;
-    volatile bool sampleReady_;
+    volatile uint8_t queueHead_;      // next slot the interrupt fills
+    volatile uint8_t queueCount_;     // samples waiting
     volatile TwiStatus asyncError_;   // Ok: none
     volatile uint16_t drdyCount_;
     volatile uint16_t overrunCount_;
@@ -364,7 +372,7 @@ private:
     volatile uint16_t completedCount_;
     volatile uint16_t errorCount_;
     uint8_t burst_[14];
-    Mpu6050Raw latest_;
+    Mpu6050Raw queue_[MPU6050_SAMPLE_QUEUE];
 };
 
 // The INT pin's vector: INT0 on the UNO (PD2), INT4 on the Mega (PE4); both

@@ -83,7 +83,6 @@ MPU6050Gravity::MPU6050Gravity()
     feedLinear_[0] = feedLinear_[1] = feedLinear_[2] = 0;
     comp_ = GcResult();
     result_ = MotionResult();
-    matrix_ = GcMatrix();
 }
 
 MpuStatus MPU6050Gravity::begin()
@@ -417,6 +416,12 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
     return true;
 }
 
+void MPU6050Gravity::processSample(const Mpu6050Raw &raw)
+{
+    ++processed_;
+    process(raw);
+}
+
 void MPU6050Gravity::process(const Mpu6050Raw &raw)
 {
     Mpu6050Raw s = raw;
@@ -438,15 +443,10 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     const bangle_t beta = estimator_.beta();
     const bangle_t yaw = (bangle_t)(estimator_.yaw() + yawOffset_);
     const bangle_t mu = config_.muFromYaw ? yaw : (bangle_t)0;
-    uint8_t gf;
-    if (config_.mode == GcMode::Paper && mu == 0) {
-        gf = gcComputeMatrixMu0(matrix_, alpha, beta);
-    } else {
-        gf = gcComputeMatrix(matrix_, config_.mode, alpha, beta, mu);
-    }
-    gcApply(matrix_, s.ax, s.ay, s.az, comp_.sum);
-    gf |= gcLinear(comp_.sum, (int16_t)lsbPerG_, comp_.linear);
-    comp_.flags = gf;
+    // One call: it takes the mu = 0 path of the paper's model and the
+    // two-rotation form of the exact levelling by itself.
+    const uint8_t gf = gcCompensate(comp_, config_.mode, s.ax, s.ay, s.az, alpha, beta, mu,
+                                    (int16_t)lsbPerG_);
     if (gf & GC_CLAMPED) flags |= MG_CLAMPED;
     if (gf & (GC_SATURATED | GC_BAD_SCALE)) flags |= MG_SATURATED;
 

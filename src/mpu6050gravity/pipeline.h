@@ -192,6 +192,12 @@ public:
     // loop is too slow for are counted as dropped.
     bool update();
 
+    // Run one sample through the arithmetic (calibration, estimator,
+    // compensation, integrator) without the bus: for samples taken by other
+    // means after begin() (e.g. read from the FIFO by your own code), and
+    // for benchmarks. No fault detection runs on it; it counts as processed.
+    void processSample(const Mpu6050Raw &raw);
+
     // The latest result, converted to units (divisions: call at the rate
     // you print, not necessarily every sample). Reading it clears the
     // accumulated flags.
@@ -244,7 +250,6 @@ private:
     MPU6050Device device_;
     AngleEstimator estimator_;
     MotionIntegrator integrator_;
-    GcMatrix matrix_;
     GcResult comp_;
     int32_t feedLinear_[3];   // gravity-free acceleration fed to the next estimate
     bool haveFeed_;
