@@ -66,27 +66,35 @@ bangle_t fxAtan2(int32_t y, int32_t x)
     while (den > 0xFFFFUL) { den >>= 1; num >>= 1; }
 
     // r = num / den in Q15 by shift-and-subtract (no divider on the AVR).
+    // num < den < 2^16: the remainder stays below den, so it fits 16 bits
+    // plus the bit shifted out (carry), and the loop runs on 16-bit values.
     uint16_t r;
     if (num >= den) {
         r = 32768u;
     } else {
         const uint16_t d = (uint16_t)den;
-        uint32_t rem = num;
+        uint16_t rem = (uint16_t)num;
         r = 0;
         for (uint8_t b = 0; b < 15; ++b) {
-            rem <<= 1;
+            const bool carry = (rem & 0x8000u) != 0;
+            rem = (uint16_t)(rem << 1);
             r = (uint16_t)(r << 1);
-            if (rem >= d) { rem -= d; r |= 1; }
+            if (carry || rem >= d) {
+                rem = (uint16_t)(rem - d);   // modulo 2^16: the true value is < d
+                r |= 1;
+            }
         }
     }
 
     // atan(r) from the table: 64 intervals of 512 in Q15, 9-bit fraction.
-    const uint8_t j = (uint8_t)(r >> 9);
-    const uint16_t fr = r & 511;
+    // (d fr + 256) >> 9 = (d (fr << 7) + 2^15) >> 16: one 16x16-bit product
+    // and byte moves instead of a 9-bit shift loop (fr << 7 < 2^16).
+    const uint8_t j = (uint8_t)((uint8_t)(r >> 8) >> 1);
+    const uint16_t fr7 = (uint16_t)((r & 511u) << 7);
     uint16_t t = FX_RD16(&kAtanTable[j]);
     if (j < 64) {
         const uint16_t t1 = FX_RD16(&kAtanTable[j + 1]);
-        t = (uint16_t)(t + (uint16_t)(((uint32_t)(uint16_t)(t1 - t) * fr + 256u) >> 9));
+        t = (uint16_t)(t + (uint16_t)((fxMulUU((uint16_t)(t1 - t), fr7) + 0x8000UL) >> 16));
     }
     uint16_t th = (uint16_t)((t + 2u) >> 2);       // quarter units -> units, [0, 8192]
 
