@@ -88,10 +88,12 @@ public:
     // internal pull-ups).
     // Returns Ok; NotReady (Wire.begin() was not called: TWI disabled);
     // InterruptsOff (Wire needs global interrupts); BadArgument (address
-    // not 0x68/0x69, dlpf > 6, clock 6 (reserved, RM 4.28)); NoAck (nothing answered at the address);
-    // Timeout (Wire's time-out expired); ResetFailed (lastRegisterValue()
-    // has PWR_MGMT_1); BadWhoAmI (whoAmI() has the value); DataNack or
-    // BusError (lastWireError() has Wire's code).
+    // not 0x68/0x69, dlpf > 6, clock 6, reserved in RM 4.28); NoAck
+    // (nothing answered at the address); Timeout (Wire's time-out
+    // expired); ResetFailed (lastRegisterValue() has PWR_MGMT_1);
+    // BadWhoAmI (whoAmI() has the value); DataNack or BusError
+    // (lastWireError() has Wire's code). Nothing is kept on failure:
+    // ready() is false and every other call returns NotReady.
     MpuStatus begin(uint8_t address = MPU6050_ADDRESS_AD0_LOW, uint8_t acceptIds = 0)
     {
         Mpu6050Config config;
