@@ -22,8 +22,11 @@
 // (sin is even about 90 deg): the lookup at exactly 90 deg reads the pair
 // (128, 129) and weights entry 129 by zero, so no angle needs a special case.
 // Declared in fixed_mul.h (read by fxQuarterSin there, by the assembly below
-// and by fixed_scalar.cpp).
-const uint16_t fx_sin_table[130] PROGMEM = {
+// and by fixed_scalar.cpp). `used, externally_visible`: the assembly names
+// the table by its symbol, which link-time optimisation (the Arduino IDE
+// builds with -flto) cannot see, so without them LTO drops or renames it
+// and the link fails with "undefined reference to fx_sin_table".
+__attribute__((used, externally_visible)) const uint16_t fx_sin_table[130] PROGMEM = {
     0, 402, 804, 1206, 1608, 2009, 2411, 2811, 3212, 3612, 4011, 4410,
     4808, 5206, 5602, 5998, 6393, 6787, 7180, 7571, 7962, 8352, 8740, 9127,
     9512, 9896, 10279, 10660, 11039, 11417, 11793, 12167, 12540, 12910, 13279, 13646,
@@ -43,8 +46,9 @@ const uint16_t fx_sin_table[130] PROGMEM = {
 // removes that 3e-5. Linear interpolation error at most 3 h^2 = 2.9e-3
 // (relative 1.5e-3, at 1/4); one Newton step (rsqrtNormalised) takes it to
 // 1.5 * (1.5e-3)^2 = 3.4e-6. Shared with the column normalisation of
-// compensation.cpp (declared in fixed_mul.h).
-const uint16_t fx_rsqrt_table[25] PROGMEM = {
+// compensation.cpp (declared in fixed_mul.h). Kept for the assembly under
+// LTO as fx_sin_table is.
+__attribute__((used, externally_visible)) const uint16_t fx_rsqrt_table[25] PROGMEM = {
     32767, 29020, 25849, 23121, 20742, 18643, 16773, 15093, 13573, 12189, 10923, 9757,
     8681, 7682, 6752, 5883, 5069, 4305, 3585, 2905, 2262, 1653, 1075, 524,
     0,
