@@ -1069,14 +1069,171 @@ uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t
 }
 #endif
 
-// round(g * m / 2^15) with the sign applied afterwards, for g in [1, 32767]
-// and a Q15 magnitude m in [0, 32768] (halves away from zero).
-static int32_t scaleMag(int16_t g, uint16_t m, bool negative)
-{
-    const int32_t v = (int32_t)roundQ30(fxMulUU((uint16_t)g, m));
-    return negative ? -v : v;
-}
+#ifdef __AVR__
+// gcLinearBody in assembly (670 cycles in C, mostly register saves and
+// moves around the two sin/cos calls): ABI (avr-gcc) ax r25:r24, ay r23:r22,
+// az r21:r20, alpha r19:r18, beta r17:r16, lsbPerG r15:r14, &out r13:r12;
+// result r24. The magnitudes (sa, ca, sb, cb) pass through out (rewritten
+// last). Same arithmetic as the C form below (bit-identical).
 
+// round(A * B / 2^15) of two uint16 (B may be g), as roundQ30: the product
+// in r27:r26 (bytes 0, 1) and r31:r30 (bytes 2, 3), + 2^14, the top bytes
+// shifted left once: result r31:r30. r7 is zero.
+#define GC_MULQ15(AL, AH, BL, BH)                                               \
+    "mul  " AL ", " BL "\n\t"                                                 \
+    "movw r26, r0\n\t"                                                        \
+    "mul  " AH ", " BH "\n\t"                                                 \
+    "movw r30, r0\n\t"                                                        \
+    "mul  " AL ", " BH "\n\t"                                                 \
+    "add  r27, r0\n\t"                                                        \
+    "adc  r30, r1\n\t"                                                        \
+    "adc  r31, r7\n\t"                                                        \
+    "mul  " AH ", " BL "\n\t"                                                 \
+    "add  r27, r0\n\t"                                                        \
+    "adc  r30, r1\n\t"                                                        \
+    "adc  r31, r7\n\t"                                                        \
+    "subi r27, 0xC0\n\t"                                                      \
+    "sbci r30, 0xFF\n\t"                                                      \
+    "sbci r31, 0xFF\n\t"                                                      \
+    "lsl  r27\n\t"                                                            \
+    "rol  r30\n\t"                                                            \
+    "rol  r31\n\t"
+
+// Z+OFF.. = sext(FL:FH) +- GL:GH (zero-extended); subtract unless the sign
+// bit BIT of SREG_BYTE is set (then add). Uses r24..r27.
+#define GC_BODY_OUT(FL, FH, GL, GH, OFF, SIGNREG, BIT)                          \
+    "movw r24, " FL "\n\t"                                                    \
+    "clr  r26\n\t"                                                            \
+    "sbrc r25, 7\n\t"                                                         \
+    "com  r26\n\t"                                                            \
+    "mov  r27, r26\n\t"                                                       \
+    "sbrc " SIGNREG ", " BIT "\n\t"                                           \
+    "rjmp 1f\n\t"                                                             \
+    "sub  r24, " GL "\n\t"                                                    \
+    "sbc  r25, " GH "\n\t"                                                    \
+    "sbc  r26, r7\n\t"                                                        \
+    "sbc  r27, r7\n\t"                                                        \
+    "rjmp 2f\n"                                                               \
+    "1:\n\t"                                                                  \
+    "add  r24, " GL "\n\t"                                                    \
+    "adc  r25, " GH "\n\t"                                                    \
+    "adc  r26, r7\n\t"                                                        \
+    "adc  r27, r7\n"                                                          \
+    "2:\n\t"                                                                  \
+    "std  Z+" OFF ", r24\n\t"                                                 \
+    "std  Z+" OFF "+1, r25\n\t"                                               \
+    "std  Z+" OFF "+2, r26\n\t"                                               \
+    "std  Z+" OFF "+3, r27\n\t"
+
+// Z+OFF.. = sext(RL:RH), for the bad-scale exit.
+#define GC_STORE_SEXT(RL, RH, OFF)                                              \
+    "clr  r26\n\t"                                                            \
+    "sbrc " RH ", 7\n\t"                                                      \
+    "com  r26\n\t"                                                            \
+    "std  Z+" OFF ", " RL "\n\t"                                              \
+    "std  Z+" OFF "+1, " RH "\n\t"                                            \
+    "std  Z+" OFF "+2, r26\n\t"                                               \
+    "std  Z+" OFF "+3, r26\n\t"
+
+__asm__(".section .text._Z12gcLinearBodyiiiiiiR8GcVector,\"ax\",@progbits\n\t"
+        ".global _Z12gcLinearBodyiiiiiiR8GcVector\n\t"
+        ".type _Z12gcLinearBodyiiiiiiR8GcVector, @function\n"
+        "_Z12gcLinearBodyiiiiiiR8GcVector:\n\t"
+        "movw r30, r12\n\t"            // Z = out
+        "cp   r1, r14\n\t"             // lsbPerG > 0?
+        "cpc  r1, r15\n\t"
+        "brlt 3f\n\t"
+        GC_STORE_SEXT("r24", "r25", "0")
+        GC_STORE_SEXT("r22", "r23", "4")
+        GC_STORE_SEXT("r20", "r21", "8")
+        "ldi  r24, 0x10\n\t"           // GC_BAD_SCALE, out = f
+        "ret\n"
+        "3:\n\t"
+        "push r7\n\t"
+        "push r8\n\t"
+        "push r9\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "movw r10, r24\n\t"            // ax
+        "movw r8, r16\n\t"             // beta (r16 is needed for ay)
+        "movw r16, r22\n\t"            // ay
+        "movw r28, r20\n\t"            // az
+        // fxSinCosMag(alpha, sa -> out+0, ca -> out+2); (beta, sb -> out+4,
+        // cb -> out+6). It keeps r2..r17 and Y.
+        "movw r24, r18\n\t"
+        "movw r22, r12\n\t"
+        "movw r20, r12\n\t"
+        "subi r20, -2\n\t"
+        "sbci r21, -1\n\t"
+        "call _Z11fxSinCosMagiRjS_\n\t"
+        "mov  r7, r24\n\t"             // alpha's sign bits, until beta's
+        "push r7\n\t"
+        "movw r24, r8\n\t"
+        "movw r22, r12\n\t"
+        "subi r22, -4\n\t"
+        "sbci r23, -1\n\t"
+        "movw r20, r12\n\t"
+        "subi r20, -6\n\t"
+        "sbci r21, -1\n\t"
+        "call _Z11fxSinCosMagiRjS_\n\t"
+        "mov  r9, r24\n\t"             // gb
+        "pop  r8\n\t"                  // ga
+        "clr  r7\n\t"
+        "movw r30, r12\n\t"
+        "ldd  r18, Z+0\n\t"            // sa
+        "ldd  r19, Z+1\n\t"
+        "ldd  r20, Z+2\n\t"            // ca
+        "ldd  r21, Z+3\n\t"
+        "ldd  r22, Z+4\n\t"            // sb
+        "ldd  r23, Z+5\n\t"
+        "ldd  r24, Z+6\n\t"            // cb
+        "ldd  r25, Z+7\n\t"
+        GC_MULQ15("r14", "r15", "r22", "r23")   // gx = g sb
+        "movw r22, r30\n\t"
+        GC_MULQ15("r18", "r19", "r24", "r25")   // sa cb
+        "movw r18, r30\n\t"
+        GC_MULQ15("r14", "r15", "r18", "r19")   // gy = g (sa cb)
+        "movw r18, r30\n\t"
+        GC_MULQ15("r20", "r21", "r24", "r25")   // ca cb
+        "movw r20, r30\n\t"
+        GC_MULQ15("r14", "r15", "r20", "r21")   // gz = g (ca cb)
+        "movw r20, r30\n\t"
+        "clr  r1\n\t"
+        // Signs: x by sin beta; y by sin alpha xor cos beta; z by cos alpha
+        // xor cos beta (ga, gb: bit 0 sin, bit 1 cos negative).
+        "mov  r0, r9\n\t"
+        "lsr  r0\n\t"                  // bit 0: cos beta negative
+        "mov  r26, r8\n\t"
+        "eor  r26, r0\n\t"             // bit 0: y's sign
+        "mov  r27, r8\n\t"
+        "lsr  r27\n\t"
+        "eor  r27, r0\n\t"             // bit 0: z's sign
+        "mov  r8, r26\n\t"
+        "mov  r0, r27\n\t"
+        "push r0\n\t"
+        "movw r30, r12\n\t"
+        GC_BODY_OUT("r10", "r11", "r22", "r23", "0", "r9", "0")
+        GC_BODY_OUT("r16", "r17", "r18", "r19", "4", "r8", "0")
+        "pop  r8\n\t"
+        GC_BODY_OUT("r28", "r29", "r20", "r21", "8", "r8", "0")
+        "clr  r24\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "pop  r11\n\t"
+        "pop  r10\n\t"
+        "pop  r9\n\t"
+        "pop  r8\n\t"
+        "pop  r7\n\t"
+        "ret\n\t"
+        ".size _Z12gcLinearBodyiiiiiiR8GcVector, .-_Z12gcLinearBodyiiiiiiR8GcVector\n\t"
+        ".text\n");
+#else
 uint8_t gcLinearBody(int16_t ax, int16_t ay, int16_t az, bangle_t alpha, bangle_t beta,
                      int16_t lsbPerG, GcVector &out)
 {
@@ -1084,15 +1241,23 @@ uint8_t gcLinearBody(int16_t ax, int16_t ay, int16_t az, bangle_t alpha, bangle_
     out.y = ay;
     out.z = az;
     if (lsbPerG <= 0) return GC_BAD_SCALE;
-    // f - g (sb, sa cb, ca cb), the products of magnitudes rounded to Q15,
-    // then scaled by g.
-    Tilt t;
-    tilt(t, alpha, beta);
-    out.x -= scaleMag(lsbPerG, t.g[0], t.gneg & 1);
-    out.y -= scaleMag(lsbPerG, t.g[1], t.gneg & 2);
-    out.z -= scaleMag(lsbPerG, t.g[2], t.gneg & 4);
+    // f - g (sb, sa cb, ca cb): the products of magnitudes rounded to Q15,
+    // then scaled by g (halves away from zero) and signed. Straight-line
+    // 16x16-bit products (fixed_mul.h) and 16-bit operands throughout.
+    uint16_t sa, ca, sb, cb;
+    const uint8_t ga = fxSinCosMag(alpha, sa, ca);
+    const uint8_t gb = fxSinCosMag(beta, sb, cb);
+    const uint16_t g = (uint16_t)lsbPerG;
+    const uint16_t gx = roundQ30(fxMulUU(g, sb));
+    const uint16_t gy = roundQ30(fxMulUU(g, roundQ30(fxMulUU(sa, cb))));
+    const uint16_t gz = roundQ30(fxMulUU(g, roundQ30(fxMulUU(ca, cb))));
+    const bool ncb = cosNeg(gb);
+    out.x = sinNeg(gb) ? (int32_t)ax + gx : (int32_t)ax - gx;
+    out.y = (sinNeg(ga) != ncb) ? (int32_t)ay + gy : (int32_t)ay - gy;
+    out.z = (cosNeg(ga) != ncb) ? (int32_t)az + gz : (int32_t)az - gz;
     return 0;
 }
+#endif
 
 int16_t gcSat16(int32_t v, uint8_t &flags)
 {

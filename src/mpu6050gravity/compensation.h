@@ -152,7 +152,8 @@ uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t
 // Exact mode in sensor axes: linear_body = f - g (-sin pitch,
 // sin roll cos pitch, cos roll cos pitch) with roll = alpha, pitch = -beta,
 // i.e. f - g (sin beta, sin alpha cos beta, cos alpha cos beta). Counts.
-// lsbPerG as in gcLinear (GC_BAD_SCALE: out = f).
+// lsbPerG as in gcLinear (GC_BAD_SCALE: out = f). AVR assembly: about 540
+// cycles (two sin/cos, five products).
 uint8_t gcLinearBody(int16_t ax, int16_t ay, int16_t az, bangle_t alpha, bangle_t beta,
                      int16_t lsbPerG, GcVector &out);
 

@@ -121,6 +121,8 @@ uint16_t fxRsqrt(uq30_t x, int8_t &shift);
 // Method: octant reduction, a 15-bit quotient by shift-and-subtract (no
 // divide instruction on the AVR), a 65-entry atan table (flash) with linear
 // interpolation. Error at most 2 units (0.011 deg; measured 1.08).
+// Cycles: 466 worst for 16-bit inputs (more for 32-bit ones: up to 16
+// single-bit steps bring den below 2^16).
 bangle_t fxAtan2(int32_t y, int32_t x);
 
 // ---- saturating arithmetic ------------------------------------------------

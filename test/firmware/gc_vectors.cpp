@@ -152,6 +152,24 @@ int main()
             }
         }
     }
+    // Bad scales (line 'b'): GC_BAD_SCALE and f unchanged, from both the
+    // compensation and gcLinearBody.
+    {
+        static const int16_t kScale[2] = {0, -16384};
+        for (uint8_t k = 0; k < 2; ++k) {
+            GcVector v;
+            outC('b');
+            sp(gcLinearBody(-32768, 32767, -1, 1000, -2000, kScale[k], v));
+            sp(v.x);
+            sp(v.y);
+            sp(v.z);
+            sp(gcCompensate(r, GcMode::Exact, -32768, 32767, -1, 1000, -2000, 0, kScale[k]));
+            sp(r.linear.z);
+            sp(gcCompensate(r, GcMode::Paper, -32768, 32767, -1, 1000, -2000, 5, kScale[k]));
+            sp(r.linear.z);
+            outC('\n');
+        }
+    }
     outC('d');
     outC('o');
     outC('n');

@@ -29,6 +29,11 @@ def main():
     n_vec = sum(1 for l in avr_lines if l[:1] in "pe")
     n_mat = sum(1 for l in avr_lines if l[:1] == "g")
     n_ext = sum(1 for l in avr_lines if l[:1] == "x")
+    bad = [l.split() for l in avr_lines if l[:1] == "b"]
+    # GC_BAD_SCALE (16) from every entry point, f passed through unchanged.
+    check("bad_scale_rows", len(bad) == 2 and all(b[1] == "16" and b[2:5] == ["-32768", "32767", "-1"]
+                                                   and b[5] == "16" and b[7] == "16" for b in bad),
+          "rows %r" % bad)
     check("enough_inputs", n_rand >= 10000 and n_fx >= 10000 and n_vec >= 2 * 197 and n_mat >= 10000
           and n_ext == 12,
           "%d random compensations, %d fixed-point rows, %d vector rows, %d matrix-path rows, "
