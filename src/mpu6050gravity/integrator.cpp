@@ -50,6 +50,10 @@ MotionIntegrator::MotionIntegrator() : flags_(0)
     velGain_.mant = 0;
     velGain_.shift = 16;
     posGain_ = velGain_;
+    velShift1_ = 15;
+    posMode_ = POS_GENERAL;
+    posShift2_ = 0;
+    posHalf_ = 0;
     reset();
 }
 
@@ -65,6 +69,24 @@ IntStatus MotionIntegrator::begin(uint32_t period_us, uint16_t lsbPerG)
     fxGainFromRatio(period_us, 1000000UL, 0, p);
     velGain_ = v;
     posGain_ = p;
+    if (v.shift > 32) {   // below 2^-32 um/s per count: not reachable from valid settings
+        v.mant = 0;
+        v.shift = 16;
+    }
+    velGain_ = v;
+    velShift1_ = v.shift ? (uint8_t)(v.shift - 1) : 0xFF;
+    // The per-sample position step's fast form needs 17 <= shift <= 32
+    // (T of 125 us .. 256 ms gives 28 .. 20); anything else takes
+    // fxMulGain itself.
+    if (p.shift > 16 && p.shift <= 32) {
+        posMode_ = POS_SHIFT_SMALL;
+        posShift2_ = (uint8_t)(p.shift - 16);
+        posHalf_ = (int32_t)1 << (posShift2_ - 1);
+    } else {
+        posMode_ = POS_GENERAL;
+        posShift2_ = 0;
+        posHalf_ = 0;
+    }
     reset();
     return IntStatus::Ok;
 }
@@ -73,6 +95,32 @@ void MotionIntegrator::reset()
 {
     for (uint8_t i = 0; i < 3; ++i) vel_[i] = pos_[i] = accWorld_[i] = 0;
     flags_ = 0;
+}
+
+inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t acc) const
+{
+    // round(acc * mant / 2^shift), halves up: the exact product fits an
+    // int32; the shift goes by whole bytes first (fxShrVar) and the rounding
+    // bit is the last one shifted out (nested floors), so nothing overflows.
+    const int32_t p = fxMulSU(acc, velGain_.mant);
+    if (velShift1_ == 0xFF) return p;
+    const int32_t u = fxShrVar(p, velShift1_);
+    return (u >> 1) + (u & 1);
+}
+
+inline __attribute__((always_inline)) int32_t MotionIntegrator::posStep(int32_t v) const
+{
+    if (v == 0) return 0;   // still: nothing to multiply
+    // t = floor(v * mant / 2^16) from two 16x16-bit products (v = hi 2^16
+    // + lo, lo unsigned); then round(t / 2^s2) with the half added first:
+    // for s2 <= 16, |t| + 2^15 < 2^31 cannot overflow, and a shift by a
+    // whole byte (s2 = 8 at 2 ms) is a register move instead of a 7-bit
+    // loop. Bit for bit fxMulGain(v, posGain_) (nested floors).
+    const int16_t hi = (int16_t)((uint32_t)v >> 16);
+    const uint16_t lo = (uint16_t)v;
+    const int32_t t = fxMulSU(hi, posGain_.mant) + (int32_t)(fxMulUU(lo, posGain_.mant) >> 16);
+    if (posMode_ == POS_SHIFT_SMALL) return fxShrVar(t + posHalf_, posShift2_);
+    return fxMulGain(v, posGain_);
 }
 
 uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
@@ -97,16 +145,18 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     acc[1] = sat16(roundQ14(fxMulSS(lx, sy) + fxMulSS(ly, cy)), flags);
     acc[2] = lz;
 
+    // Velocity, then position (semi-implicit Euler: the position takes the
+    // updated velocity). Two short loops keep few 32-bit values live at
+    // once, so nothing spills to the stack.
     for (uint8_t i = 0; i < 3; ++i) {
         accWorld_[i] = acc[i];
         if (still) {
             vel_[i] = 0;
         } else {
-            vel_[i] = addSat(vel_[i], fxMulGain16(acc[i], velGain_), flags);
+            vel_[i] = addSat(vel_[i], velStep(acc[i]), flags);
         }
-        // Semi-implicit Euler: the position takes the updated velocity.
-        pos_[i] = addSat(pos_[i], fxMulGainInline(vel_[i], posGain_), flags);
     }
+    for (uint8_t i = 0; i < 3; ++i) pos_[i] = addSat(pos_[i], posStep(vel_[i]), flags);
     if (still) flags |= INT_ZERO_VELOCITY;
     flags_ = flags;
     return flags;

@@ -63,6 +63,15 @@ public:
 private:
     FxGain velGain_;   // counts per sample -> um/s
     FxGain posGain_;   // um/s per sample -> um
+    // Per-sample forms of the gains, from begin().
+    static const uint8_t POS_GENERAL = 0;      // position step by fxMulGain
+    static const uint8_t POS_SHIFT_SMALL = 1;  // posGain_.shift in 17..32
+    uint8_t velShift1_;   // velGain_.shift - 1 (0xFF: shift 0)
+    uint8_t posMode_;
+    uint8_t posShift2_;   // posGain_.shift - 16
+    int32_t posHalf_;     // 2^(posShift2_ - 1): the rounding half
+    int32_t velStep(int16_t acc) const;
+    int32_t posStep(int32_t v) const;
     int32_t vel_[3];
     int32_t pos_[3];
     int32_t accWorld_[3];
