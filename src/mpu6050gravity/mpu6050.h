@@ -195,6 +195,9 @@ public:
     uint8_t expectedPwrMgmt1() const { return pwrMgmt1_; }
     // true while an AutoRead burst is in flight.
     bool readPending() const { return readPending_; }
+    // Completed AutoRead samples waiting for pollSample() (0..MPU6050_SAMPLE_QUEUE):
+    // one volatile byte, a cheap test before the full pollSample().
+    uint8_t queuedSamples() const { return queueCount_; }
     // End an AutoRead burst in flight now (TWI abort): pollSample() then
     // reports Timeout once. Nothing happens when none is running.
     void abortRead();

@@ -58,6 +58,7 @@ const uint8_t kSkipRestart = 25;      // skipped samples in a row that restart t
 const uint32_t kRetry_us = 10000;     // re-initialisation tries while lost
 const uint32_t kWarmup_us = 30000;    // gyro start-up after waking (PS 6.1)
 const uint8_t kLostRetryCalls = 64;   // no clock: re-init try every 64 update() calls
+const uint8_t kBurstSkipCalls = 24;   // update() calls per burst that skip the clock (fast path)
 
 bool fullScale(int16_t v) { return v == INT16_MAX || v == INT16_MIN; }
 
@@ -74,9 +75,9 @@ MPU6050Gravity::MPU6050Gravity()
     : haveFeed_(false), lsbPerG_(16384), period_us_(1000), processed_(0), t_ms_(0),
       t_frac_us_(0), pendingFlags_(MG_INITIALISING), lastDropped_(0), state_(PipelineState::Idle),
       haveClock_(false), noiseSeen_(false), noiseCount_(0), errorRun_(0), repeatRun_(0),
-      skipRun_(0), healthCount_(0), lostCalls_(0), restartPending_(false), pendingSeen_(false),
+      skipRun_(0), healthCount_(0), lostCalls_(0), skipCalls_(0), restartPending_(false), pendingSeen_(false),
       yawOffset_(0), droppedBase_(0), lastSample_us_(0), lastSlot_us_(0), lastProbe_us_(0),
-      warmStart_us_(0)
+      warmStart_us_(0), fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0)
 {
     memset(&faults_, 0, sizeof faults_);
     prev_ = Mpu6050Raw();
@@ -104,6 +105,12 @@ MpuStatus MPU6050Gravity::begin(const PipelineConfig &config)
     restartPending_ = pendingSeen_ = false;
     yawOffset_ = 0;
     droppedBase_ = 0;
+    fifoDropped_ = 0;
+    fifoFill_ = fifoPos_ = 0;
+    if (config.useFifo &&
+        (config.fifoFramesPerRead == 0 || config.fifoFramesPerRead > MPU6050_PIPELINE_FIFO_FRAMES)) {
+        return MpuStatus::BadArgument;
+    }
     MpuStatus st = device_.begin(config.sensor);
     if (st != MpuStatus::Ok) return st;
 
@@ -138,12 +145,26 @@ MpuStatus MPU6050Gravity::begin(const PipelineConfig &config)
     haveFeed_ = false;
     pendingFlags_ = MG_INITIALISING;
     active_ = this;
-    st = device_.enableDataReadyInterrupt(MpuIntMode::AutoRead);
+    st = startSampling();
     lastDropped_ = 0;
     if (st != MpuStatus::Ok) return st;
     state_ = PipelineState::Running;
     const uint32_t now = now_us();
     lastSample_us_ = lastSlot_us_ = lastProbe_us_ = now;
+    return st;
+}
+
+// The data-ready interrupt: AutoRead bursts, or in FIFO mode a pulse
+// count and the FIFO (re)started, accel + gyro frames (RM 4.7).
+MpuStatus MPU6050Gravity::startSampling()
+{
+    if (!config_.useFifo) return device_.enableDataReadyInterrupt(MpuIntMode::AutoRead);
+    fifoFill_ = fifoPos_ = 0;
+    // Pulses first, then the FIFO: every frame in it has a pulse counted.
+    MpuStatus st = device_.enableDataReadyInterrupt(MpuIntMode::CountOnly);
+    if (st != MpuStatus::Ok) return st;
+    st = device_.fifoBegin(MPU6050_FIFO_ACCEL | MPU6050_FIFO_GYRO);
+    fifoTaken_ = device_.dataReadyCount();
     return st;
 }
 
@@ -154,12 +175,107 @@ uint32_t MPU6050Gravity::now_us() const
 
 uint32_t MPU6050Gravity::droppedSamples() const
 {
-    return (uint32_t)droppedBase_ + device_.overrunCount() + device_.droppedCount();
+    return (uint32_t)droppedBase_ + device_.overrunCount() + device_.droppedCount() + fifoDropped_;
+}
+
+// The FIFO became unusable (overflow, or frames out of step): reset it and
+// count what it held or lost.
+void MPU6050Gravity::fifoOverflow(uint32_t now)
+{
+    fifoFill_ = fifoPos_ = 0;
+    const MpuStatus st = device_.fifoReset();
+    bool flag = false;
+    if (st != MpuStatus::Ok || device_.readFifoOverflow(flag) != MpuStatus::Ok) {
+        busError(now);
+    }
+    const uint16_t d = device_.dataReadyCount();
+    uint32_t lost = (uint16_t)(d - fifoTaken_);
+    if (state_ == PipelineState::Polled && period_us_) {
+        // No pulses to count: from the time since the last sample taken.
+        lost = (now - lastSample_us_) / period_us_;
+    }
+    if (lost == 0) lost = 1;   // an overflow always loses bytes
+    fifoTaken_ = d;
+    fifoDropped_ += lost;
+    pendingFlags_ |= MG_DROPPED;
+    // The part answered: not a gap for the fault rules (no probe, no held
+    // rows for the samples counted as dropped).
+    lastSample_us_ = now;
+    lastSlot_us_ = now;
+}
+
+// FIFO mode: true when a sample was taken (result() is new).
+bool MPU6050Gravity::fifoUpdate(uint32_t now)
+{
+    if (fifoPos_ >= fifoFill_) {
+        const uint16_t d = device_.dataReadyCount();
+        if (state_ == PipelineState::Polled) {
+            if (d != fifoTaken_) {
+                state_ = PipelineState::Running;   // the pulse is back
+            } else {
+                if (now - lastProbe_us_ < period_us_ / 4u) return false;
+                lastProbe_us_ = now;
+            }
+        } else if (d == fifoTaken_) {
+            return false;   // no pulse since the last frame: nothing new
+        }
+        uint16_t count = 0;
+        if (device_.readFifoCount(count) != MpuStatus::Ok) {
+            busError(now);
+            return false;
+        }
+        const uint8_t frame = device_.fifoFrameSize();
+        // The last whole-frame count with room for one more frame: 84
+        // frames (1008 bytes) of 12.
+        const uint16_t maxBytes =
+            (uint16_t)(MPU6050_FIFO_CAPACITY - MPU6050_FIFO_CAPACITY % frame - frame);
+        if (count > maxBytes || count % frame != 0) {
+            fifoOverflow(now);
+            return false;
+        }
+        uint8_t n = (uint8_t)(count / frame > config_.fifoFramesPerRead ? config_.fifoFramesPerRead
+                                                                       : count / frame);
+        if (n == 0) {
+            if (state_ != PipelineState::Polled) fifoTaken_ = d;   // a pulse without a frame
+            return false;
+        }
+        if (device_.readFifo(fifoBuf_, (uint8_t)(n * frame)) != MpuStatus::Ok) {
+            busError(now);
+            return false;
+        }
+        fifoFill_ = n;
+        fifoPos_ = 0;
+        fifoTaken_ = (uint16_t)(fifoTaken_ + n);
+    }
+    // RM 4.7: frames hold the sources in register order: accel X, Y, Z,
+    // then gyro X, Y, Z, big-endian.
+    const uint8_t *b = fifoBuf_ + 12u * fifoPos_;
+    ++fifoPos_;
+    Mpu6050Raw s;
+    s.ax = (int16_t)(((uint16_t)b[0] << 8) | b[1]);
+    s.ay = (int16_t)(((uint16_t)b[2] << 8) | b[3]);
+    s.az = (int16_t)(((uint16_t)b[4] << 8) | b[5]);
+    s.temp = 0;
+    s.gx = (int16_t)(((uint16_t)b[6] << 8) | b[7]);
+    s.gy = (int16_t)(((uint16_t)b[8] << 8) | b[9]);
+    s.gz = (int16_t)(((uint16_t)b[10] << 8) | b[11]);
+    return takeSample(s, now, state_ == PipelineState::Polled);
 }
 
 bool MPU6050Gravity::update()
 {
     if (state_ == PipelineState::Idle) return false;
+    // Fast path: while a burst is shifting, every TWI interrupt (about 19 a
+    // burst) wakes an idle loop that calls update(). Nothing can be due
+    // then: the burst ends well within a period. So skip the clock and the
+    // time-based rules for up to kBurstSkipCalls calls per burst; past that
+    // (a burst that does not end) the full path runs on every call, so a
+    // stuck burst is still found by the probes.
+    if (state_ == PipelineState::Running && device_.readPending() &&
+        device_.queuedSamples() == 0 && skipCalls_ < kBurstSkipCalls) {
+        ++skipCalls_;
+        return false;
+    }
     uint32_t now = now_us();
     if (state_ == PipelineState::Lost) {
         if (haveClock_) {
@@ -170,6 +286,18 @@ bool MPU6050Gravity::update()
         }
         if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
         now = lastSample_us_;   // restored: tryRestore() took the time after its bus traffic
+    }
+    if (config_.useFifo) {
+        if (fifoUpdate(now)) return true;
+        if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
+        if (!haveClock_) return false;
+        if (state_ == PipelineState::Polled) {
+            if (now - lastSample_us_ >= (uint32_t)kPolledLostPeriods * period_us_) enterLost(now);
+        } else if (now - lastSample_us_ >= (uint32_t)kGapPeriods * period_us_ &&
+                   now - lastProbe_us_ >= period_us_) {
+            probe(now);
+        }
+        return heldResult(now, state_ == PipelineState::Lost ? MG_SENSOR_ERROR : 0);
     }
     Mpu6050Raw s;
     const MpuStatus st = device_.pollSample(s);
@@ -262,7 +390,7 @@ void MPU6050Gravity::tryRestore(uint32_t now)
         if (isBusError(st)) ++faults_.busErrors;
         return;
     }
-    st = device_.enableDataReadyInterrupt(MpuIntMode::AutoRead);
+    st = startSampling();
     if (st != MpuStatus::Ok) {
         ++faults_.busErrors;
         return;
@@ -350,6 +478,7 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
 {
     lastSample_us_ = now;
     lastSlot_us_ = now;
+    skipCalls_ = 0;
     errorRun_ = 0;
     pendingSeen_ = false;
     ++processed_;

@@ -103,6 +103,32 @@ static const uint16_t MG_FAULT = MG_SENSOR_ERROR | MG_STALE | MG_NO_INT;
 // Without a clock none of the time-based rules run (failed reads are still
 // flagged and the re-initialisation is tried every 64 update() calls).
 
+// FIFO mode (PipelineConfig::useFifo): for sketches whose loop is busy
+// for longer than the 4-sample queue of the interrupt-driven reads covers
+// (4 ms at 1 kHz). The sensor writes accel + gyro (12-byte frames, no
+// temperature: Mpu6050Raw::temp is 0) to its FIFO (RM 4.7, 4.27); the
+// data-ready pulse only counts (MpuIntMode::CountOnly, no bus traffic in the
+// interrupt). update(), when pulses came since the last frame it accounted
+// for: reads FIFO_COUNT (RM 4.30), then pops up to fifoFramesPerRead frames
+// in one burst of FIFO_R_W (RM 4.31; 4 frames: 51 bytes on the bus, about
+// 1.2 ms at 400 kHz: one update() call stays bounded) into a buffer, and
+// returns one sample per call, oldest first, so a backlog is drained at the
+// speed of the loop, every sample in order (t_ms one period apart).
+// Overflow: 1024 bytes are 85 whole frames and 4 bytes; the part drops the
+// oldest bytes to make room (RM 4.17 FIFO_OFLOW_INT), after which frames no
+// longer start where they should. A count that is not a whole number of
+// frames, or more than 84 frames (the next one could overflow while the
+// burst is on the bus), is taken as an overflow: the FIFO is reset
+// (USER_CTRL.FIFO_RESET), its overflow flag cleared, and every sample it
+// held or lost is counted in droppedSamples(): the data-ready pulses since
+// the last frame taken (within one sample of the truth: a pulse during the
+// reset's own transaction), and MG_DROPPED flags the next result. At 1 kHz
+// the FIFO holds 84 ms: a loop blocked for longer loses that much, counted.
+// Without pulses (MG_NO_INT, polled mode) FIFO_COUNT is polled every T/4
+// and a loss is counted from the time since the last sample taken.
+
+#define MPU6050_PIPELINE_FIFO_FRAMES 4
+
 // Fault counters since begin() (each wraps at 65536).
 struct PipelineFaults {
     uint16_t busErrors;    // failed bus operations: burst reads, probes, health checks, re-inits
@@ -159,9 +185,16 @@ struct PipelineConfig {
     // Arduino's micros(); nullptr: micros() when the program links one,
     // else no clock (see the fault handling above). [nullptr]
     uint32_t (*clock_us)();
+    // FIFO mode (see "FIFO mode" above): the sensor queues accel + gyro
+    // frames (12 bytes) in its 1024-byte FIFO and update() reads them in
+    // bursts of up to fifoFramesPerRead frames (1..MPU6050_PIPELINE_FIFO_FRAMES,
+    // else begin() returns BadArgument). [false, 4]
+    bool useFifo;
+    uint8_t fifoFramesPerRead;
     PipelineConfig()
         : mode(GcMode::Exact), muFromYaw(false), calibrationSamples(512), calibrateAccel(true),
-          useStoredCalibration(false), eepromAddress(0), clock_us(nullptr)
+          useStoredCalibration(false), eepromAddress(0), clock_us(nullptr), useFifo(false),
+          fifoFramesPerRead(4)
     {
         // 500 Hz: DLPF 2 (94 Hz accelerometer bandwidth), divider 1.
         sensor.dlpf = 2;
@@ -245,6 +278,9 @@ private:
     void healthCheck(uint32_t now);
     void restartAttitude();
     uint32_t now_us() const;
+    MpuStatus startSampling();
+    bool fifoUpdate(uint32_t now);
+    void fifoOverflow(uint32_t now);
 
     PipelineConfig config_;
     MPU6050Device device_;
@@ -273,6 +309,7 @@ private:
     uint8_t skipRun_;         // skipped samples in a row
     uint8_t healthCount_;     // samples since the last health check
     uint8_t lostCalls_;       // update() calls since the last re-init try (no clock)
+    uint8_t skipCalls_;       // fast-path update() calls since the last sample taken
     bool restartPending_;     // restart the attitude with the next good sample
     bool pendingSeen_;        // a burst was found in flight by the previous probe
     bangle_t yawOffset_;      // yaw carried over attitude restarts
@@ -282,6 +319,13 @@ private:
     uint32_t lastProbe_us_;   // last probe, poll or re-init try
     uint32_t warmStart_us_;
     Mpu6050Raw prev_;         // the previous sample, raw
+
+    // FIFO mode.
+    uint32_t fifoDropped_;    // samples lost to FIFO overflows
+    uint16_t fifoTaken_;      // data-ready pulses accounted for (frames read or dropped)
+    uint8_t fifoFill_;        // frames in fifoBuf_
+    uint8_t fifoPos_;         // next frame of fifoBuf_ to take
+    uint8_t fifoBuf_[12 * MPU6050_PIPELINE_FIFO_FRAMES];
 };
 
 #endif
