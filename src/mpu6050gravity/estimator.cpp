@@ -72,15 +72,31 @@ uint16_t secQ12(bangle_t pitch)
 int32_t absSat(int32_t v) { return v < 0 ? (v == INT32_MIN ? INT32_MAX : -v) : v; }
 
 // sin and cos in Q14 from one table walk (fxSinCosMag), rounded as
-// fxSinQ14/fxCosQ14 round: (Q15 + 1) >> 1.
+// fxSinQ14/fxCosQ14 round: (Q15 + 1) >> 1. On the magnitude m <= 32768 in
+// 16 bits: (m + 1) >> 1 for a positive value and -(m >> 1) for a negative
+// one (floor((1 - m) / 2) = -floor(m / 2)), the same bits as the signed
+// 32-bit form and a third of its cycles.
+inline __attribute__((always_inline)) q14_t q14FromMag(uint16_t m, bool negative)
+{
+    return negative ? (q14_t)-(int16_t)(m >> 1) : (q14_t)((uint16_t)(m + 1u) >> 1);
+}
+
 void sinCosQ14(bangle_t a, q14_t &s, q14_t &c)
 {
     uint16_t sm, cm;
     const uint8_t neg = fxSinCosMag(a, sm, cm);
-    const int32_t sv = (neg & FX_SIN_NEGATIVE) ? -(int32_t)sm : (int32_t)sm;
-    const int32_t cv = (neg & FX_COS_NEGATIVE) ? -(int32_t)cm : (int32_t)cm;
-    s = (q14_t)((sv + 1) >> 1);
-    c = (q14_t)((cv + 1) >> 1);
+    s = q14FromMag(sm, (neg & FX_SIN_NEGATIVE) != 0);
+    c = q14FromMag(cm, (neg & FX_COS_NEGATIVE) != 0);
+}
+
+// round(a * sec / 2^16), halves up, for any int32 a and a Q12 secant: the
+// shift-16 case of fxMulGain inline (the library call costs a frame), the
+// same bits.
+inline __attribute__((always_inline)) int32_t mulSec(int32_t a, uint16_t sec)
+{
+    const int16_t hi = (int16_t)((uint32_t)a >> 16);
+    const uint16_t lo = (uint16_t)a;
+    return fxMulSU(hi, sec) + (int32_t)((fxMulUU(lo, sec) + 32768u) >> 16);
 }
 
 // A binary angle of 65536 per turn as 2^32 per turn.
@@ -235,8 +251,17 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
         // accumulated and subtracts one more count at each carry.
         const uint16_t acc = (uint16_t)(frac_[i] + biasFrac_[i]);
         frac_[i] = (uint8_t)acc;
-        const int32_t v = (int32_t)g[i] - biasWhole_[i] - (acc >> 8);
-        w[i] = v > INT16_MAX ? INT16_MAX : (v < -INT16_MAX ? (int16_t)-INT16_MAX : (int16_t)v);
+        // g - whole - carry clamped to [-INT16_MAX, INT16_MAX], in 16-bit
+        // steps: a wrapped difference lies beyond the range on its own side,
+        // so the clamp takes the side of the operands.
+        int16_t v;
+        if (__builtin_sub_overflow(g[i], biasWhole_[i], &v)) {
+            v = g[i] < 0 ? (int16_t)-INT16_MAX : INT16_MAX;
+        } else {
+            if (acc >> 8) v = v == INT16_MIN ? (int16_t)-INT16_MAX : (int16_t)(v - 1);
+            if (v == INT16_MIN) v = (int16_t)-INT16_MAX;
+        }
+        w[i] = v;
     }
 
     // Trigonometry of the current estimate (16-bit angles: 0.0055 deg).
@@ -245,9 +270,7 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     sinCosQ14(pitch(), sp, cp);        // cp >= 0: |pitch| <= 90 deg
     const bangle_t p16 = pitch();
     if (p16 > GIMBAL_LIMIT || p16 < -GIMBAL_LIMIT) flags |= EST_GIMBAL;
-    FxGain sec;                        // sec(pitch) in Q12, clamped at 85 deg
-    sec.mant = secQ12(p16);
-    sec.shift = 16;
+    const uint16_t sec = secQ12(p16);  // sec(pitch) in Q12, clamped at 85 deg
 
     // Euler-angle kinematics of R = Rz(yaw) Ry(pitch) Rx(roll):
     //   yaw'   = (q sin roll + r cos roll) / cos pitch
@@ -258,7 +281,7 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     // t = q sin roll + r cos roll, an exact 16x16-bit sum in Q14.
     const int32_t t = fxMulSS(w[1], sr) + fxMulSS(w[2], cr);
     // yaw' = t sec: Q14 x Q12 / 2^16 = Q10.
-    const int32_t yawRate = fxMulGainInline(t, sec);
+    const int32_t yawRate = mulSec(t, sec);
     const int32_t rollRate = fxMulSS(w[0], 1024) + fxMulQ14(yawRate, sp);
     const int32_t pitchRate = (fxMulSS(w[1], cr) - fxMulSS(w[2], sr)) >> 4;
 
@@ -328,7 +351,7 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
             // Divide by cos pitch too (|f_yz| = |f| cos pitch): er in Q14
             // counts times sec in Q12 gives Q10 counts.
             const int32_t er = fxMulSS(a[1], cr) - fxMulSS(a[2], sr);
-            roll_ += (uint32_t)fxMulGainInline(fxMulGainInline(er, sec), rollErrGain_);
+            roll_ += (uint32_t)fxMulGainInline(mulSec(er, sec), rollErrGain_);
         }
     }
 
