@@ -113,7 +113,7 @@ int32_t scaleSetting(uint32_t value, uint32_t lsb, uint32_t divisor)
 AngleEstimator::AngleEstimator()
     : rejectCounts_(0), rejectSamples_(0), holdSamples_(0), stillGyro_(0), stillAccel_(0), stillSamples_(0),
       biasShift_(0), roll_(0), pitch_(0), yaw_(0), rejectCount_(0), holdCount_(0), stillCount_(0),
-      flags_(EST_INITIALISING)
+      phase_(0), flags_(EST_INITIALISING)
 {
     rateGain_.mant = 0;
     rateGain_.shift = 16;
@@ -156,9 +156,11 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
         return EstStatus::BadArgument;
     }
     rateGain_ = rate;
+    // Twice k: roll and pitch are corrected on alternate samples (update()).
     errGain_ = err;
+    errGain_.shift = (uint8_t)(err.shift - 1);
     rollErrGain_ = err;
-    rollErrGain_.shift = (uint8_t)(err.shift - 4);   // the roll error is in Q10
+    rollErrGain_.shift = (uint8_t)(err.shift - 5);   // the roll error is in Q10
 
     const uint32_t perMs = s.samplePeriod_us;   // samples = ms * 1000 / T
     rejectCounts_ = scaleSetting(s.rejectThreshold_mg, s.accelLsbPerG, 1000);
@@ -192,6 +194,7 @@ void AngleEstimator::reset()
     rejectCount_ = 0;
     holdCount_ = 0;
     stillCount_ = 0;
+    phase_ = 0;
     flags_ = EST_INITIALISING;
 }
 
@@ -338,8 +341,13 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
         // changes the blend gain by at most that much and leaves the
         // equilibrium (error zero) exact. sin(e) ~ e pulls the right way for
         // any error below 180 deg.
+        // One correction per sample, roll and pitch in turn, each with twice
+        // the gain k: the same time constant (2k every second sample is k
+        // per sample to first order in k, 4e-3 at the defaults) and half the
+        // worst-case cycles of running both every sample.
+        phase_ = (uint8_t)(phase_ ^ 1u);
         const int32_t den = fxMulSS(a[1], sr) + fxMulSS(a[2], cr);   // Q14 counts
-        if (den > 0) {
+        if (phase_ && den > 0) {
             // den / 2^14 in counts, clamped to int16 (only a reading above
             // 2 g reaches the clamp); floor by a byte move and two shifts.
             const int32_t dc = (den >> 16) * 4 + (int32_t)((uint16_t)den >> 14);
@@ -347,7 +355,7 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
             const int32_t ep = -fxMulSS(a[0], cp) - fxMulSS(d16, sp);
             pitch_ += (uint32_t)fxMulGainInline(ep, errGain_);
         }
-        if (cp >= kCos80) {
+        if (!phase_ && cp >= kCos80) {
             // Divide by cos pitch too (|f_yz| = |f| cos pitch): er in Q14
             // counts times sec in Q12 gives Q10 counts.
             const int32_t er = fxMulSS(a[1], cr) - fxMulSS(a[2], sr);

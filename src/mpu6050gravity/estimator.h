@@ -123,7 +123,7 @@ private:
 
     // Settings, converted.
     FxGain rateGain_;        // Q10 counts per sample -> binary-angle-32 units
-    FxGain errGain_;         // k = T / (tau + T), from a Q14-count tilt error
+    FxGain errGain_;         // 2k, k = T / (tau + T), from a Q14-count tilt error
     FxGain rollErrGain_;     // the same for a Q10-count error
     int32_t rejectCounts_;   // linear-acceleration threshold, counts (0: off)
     uint16_t rejectSamples_; // recovery after this many rejected samples
@@ -142,6 +142,7 @@ private:
     uint16_t rejectCount_;
     uint16_t holdCount_;
     uint16_t stillCount_;
+    uint8_t phase_;                 // 1: this sample corrects pitch, 0: roll
     uint8_t flags_;
 };
 
