@@ -204,7 +204,9 @@ int main(void)
     }
     const MpuStatus ss = imu.device().setSleep(true);
     fw_mark(5);
-    const uint32_t stopAt = millisNow() + 5;
+    // 2 ms: the last burst or FIFO frames, and less than the 3 periods after
+    // which the fault rules would start probing the sleeping part.
+    const uint32_t stopAt = millisNow() + 2;
     while ((int32_t)(millisNow() - stopAt) < 0) {
         if (!step(n)) sleep_mode();
     }

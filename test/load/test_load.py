@@ -1,0 +1,203 @@
+#!/usr/bin/python3
+"""The sample path at 1 kHz (SMPLRT_DIV 0) under load, in the simulator.
+
+Firmware: test/firmware/load.cpp and its variants (mk/load.mk). Each run
+ends by itself: the firmware puts the sensor to sleep (no more samples),
+drains the rest and prints `# end drdy=.. processed=.. dropped=..`.
+
+What is checked, against the simulator (independent of the firmware):
+  - the sensor's samples after begin(): `--load` samples= minus the
+    `--samples` ticks before marker 4 (begin() returned);
+  - no sample lost: processed equals that count (and dropped is 0) in the
+    interrupt-driven mode (DLPF 1 and 4, 60 simulated s) and in FIFO mode
+    with the loop blocked for 50 ms every 500 ms;
+  - rows: t_ms equals samples x 1 ms (one period per sample, in order),
+    one row per 20 results, no MG_DROPPED;
+  - losses are counted, never silent: interrupt-driven reads with 50 ms
+    blocks (the 4-sample queue overflows) and FIFO mode with 200 ms blocks
+    (2,400 bytes > 1024: overflow): processed + dropped equals the sensor's
+    count (within 2 samples for the FIFO: a pulse during the reset), the
+    dropped count matches the blocked time, MG_DROPPED flags a row after
+    each block;
+  - CPU awake share (`--load`: awake / cycles), printed, and bounded.
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
+import testlib  # noqa: E402
+from testlib import check  # noqa: E402
+
+F_CPU = 16e6
+PERIOD_MS = 1            # SMPLRT_DIV 0, DLPF 1..6: 1 kHz (RM 4.2)
+ROW_SAMPLES = 20         # the firmware's decimation: 50 rows a second
+MG_DROPPED = 0x0100      # pipeline.h, written again on purpose
+MG_STALE = 0x0400
+
+# CPU awake share bound, percent of all cycles (begin() with its
+# calibration included, about 1 % of a 60 s run). The issue's target is
+# 30 %; what stands between is the per-sample arithmetic (estimator,
+# compensation, integrator: about 6,000 cycles of the 16,000 a 1 kHz
+# sample period has) plus the driver's interrupt-driven burst and the
+# pipeline's fault rules. Measured today: see the printed values. Tighten
+# this as the arithmetic gets faster.
+AWAKE_BOUND_PCT = 92.0
+# FIFO mode: blocking FIFO_COUNT and FIFO_R_W reads on top (busy waits).
+FIFO_AWAKE_BOUND_PCT = 99.0
+
+
+def load_root(name):
+    if name == "load":
+        return os.path.join(testlib.BUILD, "firmware", "load.elf")
+    return os.path.join(testlib.BUILD, "load", name + ".elf")
+
+
+def scenario():
+    # Flat and still with the datasheet's noise (its bandwidth follows the
+    # DLPF setting), so every sample differs as on a real part.
+    path = testlib.tmp("load-still-noise.csv")
+    with open(path, "w") as f:
+        f.write("#! noise datasheet\n#! seed 5\nt,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n")
+    return path
+
+
+class LoadRun:
+    def __init__(self, name, seconds):
+        self.name = name
+        self.markers = testlib.tmp("load-%s.markers.csv" % name)
+        self.samples = testlib.tmp("load-%s.samples.csv" % name)
+        self.rc, self.out, self.err = testlib.mpusim(
+            load_root(name), "--scenario", scenario(), "--seconds", seconds, "--load", "--markers", self.markers,
+            "--samples", self.samples, timeout=600)
+        self.load = {}
+        for line in self.err.splitlines():
+            if line.startswith("load:"):
+                self.load = {k: int(v) for k, v in
+                             (t.split("=") for t in line.split()[1:])}
+        self.end = {}
+        self.rows = []
+        header = None
+        ended = False
+        for line in self.out.splitlines():
+            if line.startswith("# end"):
+                self.end = {k: int(v) for k, v in (t.split("=") for t in line.split()[2:])}
+                ended = True
+                continue
+            if not line or line.startswith("#"):
+                continue
+            if header is None:
+                header = line.split(",")
+                continue
+            vals = line.split(",")
+            if len(vals) == len(header) and not ended:
+                self.rows.append({k: int(v) for k, v in zip(header, vals)})
+        # Marker 4: begin() returned; marker 5: the sensor was put to sleep.
+        self.mark = {}
+        with open(self.markers) as f:
+            next(f)
+            for line in f:
+                c, v = line.strip().split(",")
+                self.mark.setdefault(int(v), int(c))
+        ticks = []
+        with open(self.samples) as f:
+            next(f)
+            for line in f:
+                ticks.append(round(float(line.split(",", 1)[0]) * F_CPU))
+        t4 = self.mark.get(4, 0)
+        self.before = sum(1 for t in ticks if t < t4)
+        # A tick just before marker 4 could belong to either side.
+        self.ambiguous = [t for t in ticks if t4 - 4000 <= t < t4]
+        self.after = self.load.get("samples", 0) - self.before
+
+    def basic(self):
+        n = self.name
+        check("%s: runs and stops itself" % n, self.rc == 0 and bool(self.end) and 6 in self.mark,
+              "rc=%d end=%r stderr=%s" % (self.rc, self.end, self.err[-300:]))
+        check("%s: --load line and samples file agree" % n,
+              self.load.get("samples", -1) > 0 and self.before > 0,
+              "load=%r before=%d" % (self.load, self.before))
+        check("%s: no sample tick within 250 us before begin() returned" % n,
+              not self.ambiguous, "ticks at cycles %r, marker 4 at %d"
+              % (self.ambiguous, self.mark.get(4, 0)))
+        check("%s: data-ready count equals the sensor's samples after begin()" % n,
+              self.end.get("drdy") == self.after % 65536,
+              "drdy=%r sensor after begin=%d" % (self.end.get("drdy"), self.after))
+
+    def awake_pct(self):
+        return 100.0 * self.load.get("awake", 0) / max(1, self.load.get("cycles", 1))
+
+
+def no_loss(r, bound):
+    n = r.name
+    r.basic()
+    e = r.end
+    check("%s: processed equals the sensor's samples after begin()" % n,
+          e.get("processed") == r.after,
+          "processed=%r sensor=%d (load %r, %d before begin)"
+          % (e.get("processed"), r.after, r.load, r.before))
+    check("%s: zero dropped, zero errors" % n, e.get("dropped") == 0 and e.get("errors") == 0,
+          "end=%r" % e)
+    bad_t = [(x["t_ms"], x["samples"]) for x in r.rows if x["t_ms"] != x["samples"] * PERIOD_MS]
+    check("%s: every row's t_ms is samples x 1 ms" % n, r.rows and not bad_t,
+          "%d rows, first bad (t_ms, samples) %r" % (len(r.rows), bad_t[:3]))
+    steps = [b["samples"] - a["samples"] for a, b in zip(r.rows, r.rows[1:])]
+    check("%s: one row per %d samples" % (n, ROW_SAMPLES),
+          steps and all(s == ROW_SAMPLES for s in steps),
+          "steps seen %r" % sorted(set(steps)))
+    flagged = [x["t_ms"] for x in r.rows if x["flags"] & (MG_DROPPED | MG_STALE)]
+    check("%s: no row flagged MG_DROPPED or MG_STALE" % n, not flagged,
+          "rows at t_ms %r" % flagged[:5])
+    pct = r.awake_pct()
+    print("# %s: awake %.1f %% of %d cycles (awake=%d), %d samples"
+          % (n, pct, r.load.get("cycles", 0), r.load.get("awake", 0), r.after))
+    check("%s: awake <= %.0f %% (issue target 30 %%)" % (n, bound), pct <= bound,
+          "awake %.2f %%" % pct)
+
+
+def counted_loss(r, blocks, block_ms, slack):
+    n = r.name
+    r.basic()
+    e = r.end
+    total = e.get("processed", 0) + e.get("dropped", 0)
+    check("%s: processed + dropped equals the sensor's samples (within %d)" % (n, slack),
+          abs(total - r.after) <= slack,
+          "processed=%r dropped=%r sum=%d sensor=%d"
+          % (e.get("processed"), e.get("dropped"), total, r.after))
+    # Each block of block_ms at 1 kHz makes block_ms samples; the loop
+    # could keep at most `keep` of them (the 4-sample queue; the FIFO's 84
+    # frames, but an overflow resets it all).
+    # _delay_ms counts CPU cycles, so the interrupts taken during a block
+    # (the bursts of the interrupt-driven mode) stretch it: up to 30 %.
+    lo = blocks * (block_ms - 90)
+    hi = int(blocks * block_ms * 1.3)
+    check("%s: dropped matches %d blocks of %d ms" % (n, blocks, block_ms),
+          lo <= e.get("dropped", -1) <= hi, "dropped=%r, expected %d..%d" % (e.get("dropped"), lo, hi))
+    flagged = [x["t_ms"] for x in r.rows if x["flags"] & MG_DROPPED]
+    check("%s: MG_DROPPED on a row after each block" % n, len(flagged) >= blocks,
+          "%d flagged rows for %d blocks" % (len(flagged), blocks))
+    # Where a drop was flagged the row's dropped counter moved, and nowhere else.
+    silent = [b["t_ms"] for a, b in zip(r.rows, r.rows[1:])
+              if b["dropped"] != a["dropped"] and not b["flags"] & MG_DROPPED]
+    check("%s: every increase of the dropped count is flagged" % n, not silent,
+          "unflagged at t_ms %r" % silent[:5])
+    print("# %s: processed=%d dropped=%d sensor=%d awake %.1f %%"
+          % (n, e.get("processed", 0), e.get("dropped", 0), r.after, r.awake_pct()))
+
+
+def main():
+    # 60 simulated seconds at 1 kHz, DLPF 1 (188 Hz) and DLPF 4 (20 Hz).
+    for name in ("load", "dlpf4"):
+        no_loss(LoadRun(name, 62), AWAKE_BOUND_PCT)
+    # FIFO mode, the loop free, then blocked 50 ms every 500 ms (10 s).
+    no_loss(LoadRun("fifo", 7), FIFO_AWAKE_BOUND_PCT)
+    no_loss(LoadRun("fifo_block50", 12), FIFO_AWAKE_BOUND_PCT)
+    # Losses counted: 200 ms blocks in FIFO mode (overflow), 50 ms blocks
+    # with the interrupt-driven reads (queue of 4). Blocks start 1 s apart
+    # (0.5 s) after begin(); the run is 10 s (5 s).
+    counted_loss(LoadRun("fifo_block200", 12), 9, 200, 2)
+    counted_loss(LoadRun("auto_block50", 7), 9, 50, 0)
+    testlib.finish()
+
+
+if __name__ == "__main__":
+    main()
