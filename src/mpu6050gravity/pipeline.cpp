@@ -11,6 +11,30 @@ extern "C" unsigned long micros(void) __attribute__((weak));
 
 MPU6050Gravity *MPU6050Gravity::active_ = nullptr;
 
+namespace {
+uint32_t mulHi32(uint32_t a, uint32_t b);
+}
+
+int32_t MPU6050Gravity::countsToMg(int32_t counts, uint8_t shift)
+{
+    // counts * 1000 / 2^shift = counts * 125 / 2^(shift - 3), rounded half
+    // away from zero; |counts| < 2^24 keeps counts * 125 in 31 bits.
+    const uint32_t mag = counts >= 0 ? (uint32_t)counts : 0u - (uint32_t)counts;
+    const uint8_t s = (uint8_t)(shift - 3u);
+    const uint32_t q = (mag * 125u + ((uint32_t)1 << (s - 1u))) >> s;
+    return counts >= 0 ? (int32_t)q : -(int32_t)q;
+}
+
+int32_t MPU6050Gravity::umToMm(int32_t um)
+{
+    // n / 1000 = (n * 0x10624DD3) >> 38, exact for every 32-bit n
+    // (0x10624DD3 = ceil(2^38 / 1000); the error term stays below 2^-6).
+    // n = |um| + 500 <= 2^31 + 500: rounded half away from zero.
+    const uint32_t mag = (um >= 0 ? (uint32_t)um : 0u - (uint32_t)um) + 500u;
+    const int32_t q = (int32_t)(mulHi32(mag, 0x10624DD3u) >> 6);
+    return um >= 0 ? q : -q;
+}
+
 // The INT pin's rising edge: start the burst read (MpuIntMode::AutoRead).
 ISR(MPU6050_INT_vect)
 {
@@ -36,10 +60,15 @@ uint16_t gyroLsbX10(MpuGyroRange r)
     }
 }
 
-int32_t toMg(int32_t counts, uint16_t lsb)
+// High 32 bits of a * b from four 16 x 16 products (the MUL instruction:
+// avr-gcc's 64-bit product would be a library call of several hundred cycles).
+uint32_t mulHi32(uint32_t a, uint32_t b)
 {
-    const int32_t half = lsb / 2;
-    return (counts >= 0 ? counts * 1000 + half : counts * 1000 - half) / lsb;
+    const uint16_t al = (uint16_t)a, ah = (uint16_t)(a >> 16);
+    const uint16_t bl = (uint16_t)b, bh = (uint16_t)(b >> 16);
+    const uint32_t mid = (uint32_t)ah * bl + (((uint32_t)al * bl) >> 16);
+    const uint32_t mid2 = (uint32_t)al * bh + (mid & 0xFFFFu);
+    return (uint32_t)ah * bh + (mid >> 16) + (mid2 >> 16);
 }
 
 uint16_t estFlags(uint8_t f)
@@ -72,7 +101,7 @@ bool isBusError(MpuStatus st)
 }  // namespace
 
 MPU6050Gravity::MPU6050Gravity()
-    : haveFeed_(false), lsbPerG_(16384), period_us_(1000), processed_(0), t_ms_(0),
+    : haveFeed_(false), lsbPerG_(16384), accelShift_(14), period_us_(1000), processed_(0), t_ms_(0),
       t_frac_us_(0), pendingFlags_(MG_INITIALISING), lastDropped_(0), state_(PipelineState::Idle),
       haveClock_(false), noiseSeen_(false), noiseCount_(0), errorRun_(0), repeatRun_(0),
       skipRun_(0), healthCount_(0), lostCalls_(0), skipCalls_(0), restartPending_(false), pendingSeen_(false),
@@ -129,6 +158,7 @@ MpuStatus MPU6050Gravity::begin(const PipelineConfig &config)
     }
 
     lsbPerG_ = lsbPerG(device_.accelRange());
+    accelShift_ = (uint8_t)(14u - ((uint8_t)device_.accelRange() >> 3));
     period_us_ = device_.samplePeriod_us();
     EstimatorSettings es = config.estimator;
     es.samplePeriod_us = period_us_;
@@ -616,18 +646,21 @@ const MotionResult &MPU6050Gravity::result()
     r.alpha_cdeg = fxAngleToCentideg(estimator_.alpha());
     r.beta_cdeg = fxAngleToCentideg(estimator_.beta());
     r.mu_cdeg = config_.muFromYaw ? r.yaw_cdeg : 0;
-    r.xSum_mg = toMg(comp_.sum.x, lsbPerG_);
-    r.ySum_mg = toMg(comp_.sum.y, lsbPerG_);
-    r.zSum_mg = toMg(comp_.sum.z, lsbPerG_);
-    r.linX_mg = toMg(integrator_.accelWorld(0), lsbPerG_);
-    r.linY_mg = toMg(integrator_.accelWorld(1), lsbPerG_);
-    r.linZ_mg = toMg(integrator_.accelWorld(2), lsbPerG_);
-    r.velX_mm_s = integrator_.velocity_mm_s(0);
-    r.velY_mm_s = integrator_.velocity_mm_s(1);
-    r.velZ_mm_s = integrator_.velocity_mm_s(2);
-    r.posX_mm = integrator_.position_mm(0);
-    r.posY_mm = integrator_.position_mm(1);
-    r.posZ_mm = integrator_.position_mm(2);
+    // No division (about 650 cycles each): lsbPerG is 2^(14 - AFS_SEL)
+    // (PS 6.2), mm from um by a multiply-shift.
+    const uint8_t sh = accelShift_;
+    r.xSum_mg = countsToMg(comp_.sum.x, sh);
+    r.ySum_mg = countsToMg(comp_.sum.y, sh);
+    r.zSum_mg = countsToMg(comp_.sum.z, sh);
+    r.linX_mg = countsToMg(integrator_.accelWorld(0), sh);
+    r.linY_mg = countsToMg(integrator_.accelWorld(1), sh);
+    r.linZ_mg = countsToMg(integrator_.accelWorld(2), sh);
+    r.velX_mm_s = umToMm(integrator_.velocity_um_s(0));
+    r.velY_mm_s = umToMm(integrator_.velocity_um_s(1));
+    r.velZ_mm_s = umToMm(integrator_.velocity_um_s(2));
+    r.posX_mm = umToMm(integrator_.position_um(0));
+    r.posY_mm = umToMm(integrator_.position_um(1));
+    r.posZ_mm = umToMm(integrator_.position_um(2));
     r.flags = pendingFlags_;
     pendingFlags_ = 0;
     return r;

@@ -263,6 +263,13 @@ public:
     const GcResult &compensation() const { return comp_; }
     GcMode mode() const { return config_.mode; }
 
+    // result()'s conversions, rounded to nearest, halves away from zero,
+    // without a division: counts * 1000 / 2^shift mg (shift 11..14, the
+    // accel ranges' log2 LSB per g; |counts| < 2^24), and um / 1000 mm
+    // (every int32 um). Identical to the divisions (test/load/test_conv.py).
+    static int32_t countsToMg(int32_t counts, uint8_t shift);
+    static int32_t umToMm(int32_t um);
+
     // For the INT pin's interrupt (defined in pipeline.cpp).
     static MPU6050Gravity *active_;
 
@@ -290,6 +297,7 @@ private:
     int32_t feedLinear_[3];   // gravity-free acceleration fed to the next estimate
     bool haveFeed_;
     uint16_t lsbPerG_;
+    uint8_t accelShift_;      // log2(lsbPerG_): 14 - AFS_SEL
     uint32_t period_us_;
     uint32_t processed_;
     uint32_t t_ms_;
