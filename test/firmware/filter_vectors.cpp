@@ -115,6 +115,68 @@ int main()
         sp(fi);
         outC('\n');
     }
+    // Other settings, so that every per-sample form of the gains runs: the
+    // integrator from 125 us to 256 ms (velocity shifts 9..19, position
+    // shifts 17..28, inputs beyond int16), the estimator with a rate gain
+    // above 1 (256 ms at 16.4 LSB per deg/s), the shortest tau (10 ms at
+    // 125 us), +-16 g, and both correction phases near the gimbal point.
+    static const uint32_t kPeriods[5] = {125, 1000, 4000, 65536, 256000};
+    static const uint16_t kLsb[5] = {16384, 2048, 8192, 4096, 2048};
+    for (uint8_t c = 0; c < 5; ++c) {
+        MotionIntegrator m;
+        m.begin(kPeriods[c], kLsb[c]);
+        for (uint16_t i = 0; i < 200; ++i) {
+            int32_t lin[3] = {(int32_t)(rnd() % 8001) - 4000, (int32_t)(rnd() % 8001) - 4000,
+                              (int32_t)(rnd() % 8001) - 4000};
+            if ((rnd() & 63) == 0) {
+                const uint8_t k = (uint8_t)(rnd() % 3);   // one call per statement: a fixed order
+                lin[k] = (int32_t)rnd();
+            }
+            const uint8_t f = m.update(lin, (bangle_t)rnd(), (rnd() & 31) == 0);
+            outC('i');
+            for (uint8_t j = 0; j < 3; ++j) {
+                sp(m.velocity_um_s(j));
+                sp(m.position_um(j));
+                sp(m.accelWorld(j));
+            }
+            sp(f);
+            outC('\n');
+        }
+    }
+    for (uint8_t c = 0; c < 3; ++c) {
+        EstimatorSettings s2;
+        s2.samplePeriod_us = c == 0 ? 256000UL : (c == 1 ? 125UL : 1000UL);
+        s2.gyroLsbPerDps_x10 = c == 0 ? 164 : 1310;
+        s2.accelLsbPerG = c == 2 ? 2048 : 16384;
+        s2.timeConstant_ms = c == 0 ? 60000 : (c == 1 ? 10 : 500);
+        AngleEstimator e2;
+        outC('s');
+        sp((int32_t)e2.begin(s2));
+        outC('\n');
+        for (uint16_t i = 0; i < 300; ++i) {
+            int16_t g2[3], a2[3];
+            for (uint8_t j = 0; j < 3; ++j) g2[j] = (int16_t)((int16_t)rnd() >> (c == 0 ? 6 : 2));
+            // Near the gimbal point now and then: pitch close to +-90 deg.
+            const int16_t one = (int16_t)s2.accelLsbPerG;
+            if ((i / 50) & 1) {
+                a2[0] = (int16_t)(((i & 64) ? one : -one) + (int16_t)(rnd() % 41) - 20);
+                a2[1] = (int16_t)((int16_t)(rnd() % 401) - 200);
+                a2[2] = (int16_t)((int16_t)(rnd() % 401) - 200);
+            } else {
+                a2[0] = (int16_t)((int16_t)(rnd() % 2001) - 1000);
+                a2[1] = (int16_t)((int16_t)(rnd() % 2001) - 1000);
+                a2[2] = (int16_t)(one + (int16_t)(rnd() % 201) - 100);
+            }
+            if (i % 50 == 1) e2.reset();   // the next sample takes the accelerometer's tilt
+            const uint8_t fe = e2.update(a2, g2, nullptr);
+            outC('x');
+            sp((int32_t)e2.roll32());
+            sp((int32_t)e2.pitch32());
+            sp((int32_t)e2.yaw32());
+            sp(fe);
+            outC('\n');
+        }
+    }
     outC('d');
     outC('o');
     outC('n');
