@@ -71,7 +71,7 @@ uint16_t secQ12(bangle_t pitch)
 
 int32_t absSat(int32_t v) { return v < 0 ? (v == INT32_MIN ? INT32_MAX : -v) : v; }
 
-// sin and cos in Q14 from one table walk (fxSinCosMag), rounded as
+// sin and cos in Q14 from one table walk (fxSinCosMagInline), rounded as
 // fxSinQ14/fxCosQ14 round: (Q15 + 1) >> 1. On the magnitude m <= 32768 in
 // 16 bits: (m + 1) >> 1 for a positive value and -(m >> 1) for a negative
 // one (floor((1 - m) / 2) = -floor(m / 2)), the same bits as the signed
@@ -84,7 +84,7 @@ inline __attribute__((always_inline)) q14_t q14FromMag(uint16_t m, bool negative
 void sinCosQ14(bangle_t a, q14_t &s, q14_t &c)
 {
     uint16_t sm, cm;
-    const uint8_t neg = fxSinCosMag(a, sm, cm);
+    const uint8_t neg = fxSinCosMagInline((uint16_t)a, sm, cm);
     s = q14FromMag(sm, (neg & FX_SIN_NEGATIVE) != 0);
     c = q14FromMag(cm, (neg & FX_COS_NEGATIVE) != 0);
 }

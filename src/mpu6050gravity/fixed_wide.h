@@ -69,6 +69,32 @@ static inline __attribute__((always_inline)) int32_t fxMulGainInline(int32_t a, 
     return (u >> 1) + (u & 1);
 }
 
+// fxSinCosMag (fixed_point.h) inline: |sin a|, |cos a| in Q15 and the
+// FX_SIN_NEGATIVE / FX_COS_NEGATIVE bits, the same values and the same steps
+// (two quarter-wave interpolations, fxQuarterSin; the quadrant swaps them and
+// sets the signs). For the per-sample paths: no call, and the magnitudes stay
+// in registers instead of going through memory (about 60 cycles less a
+// call, 2 x 24 instructions more flash at each use).
+static inline __attribute__((always_inline)) uint8_t fxSinCosMagInline(uint16_t a, uint16_t &sinMag,
+                                                                       uint16_t &cosMag)
+{
+    const uint8_t q = (uint8_t)((uint8_t)(a >> 8) >> 6);   // quadrant 0..3
+    const uint16_t x = a & 0x3FFFu;
+    const uint16_t s0 = fxQuarterSin(x);                       // sin x
+    const uint16_t c0 = fxQuarterSin((uint16_t)(16384u - x));  // cos x = sin(90 deg - x)
+    // sin(q 90 + x), cos(q 90 + x): q=0 (s, c), 1 (c, -s), 2 (-s, -c), 3 (-c, s).
+    if (q & 1) {
+        sinMag = c0;
+        cosMag = s0;
+    } else {
+        sinMag = s0;
+        cosMag = c0;
+    }
+    uint8_t neg = (q & 2) ? 0x01 : 0;          // FX_SIN_NEGATIVE: quadrants 2, 3
+    if ((uint8_t)(q + 1) & 2) neg |= 0x02;     // FX_COS_NEGATIVE: quadrants 1, 2
+    return neg;
+}
+
 // round(a * b / 2^14) for any int32 a and a Q14 factor b (e.g. a sine from
 // fxSinQ14, [-16384, 16384]), halves rounded toward +infinity; saturated at
 // the int32 limits (only |b| > 1.0 can get there). Two 16x16-bit products:

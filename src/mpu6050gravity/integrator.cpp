@@ -133,9 +133,9 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     const int16_t ly = sat16(lin[1], flags);
     const int16_t lz = sat16(lin[2], flags);
     // Levelled frame to world: turn by the heading, Rz(yaw). One table walk
-    // gives |sin| and |cos| in Q15 (fxSinCosMag).
+    // gives |sin| and |cos| in Q15 (fxSinCosMagInline).
     uint16_t sm, cm;
-    const uint8_t neg = fxSinCosMag(yaw, sm, cm);
+    const uint8_t neg = fxSinCosMagInline((uint16_t)yaw, sm, cm);
     // Q15 magnitudes up to 32768 do not fit int16: halve them (Q14).
     const int16_t sy = (int16_t)((neg & FX_SIN_NEGATIVE) ? -(int16_t)((sm + 1u) >> 1) : (int16_t)((sm + 1u) >> 1));
     const int16_t cy = (int16_t)((neg & FX_COS_NEGATIVE) ? -(int16_t)((cm + 1u) >> 1) : (int16_t)((cm + 1u) >> 1));
