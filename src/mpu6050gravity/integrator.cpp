@@ -51,6 +51,8 @@ MotionIntegrator::MotionIntegrator() : flags_(0)
     velGain_.shift = 16;
     posGain_ = velGain_;
     velShift1_ = 15;
+    velHi_ = 0;
+    velLo_ = 0;
     posMode_ = POS_GENERAL;
     posShift2_ = 0;
     posHalf_ = 0;
@@ -75,6 +77,12 @@ IntStatus MotionIntegrator::begin(uint32_t period_us, uint16_t lsbPerG)
     }
     velGain_ = v;
     velShift1_ = v.shift ? (uint8_t)(v.shift - 1) : 0xFF;
+    {
+        // M = mant 2^(16 - shift) for the byte-aligned step (velStep).
+        const uint32_t m = v.shift >= 9 && v.shift <= 16 ? (uint32_t)v.mant << (16 - v.shift) : 0;
+        velHi_ = (uint16_t)(m >> 16);
+        velLo_ = (uint16_t)m;
+    }
     // The per-sample position step's fast form needs 17 <= shift <= 32
     // (T of 125 us .. 256 ms gives 28 .. 20); anything else takes
     // fxMulGain itself.
@@ -99,9 +107,18 @@ void MotionIntegrator::reset()
 
 inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t acc) const
 {
-    // round(acc * mant / 2^shift), halves up: the exact product fits an
-    // int32; the shift goes by whole bytes first (fxShrVar) and the rounding
-    // bit is the last one shifted out (nested floors), so nothing overflows.
+    // round(acc * mant / 2^shift), halves up.
+    if (velShift1_ >= 8 && velShift1_ <= 15) {
+        // shift s in 9..16 (0.5 to 64 um/s per count: 1 and 2 ms at +-2 g
+        // and the usual rates): with M = mant 2^(16 - s) = velHi_ 2^16 +
+        // velLo_ (velHi_ <= 127), acc * mant / 2^s = acc * M / 2^16, and
+        // rounding that by 2^16 is a byte move: two 16x16-bit products, no
+        // bit loop. acc * velLo_ + 2^15 < 2^31: no overflow.
+        return fxMulSU(acc, velHi_) + ((fxMulSU(acc, velLo_) + 32768L) >> 16);
+    }
+    // Any other shift: the exact product fits an int32; the shift goes by
+    // whole bytes first (fxShrVar) and the rounding bit is the last one
+    // shifted out (nested floors), so nothing overflows.
     const int32_t p = fxMulSU(acc, velGain_.mant);
     if (velShift1_ == 0xFF) return p;
     const int32_t u = fxShrVar(p, velShift1_);

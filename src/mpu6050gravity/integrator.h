@@ -67,6 +67,7 @@ private:
     static const uint8_t POS_GENERAL = 0;      // position step by fxMulGain
     static const uint8_t POS_SHIFT_SMALL = 1;  // posGain_.shift in 17..32
     uint8_t velShift1_;   // velGain_.shift - 1 (0xFF: shift 0)
+    uint16_t velHi_, velLo_;   // mant 2^(16 - shift) in halves, for shift 9..16
     uint8_t posMode_;
     uint8_t posShift2_;   // posGain_.shift - 16
     int32_t posHalf_;     // 2^(posShift2_ - 1): the rounding half
