@@ -21,6 +21,13 @@ $(GEN_DIR)/gc_vectors_data.h: test/data/vectors.csv test/math/gen_vectors_header
 $(BUILD)/firmware/gc_vectors.o: $(GEN_DIR)/gc_vectors_data.h
 $(BUILD)/firmware/gc_vectors.o: AVR_CXXFLAGS += -I$(GEN_DIR)
 
+# The same firmware built as the Arduino IDE builds (-flto, one compiler run
+# over all math sources): assembly that names symbols must survive LTO.
+LTO_MATH_SRCS := $(addprefix $(LIB_DIR)/,$(addsuffix .cpp,fixed_point compensation $(MATH_EXTRA_NAMES)))
+$(BUILD)/firmware-lto/gc_vectors.elf: test/firmware/gc_vectors.cpp $(GEN_DIR)/gc_vectors_data.h $(LTO_MATH_SRCS) $(wildcard $(LIB_DIR)/*.h) $(SUPPORT_SRCS) | tools-check
+	@mkdir -p $(dir $@)
+	$(AVR_CXX) $(AVR_CXXFLAGS) -flto -I$(GEN_DIR) $< $(LTO_MATH_SRCS) $(SUPPORT_SRCS) $(AVR_LDFLAGS) -o $@
+
 # The same source on the host (bit-identity reference).
 $(BUILD)/host-math/gc_vectors_host: test/firmware/gc_vectors.cpp $(GEN_DIR)/gc_vectors_data.h $(HOST_LIB) | tools-check
 	@mkdir -p $(dir $@)
@@ -38,5 +45,6 @@ $(BUILD)/host-san/gc-eval: tools/gc_eval.cpp $(SAN_MATH_SRCS) $(wildcard $(LIB_D
 
 MATH_SAN_TESTS := $(BUILD)/host-san/test_fixed_point $(BUILD)/host-san/test_compensation $(BUILD)/host-san/gc-eval
 
-TEST_EXTRA += $(BUILD)/firmware/gc_vectors.elf $(BUILD)/host-math/gc_vectors_host $(MATH_SAN_TESTS) \
+TEST_EXTRA += $(BUILD)/firmware/gc_vectors.elf $(BUILD)/firmware-lto/gc_vectors.elf \
+              $(BUILD)/host-math/gc_vectors_host $(MATH_SAN_TESTS) \
               $(BUILD)/firmware/bench_gc.elf

@@ -4,6 +4,17 @@
 #include "compensation.h"
 #include "fixed_mul.h"
 
+#include <stddef.h>
+
+#ifdef __AVR__
+// The assembly below addresses these fields by fixed offsets.
+static_assert(offsetof(GcMatrix, ones) == 18, "gcApply reads mat.ones at offset 18");
+static_assert(sizeof(GcVector) == 12 && offsetof(GcVector, y) == 4 && offsetof(GcVector, z) == 8,
+              "the assembly stores x, y, z as consecutive int32");
+static_assert(offsetof(GcResult, linear) == 12 && offsetof(GcResult, flags) == 24,
+              "fx_gc_exact writes linear at offset 12 and flags at 24");
+#endif
+
 // Products of the compensation go through fixed_mul.h: 16x16-bit products
 // only (the libgcc widening helpers, or inline MUL in gcApply), never a
 // 32x32-bit __mulsi3. The diagnostic projections (gcProjectionsX/Y/Z,
@@ -163,10 +174,13 @@ extern "C" uint8_t fx_gc_normalise(const uint16_t *f, int16_t *col, uint8_t neg)
     "std  Y+" OFF ", r20\n\t"                                                 \
     "std  Y+" OFF "+1, r21\n\t"
 
-__asm__(".section .text.fx_gc_normalise,\"ax\",@progbits\n\t"
-        ".global fx_gc_normalise\n\t"
-        ".type fx_gc_normalise, @function\n"
-        "fx_gc_normalise:\n\t"
+// Naked: the body below is the whole function (its own prologue,
+// epilogue and ret); a real C++ definition, so that the symbol is
+// visible to the linker under LTO too (symbols defined in top-level
+// assembly are not).
+extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx_gc_normalise(const uint16_t *, int16_t *, uint8_t)
+{
+    __asm__ volatile(
         "push r10\n\t"
         "push r11\n\t"
         "push r12\n\t"
@@ -408,9 +422,8 @@ __asm__(".section .text.fx_gc_normalise,\"ax\",@progbits\n\t"
         "pop  r12\n\t"
         "pop  r11\n\t"
         "pop  r10\n\t"
-        "ret\n\t"
-        ".size fx_gc_normalise, .-fx_gc_normalise\n\t"
-        ".text\n");
+        "ret\n\t");
+}
 
 #else
 static void normalise(const uint16_t f[6], uint16_t out[3])
@@ -593,113 +606,142 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
 // instead. Each product is at most 2^30 in magnitude; halving each first
 // keeps the sum of three inside int32 (3 * 2^29 < 2^31).
 #ifdef __AVR__
-// One element in assembly: load m (Z+), then either the signed 16x16-bit
-// product (MUL/MULS/MULSU, sign extension by SBC of MULSU's carry, as in
-// fxMulSS) halved by ASR/ROR, or a * 2^14 from byte moves; added into the
-// accumulator s. r20:r21 = a, r22:r23 = m (MULSU takes r16..r23 only),
-// t = the term, z = 0 (r1 is busy with MUL results).
-#define GC_TERM(A, BIT)                                                         \
-    "ld   r22, Z+\n\t"                                                        \
-    "ld   r23, Z+\n\t"                                                        \
-    "movw r20, %A[" A "]\n\t"                                                 \
-    "sbrc %A[ones], " BIT "\n\t"                                              \
+// gcApply in assembly, a naked function with fixed registers: as inline
+// assembly with operands it could not be register-allocated once link-time
+// optimisation inlined it into a larger caller. ABI (avr-gcc): &mat
+// r25:r24, ax r23:r22, ay r21:r20, az r19:r18, &sum r17:r16. Z walks the
+// elements, X the outputs; r25:r24 = mat.ones (shifted 3 per row), r16:r17
+// = the element (MULSU takes r16..r23 only: so are the inputs), r8..r11 the
+// term, r12..r15 the sum, r7 = 0 (r1 is busy with MUL results), r6 the row
+// count.
+// One element: either the signed 16x16-bit product (MUL/MULS/MULSU, sign
+// extension by SBC of MULSU's carry) halved by ASR/ROR, or a * 2^14 from
+// byte moves (+1.0); added into the sum.
+#define GC_TERM(AL, AH, BIT)                                                    \
+    "ld   r16, Z+\n\t"                                                        \
+    "ld   r17, Z+\n\t"                                                        \
+    "sbrc r24, " BIT "\n\t"                                                   \
     "rjmp 2f\n\t"                                                             \
-    "mul  r20, r22\n\t"                                                       \
-    "movw %A[t], r0\n\t"                                                      \
-    "muls r21, r23\n\t"                                                       \
-    "movw %C[t], r0\n\t"                                                      \
-    "mulsu r21, r22\n\t"                                                      \
-    "sbc  %D[t], %[z]\n\t"                                                    \
-    "add  %B[t], r0\n\t"                                                      \
-    "adc  %C[t], r1\n\t"                                                      \
-    "adc  %D[t], %[z]\n\t"                                                    \
-    "mulsu r23, r20\n\t"                                                      \
-    "sbc  %D[t], %[z]\n\t"                                                    \
-    "add  %B[t], r0\n\t"                                                      \
-    "adc  %C[t], r1\n\t"                                                      \
-    "adc  %D[t], %[z]\n\t"                                                    \
-    "asr  %D[t]\n\t"                                                          \
-    "ror  %C[t]\n\t"                                                          \
-    "ror  %B[t]\n\t"                                                          \
-    "ror  %A[t]\n\t"                                                          \
+    "mul  " AL ", r16\n\t"                                                    \
+    "movw r8, r0\n\t"                                                         \
+    "muls " AH ", r17\n\t"                                                    \
+    "movw r10, r0\n\t"                                                        \
+    "mulsu " AH ", r16\n\t"                                                   \
+    "sbc  r11, r7\n\t"                                                        \
+    "add  r9, r0\n\t"                                                         \
+    "adc  r10, r1\n\t"                                                        \
+    "adc  r11, r7\n\t"                                                        \
+    "mulsu r17, " AL "\n\t"                                                   \
+    "sbc  r11, r7\n\t"                                                        \
+    "add  r9, r0\n\t"                                                         \
+    "adc  r10, r1\n\t"                                                        \
+    "adc  r11, r7\n\t"                                                        \
+    "asr  r11\n\t"                                                            \
+    "ror  r10\n\t"                                                            \
+    "ror  r9\n\t"                                                             \
+    "ror  r8\n\t"                                                             \
     "rjmp 3f\n"                                                               \
     "2:\n\t"                                                                  \
-    "movw %C[t], r20\n\t"                                                     \
-    "clr  %B[t]\n\t"                                                          \
-    "clr  %A[t]\n\t"                                                          \
-    "asr  %D[t]\n\t"                                                          \
-    "ror  %C[t]\n\t"                                                          \
-    "ror  %B[t]\n\t"                                                          \
-    "asr  %D[t]\n\t"                                                          \
-    "ror  %C[t]\n\t"                                                          \
-    "ror  %B[t]\n"                                                            \
+    "movw r10, " AL "\n\t"                                                    \
+    "clr  r9\n\t"                                                             \
+    "clr  r8\n\t"                                                             \
+    "asr  r11\n\t"                                                            \
+    "ror  r10\n\t"                                                            \
+    "ror  r9\n\t"                                                             \
+    "asr  r11\n\t"                                                            \
+    "ror  r10\n\t"                                                            \
+    "ror  r9\n"                                                               \
     "3:\n\t"                                                                  \
-    "add  %A[s], %A[t]\n\t"                                                   \
-    "adc  %B[s], %B[t]\n\t"                                                   \
-    "adc  %C[s], %C[t]\n\t"                                                   \
-    "adc  %D[s], %D[t]\n\t"
-#endif
+    "add  r12, r8\n\t"                                                        \
+    "adc  r13, r9\n\t"                                                        \
+    "adc  r14, r10\n\t"                                                       \
+    "adc  r15, r11\n\t"
 
-void gcApply(const GcMatrix &mat, int16_t ax, int16_t ay, int16_t az, GcVector &sum)
+__attribute__((naked, used, externally_visible, noinline)) void gcApply(const GcMatrix &, int16_t,
+                                                                       int16_t, int16_t, GcVector &)
 {
-    // Rows (28), (29), (30) into sum.x, sum.y, sum.z.
-#ifdef __AVR__
-    int32_t s, t;
-    uint16_t ones = mat.ones;
-    uint8_t z, n;
-    const q15_t *m = &mat.m[0][0];
-    int32_t *out = &sum.x;   // x, y, z: three consecutive int32, stored by ST X+
     __asm__ volatile(
-        "clr  %[z]\n\t"
-        "ldi  %[n], 3\n"
+        "push r6\n\t"
+        "push r7\n\t"
+        "push r8\n\t"
+        "push r9\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "movw r30, r24\n\t"            // Z = mat.m
+        "movw r26, r16\n\t"            // X = &sum.x (x, y, z: consecutive int32)
+        "ldd  r24, Z+18\n\t"           // mat.ones (offset 18 in GcMatrix)
+        "ldd  r25, Z+19\n\t"
+        "clr  r7\n\t"
+        "ldi  r16, 3\n\t"
+        "mov  r6, r16\n"
         "1:\n\t"
-        "clr  %A[s]\n\t"
-        "clr  %B[s]\n\t"
-        "movw %C[s], %A[s]\n\t"
-        GC_TERM("a0", "0")
-        GC_TERM("a1", "1")
-        GC_TERM("a2", "2")
+        "clr  r12\n\t"
+        "clr  r13\n\t"
+        "movw r14, r12\n\t"
+        GC_TERM("r22", "r23", "0")
+        GC_TERM("r20", "r21", "1")
+        GC_TERM("r18", "r19", "2")
         "clr  r1\n\t"
-        // floor((s + 2^13) / 2^14): add 2^13, shift the top three bytes
-        // left by 2 into a sign byte (t), keep bytes 2..4 (|result| < 2^17)
-        // and extend their sign.
-        "subi %B[s], 0xE0\n\t"
-        "sbci %C[s], 0xFF\n\t"
-        "sbci %D[s], 0xFF\n\t"
-        "clr  %A[t]\n\t"
-        "sbrc %D[s], 7\n\t"
-        "com  %A[t]\n\t"
-        "lsl  %B[s]\n\t"
-        "rol  %C[s]\n\t"
-        "rol  %D[s]\n\t"
-        "rol  %A[t]\n\t"
-        "lsl  %B[s]\n\t"
-        "rol  %C[s]\n\t"
-        "rol  %D[s]\n\t"
-        "rol  %A[t]\n\t"
-        "clr  %B[t]\n\t"          // sign extension of bits 16..23
-        "sbrc %A[t], 7\n\t"
-        "com  %B[t]\n\t"
-        "st   X+, %C[s]\n\t"
-        "st   X+, %D[s]\n\t"
-        "st   X+, %A[t]\n\t"
-        "st   X+, %B[t]\n\t"
+        // floor((s + 2^13) / 2^14): add 2^13, shift the top three bytes left
+        // by 2 into a sign byte, keep bytes 2..4 (|result| < 2^17) and
+        // extend their sign.
+        "ldi  r16, 0x20\n\t"
+        "add  r13, r16\n\t"
+        "adc  r14, r7\n\t"
+        "adc  r15, r7\n\t"
+        "clr  r8\n\t"
+        "sbrc r15, 7\n\t"
+        "com  r8\n\t"
+        "lsl  r13\n\t"
+        "rol  r14\n\t"
+        "rol  r15\n\t"
+        "rol  r8\n\t"
+        "lsl  r13\n\t"
+        "rol  r14\n\t"
+        "rol  r15\n\t"
+        "rol  r8\n\t"
+        "clr  r9\n\t"
+        "sbrc r8, 7\n\t"
+        "com  r9\n\t"
+        "st   X+, r14\n\t"
+        "st   X+, r15\n\t"
+        "st   X+, r8\n\t"
+        "st   X+, r9\n\t"
         // Next row: its +1.0 bits down to bits 0..2.
-        "lsr  %B[ones]\n\t"
-        "ror  %A[ones]\n\t"
-        "lsr  %B[ones]\n\t"
-        "ror  %A[ones]\n\t"
-        "lsr  %B[ones]\n\t"
-        "ror  %A[ones]\n\t"
-        "dec  %[n]\n\t"
+        "lsr  r25\n\t"
+        "ror  r24\n\t"
+        "lsr  r25\n\t"
+        "ror  r24\n\t"
+        "lsr  r25\n\t"
+        "ror  r24\n\t"
+        "dec  r6\n\t"
         "breq 4f\n\t"
         "rjmp 1b\n"
         "4:\n\t"
-        : [s] "=&d"(s), [t] "=&r"(t), [z] "=&r"(z), [n] "=&d"(n), [ones] "+r"(ones), "+z"(m),
-          "+x"(out)
-        : [a0] "r"(ax), [a1] "r"(ay), [a2] "r"(az)
-        : "r20", "r21", "r22", "r23", "memory");
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "pop  r15\n\t"
+        "pop  r14\n\t"
+        "pop  r13\n\t"
+        "pop  r12\n\t"
+        "pop  r11\n\t"
+        "pop  r10\n\t"
+        "pop  r9\n\t"
+        "pop  r8\n\t"
+        "pop  r7\n\t"
+        "pop  r6\n\t"
+        "ret\n\t");
+}
 #else
+void gcApply(const GcMatrix &mat, int16_t ax, int16_t ay, int16_t az, GcVector &sum)
+{
+    // Rows (28), (29), (30) into sum.x, sum.y, sum.z.
     const int16_t a[3] = {ax, ay, az};
     int32_t r[3];
     for (uint8_t row = 0; row < 3; ++row) {
@@ -713,8 +755,8 @@ void gcApply(const GcMatrix &mat, int16_t ax, int16_t ay, int16_t az, GcVector &
     sum.x = r[0];
     sum.y = r[1];
     sum.z = r[2];
-#endif
 }
+#endif
 
 uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear)
 {
@@ -861,10 +903,13 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear)
 extern "C" uint8_t fx_gc_exact(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                                bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG);
 
-__asm__(".section .text.fx_gc_exact,\"ax\",@progbits\n\t"
-        ".global fx_gc_exact\n\t"
-        ".type fx_gc_exact, @function\n"
-        "fx_gc_exact:\n\t"
+// Naked: the body below is the whole function (its own prologue,
+// epilogue and ret); a real C++ definition, so that the symbol is
+// visible to the linker under LTO too (symbols defined in top-level
+// assembly are not).
+extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx_gc_exact(GcResult &, GcMode, int16_t, int16_t, int16_t, bangle_t, bangle_t, bangle_t, int16_t)
+{
+    __asm__ volatile(
         "push r10\n\t"
         "push r11\n\t"
         "push r12\n\t"
@@ -964,9 +1009,8 @@ __asm__(".section .text.fx_gc_exact,\"ax\",@progbits\n\t"
         "pop  r12\n\t"
         "pop  r11\n\t"
         "pop  r10\n\t"
-        "ret\n\t"
-        ".size fx_gc_exact, .-fx_gc_exact\n\t"
-        ".text\n");
+        "ret\n\t");
+}
 
 #else
 // a * (+-m) for an int16 a and a Q15 magnitude m in [0, 32768] with its
@@ -1027,12 +1071,17 @@ static inline uint8_t finish(GcResult &out, int16_t lsbPerG, uint8_t flags)
 // gcCompensate in Paper mode.
 #ifdef __AVR__
 // Same argument list as gcCompensate, under a fixed assembler name: the
-// dispatcher below jumps to it with the arguments untouched.
-static uint8_t compensatePaper(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
-                               bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
-    __asm__("fx_gc_paper") __attribute__((used, noinline));
+// dispatcher below jumps to it with the arguments untouched. Public and
+// externally_visible so that link-time optimisation (the Arduino IDE builds
+// with -flto), which cannot see the reference from assembly, keeps the
+// name.
+uint8_t compensatePaper(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
+                        bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
+    __asm__("fx_gc_paper") __attribute__((used, externally_visible, noinline));
+#else
+static
 #endif
-static uint8_t compensatePaper(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
+uint8_t compensatePaper(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                                bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
 {
     (void)mode;
@@ -1046,17 +1095,19 @@ static uint8_t compensatePaper(GcResult &out, GcMode mode, int16_t ax, int16_t a
 // gcCompensate: a two-way jump on mode (r22) with every argument left in
 // place (avr-gcc 5.4 would not turn these calls into jumps: it saved and
 // moved all nine arguments first, about 60 cycles).
-__asm__(".section .text._Z12gcCompensateR8GcResult6GcModeiiiiiii,\"ax\",@progbits\n\t"
-        ".global _Z12gcCompensateR8GcResult6GcModeiiiiiii\n\t"
-        ".type _Z12gcCompensateR8GcResult6GcModeiiiiiii, @function\n"
-        "_Z12gcCompensateR8GcResult6GcModeiiiiiii:\n\t"
+// Naked: the body below is the whole function (its own prologue,
+// epilogue and ret); a real C++ definition, so that the symbol is
+// visible to the linker under LTO too (symbols defined in top-level
+// assembly are not).
+__attribute__((naked, used, externally_visible, noinline)) uint8_t gcCompensate(GcResult &, GcMode, int16_t, int16_t, int16_t, bangle_t, bangle_t, bangle_t, int16_t)
+{
+    __asm__ volatile(
         "cpi  r22, 1\n\t"   // GcMode::Exact
         "brne 1f\n\t"
         "jmp  fx_gc_exact\n"
         "1:\n\t"
-        "jmp  fx_gc_paper\n\t"
-        ".size _Z12gcCompensateR8GcResult6GcModeiiiiiii, .-_Z12gcCompensateR8GcResult6GcModeiiiiiii\n\t"
-        ".text\n");
+        "jmp  fx_gc_paper\n\t");
+}
 #else
 uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                      bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
@@ -1135,10 +1186,13 @@ uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t
     "std  Z+" OFF "+2, r26\n\t"                                               \
     "std  Z+" OFF "+3, r26\n\t"
 
-__asm__(".section .text._Z12gcLinearBodyiiiiiiR8GcVector,\"ax\",@progbits\n\t"
-        ".global _Z12gcLinearBodyiiiiiiR8GcVector\n\t"
-        ".type _Z12gcLinearBodyiiiiiiR8GcVector, @function\n"
-        "_Z12gcLinearBodyiiiiiiR8GcVector:\n\t"
+// Naked: the body below is the whole function (its own prologue,
+// epilogue and ret); a real C++ definition, so that the symbol is
+// visible to the linker under LTO too (symbols defined in top-level
+// assembly are not).
+__attribute__((naked, used, externally_visible, noinline)) uint8_t gcLinearBody(int16_t, int16_t, int16_t, bangle_t, bangle_t, int16_t, GcVector &)
+{
+    __asm__ volatile(
         "movw r30, r12\n\t"            // Z = out
         "cp   r1, r14\n\t"             // lsbPerG > 0?
         "cpc  r1, r15\n\t"
@@ -1230,9 +1284,8 @@ __asm__(".section .text._Z12gcLinearBodyiiiiiiR8GcVector,\"ax\",@progbits\n\t"
         "pop  r9\n\t"
         "pop  r8\n\t"
         "pop  r7\n\t"
-        "ret\n\t"
-        ".size _Z12gcLinearBodyiiiiiiR8GcVector, .-_Z12gcLinearBodyiiiiiiR8GcVector\n\t"
-        ".text\n");
+        "ret\n\t");
+}
 #else
 uint8_t gcLinearBody(int16_t ax, int16_t ay, int16_t az, bangle_t alpha, bangle_t beta,
                      int16_t lsbPerG, GcVector &out)

@@ -26,7 +26,7 @@
 // the table by its symbol, which link-time optimisation (the Arduino IDE
 // builds with -flto) cannot see, so without them LTO drops or renames it
 // and the link fails with "undefined reference to fx_sin_table".
-__attribute__((used, externally_visible)) const uint16_t fx_sin_table[130] PROGMEM = {
+extern "C" __attribute__((used, externally_visible)) const uint16_t fx_sin_table[130] PROGMEM = {
     0, 402, 804, 1206, 1608, 2009, 2411, 2811, 3212, 3612, 4011, 4410,
     4808, 5206, 5602, 5998, 6393, 6787, 7180, 7571, 7962, 8352, 8740, 9127,
     9512, 9896, 10279, 10660, 11039, 11417, 11793, 12167, 12540, 12910, 13279, 13646,
@@ -48,7 +48,7 @@ __attribute__((used, externally_visible)) const uint16_t fx_sin_table[130] PROGM
 // 1.5 * (1.5e-3)^2 = 3.4e-6. Shared with the column normalisation of
 // compensation.cpp (declared in fixed_mul.h). Kept for the assembly under
 // LTO as fx_sin_table is.
-__attribute__((used, externally_visible)) const uint16_t fx_rsqrt_table[25] PROGMEM = {
+extern "C" __attribute__((used, externally_visible)) const uint16_t fx_rsqrt_table[25] PROGMEM = {
     32767, 29020, 25849, 23121, 20742, 18643, 16773, 15093, 13573, 12189, 10923, 9757,
     8681, 7682, 6752, 5883, 5069, 4305, 3585, 2905, 2262, 1653, 1075, 524,
     0,
@@ -93,10 +93,13 @@ __attribute__((used, externally_visible)) const uint16_t fx_rsqrt_table[25] PROG
     "add  " XH ", " T0L "\n\t"                                                \
     "adc  " T1L ", " T0H "\n\t"
 
-__asm__(".section .text._Z11fxSinCosMagiRjS_,\"ax\",@progbits\n\t"
-        ".global _Z11fxSinCosMagiRjS_\n\t"
-        ".type _Z11fxSinCosMagiRjS_, @function\n"
-        "_Z11fxSinCosMagiRjS_:\n\t"
+// Naked: the body below is the whole function (its own prologue,
+// epilogue and ret); a real C++ definition, so that the symbol is
+// visible to the linker under LTO too (symbols defined in top-level
+// assembly are not).
+__attribute__((naked, used, externally_visible, noinline)) uint8_t fxSinCosMag(bangle_t, uint16_t &, uint16_t &)
+{
+    __asm__ volatile(
         "push r16\n\t"
         "push r28\n\t"
         "push r29\n\t"
@@ -132,9 +135,8 @@ __asm__(".section .text._Z11fxSinCosMagiRjS_,\"ax\",@progbits\n\t"
         "pop  r29\n\t"
         "pop  r28\n\t"
         "pop  r16\n\t"
-        "ret\n\t"
-        ".size _Z11fxSinCosMagiRjS_, .-_Z11fxSinCosMagiRjS_\n\t"
-        ".text\n");
+        "ret\n\t");
+}
 #else
 uint8_t fxSinCosMag(bangle_t a, uint16_t &sinMag, uint16_t &cosMag)
 {

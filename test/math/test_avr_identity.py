@@ -12,6 +12,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
 from testlib import check, finish, run, mpusim, ROOT, BUILD  # noqa: E402
 
 ELF = os.path.join(BUILD, "firmware", "gc_vectors.elf")
+ELF_LTO = os.path.join(BUILD, "firmware-lto", "gc_vectors.elf")   # built with -flto
 HOST = os.path.join(BUILD, "host-math", "gc_vectors_host")
 VECTORS = os.path.join(ROOT, "test", "data", "vectors.csv")
 
@@ -45,6 +46,10 @@ def main():
     elif len(avr_lines) != len(host_lines):
         why = "%d AVR lines, %d host lines" % (len(avr_lines), len(host_lines))
     check("avr_equals_host_byte_for_byte", avr == host and len(avr) > 0, why)
+    rc4, lto, err4 = mpusim(ELF_LTO, "--seconds", "60", timeout=600)
+    check("avr_lto_build_equals_host", rc4 == 0 and lto == host and len(lto) > 0,
+          "mpusim exit %d (%s); %d of %d lines equal" % (rc4, err4.strip()[:200],
+          sum(1 for a, b in zip(lto.splitlines(), host_lines) if a == b), len(host_lines)))
 
     # Vector rows through gc-eval (decimal degrees, the documented rounding rule).
     with open(VECTORS, newline="") as f:
