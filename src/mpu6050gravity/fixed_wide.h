@@ -54,16 +54,105 @@ static inline __attribute__((always_inline)) int32_t fxShrVar(int32_t v, uint8_t
     return v >> (s & 7);
 }
 
+// round(a * m / 2^(16 + s2)), halves up, for any int32 a, uint16 m and s2 in
+// [1, 16]: fxMulGain(a, {m, 16 + s2}), the same bits. On the AVR one
+// assembly block: the 48-bit product by eight MULs (only its bytes 1..5 are
+// kept: byte 0 cannot carry into the result), then a byte move when s2 >= 8,
+// the remaining bits one at a time, and the last bit shifted out (bit s2 - 1)
+// added back: floor(t / 2^s2) + that bit = floor((t + 2^(s2-1)) / 2^s2) with
+// t = floor(a m / 2^16) (nested floors). About 75 cycles instead of about 140
+// for the C form (two product blocks, fxShrVar, the rounding, and the
+// register moves between them).
+static inline __attribute__((always_inline)) int32_t fxMulGainShr(int32_t a, uint16_t m, uint8_t s2)
+{
+#ifdef __AVR__
+    int32_t t;
+    uint8_t lo, z, a3;
+    __asm__("clr  %[z]\n\t"
+            "mov  %[a3], %D[a]\n\t"
+            "mul  %A[a], %A[m]\n\t"     // bytes 0-1: keep byte 1
+            "mov  %[lo], r1\n\t"
+            "mul  %B[a], %B[m]\n\t"     // bytes 2-3
+            "movw %A[t], r0\n\t"
+            "mulsu %[a3], %B[m]\n\t"    // bytes 4-5, signed: the top
+            "movw %C[t], r0\n\t"
+            "mul  %A[a], %B[m]\n\t"     // bytes 1-2
+            "add  %[lo], r0\n\t"
+            "adc  %A[t], r1\n\t"
+            "adc  %B[t], %[z]\n\t"
+            "adc  %C[t], %[z]\n\t"
+            "adc  %D[t], %[z]\n\t"
+            "mul  %B[a], %A[m]\n\t"     // bytes 1-2
+            "add  %[lo], r0\n\t"
+            "adc  %A[t], r1\n\t"
+            "adc  %B[t], %[z]\n\t"
+            "adc  %C[t], %[z]\n\t"
+            "adc  %D[t], %[z]\n\t"
+            "mul  %C[a], %A[m]\n\t"     // bytes 2-3
+            "add  %A[t], r0\n\t"
+            "adc  %B[t], r1\n\t"
+            "adc  %C[t], %[z]\n\t"
+            "adc  %D[t], %[z]\n\t"
+            "mul  %C[a], %B[m]\n\t"     // bytes 3-4
+            "add  %B[t], r0\n\t"
+            "adc  %C[t], r1\n\t"
+            "adc  %D[t], %[z]\n\t"
+            "mulsu %[a3], %A[m]\n\t"    // bytes 3-4, signed: C = its sign,
+            "sbc  %D[t], %[z]\n\t"      // which extends into byte 5
+            "add  %B[t], r0\n\t"
+            "adc  %C[t], r1\n\t"
+            "adc  %D[t], %[z]\n\t"
+            "clr  r1\n\t"
+            // t = floor(a m / 2^16); now round(t / 2^s2).
+            "cpi  %[s], 8\n\t"
+            "brlo 1f\n\t"
+            "mov  %[lo], %A[t]\n\t"     // a whole byte: moves, sign fill
+            "mov  %A[t], %B[t]\n\t"
+            "mov  %B[t], %C[t]\n\t"
+            "mov  %C[t], %D[t]\n\t"
+            "clr  %D[t]\n\t"
+            "sbrc %C[t], 7\n\t"
+            "com  %D[t]\n\t"
+            "subi %[s], 8\n\t"
+            "brne 1f\n\t"
+            "lsl  %[lo]\n\t"            // s2 = 8: C = bit 7 of the byte dropped
+            "rjmp 2f\n"
+            "1:\n\t"
+            "asr  %D[t]\n\t"
+            "ror  %C[t]\n\t"
+            "ror  %B[t]\n\t"
+            "ror  %A[t]\n\t"
+            "dec  %[s]\n\t"            // DEC leaves C alone
+            "brne 1b\n"
+            "2:\n\t"
+            "adc  %A[t], %[z]\n\t"      // + the last bit shifted out
+            "adc  %B[t], %[z]\n\t"
+            "adc  %C[t], %[z]\n\t"
+            "adc  %D[t], %[z]\n\t"
+            : [t] "=&r"(t), [lo] "=&r"(lo), [z] "=&r"(z), [a3] "=&a"(a3), [s] "+d"(s2)
+            : [a] "r"(a), [m] "a"(m));
+    (void)lo;
+    (void)z;
+    (void)a3;
+    return t;
+#else
+    const int32_t t = fxMulSU((int16_t)((uint32_t)a >> 16), m) + (int32_t)(fxMulUU((uint16_t)a, m) >> 16);
+    const int32_t u = t >> (s2 - 1);
+    return (u >> 1) + (u & 1);
+#endif
+}
+
 // fxMulGain inlined for the per-sample path: the same result (it calls
-// fxMulGain itself for shift <= 16), without a call, and with the partial
-// products in inline MUL instructions.
+// fxMulGain itself for shift <= 16), without a call: fxMulGainShr for
+// shifts 17..32, the C form beyond.
 static inline __attribute__((always_inline)) int32_t fxMulGainInline(int32_t a, FxGain g)
 {
     if (g.shift <= 16) return fxMulGain(a, g);
+    const uint8_t s2 = (uint8_t)(g.shift - 16);
+    if (s2 <= 16) return fxMulGainShr(a, g.mant, s2);
     const int16_t hi = (int16_t)((uint32_t)a >> 16);
     const uint16_t lo = (uint16_t)a;
     const int32_t t = fxMulSU(hi, g.mant) + (int32_t)(fxMulUU(lo, g.mant) >> 16);
-    const uint8_t s2 = (uint8_t)(g.shift - 16);
     if (s2 >= 32) return 0;
     const int32_t u = fxShrVar(t, (uint8_t)(s2 - 1));
     return (u >> 1) + (u & 1);

@@ -55,7 +55,6 @@ MotionIntegrator::MotionIntegrator() : flags_(0)
     velLo_ = 0;
     posMode_ = POS_GENERAL;
     posShift2_ = 0;
-    posHalf_ = 0;
     reset();
 }
 
@@ -89,11 +88,9 @@ IntStatus MotionIntegrator::begin(uint32_t period_us, uint16_t lsbPerG)
     if (p.shift > 16 && p.shift <= 32) {
         posMode_ = POS_SHIFT_SMALL;
         posShift2_ = (uint8_t)(p.shift - 16);
-        posHalf_ = (int32_t)1 << (posShift2_ - 1);
     } else {
         posMode_ = POS_GENERAL;
         posShift2_ = 0;
-        posHalf_ = 0;
     }
     reset();
     return IntStatus::Ok;
@@ -128,15 +125,10 @@ inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t 
 inline __attribute__((always_inline)) int32_t MotionIntegrator::posStep(int32_t v) const
 {
     if (v == 0) return 0;   // still: nothing to multiply
-    // t = floor(v * mant / 2^16) from two 16x16-bit products (v = hi 2^16
-    // + lo, lo unsigned); then round(t / 2^s2) with the half added first:
-    // for s2 <= 16, |t| + 2^15 < 2^31 cannot overflow, and a shift by a
-    // whole byte (s2 = 8 at 2 ms) is a register move instead of a 7-bit
-    // loop. Bit for bit fxMulGain(v, posGain_) (nested floors).
-    const int16_t hi = (int16_t)((uint32_t)v >> 16);
-    const uint16_t lo = (uint16_t)v;
-    const int32_t t = fxMulSU(hi, posGain_.mant) + (int32_t)(fxMulUU(lo, posGain_.mant) >> 16);
-    if (posMode_ == POS_SHIFT_SMALL) return fxShrVar(t + posHalf_, posShift2_);
+    // round(v * mant / 2^shift), halves up: fxMulGainShr (one assembly
+    // block on the AVR) for shift 17..32, which every valid period gives
+    // (125 us .. 256 ms: 28 .. 17); fxMulGain itself otherwise.
+    if (posMode_ == POS_SHIFT_SMALL) return fxMulGainShr(v, posGain_.mant, posShift2_);
     return fxMulGain(v, posGain_);
 }
 

@@ -70,7 +70,6 @@ private:
     uint16_t velHi_, velLo_;   // mant 2^(16 - shift) in halves, for shift 9..16
     uint8_t posMode_;
     uint8_t posShift2_;   // posGain_.shift - 16
-    int32_t posHalf_;     // 2^(posShift2_ - 1): the rounding half
     int32_t velStep(int16_t acc) const;
     int32_t posStep(int32_t v) const;
     int32_t vel_[3];

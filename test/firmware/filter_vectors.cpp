@@ -58,6 +58,19 @@ int main()
         sp(fxMulS16(a, b, (uint8_t)(16 + i % 47)));
         outC('\n');
     }
+    // fxMulGainShr (assembly on the AVR) at the edges: extreme operands,
+    // every s2 in 1..16 (random operands above, through fxMulGainInline).
+    {
+        static const int32_t edgeA[8] = {0, 1, -1, 65535, -65536, INT32_MAX, INT32_MIN, INT32_MIN + 1};
+        static const uint16_t edgeM[4] = {0, 1, 32768, 65535};
+        for (uint8_t s2 = 1; s2 <= 16; ++s2) {
+            outC('w');
+            for (uint8_t i = 0; i < 8; ++i) {
+                for (uint8_t j = 0; j < 4; ++j) sp(fxMulGainShr(edgeA[i], edgeM[j], s2));
+            }
+            outC('\n');
+        }
+    }
     // Gains from ratios.
     for (uint16_t i = 0; i < 1000; ++i) {
         const uint64_t num = ((uint64_t)rnd() << (rnd() & 31)) >> (rnd() & 15);
