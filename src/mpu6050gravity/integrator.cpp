@@ -104,32 +104,14 @@ void MotionIntegrator::reset()
 
 inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t acc) const
 {
-    // round(acc * mant / 2^shift), halves up.
-    if (velShift1_ >= 8 && velShift1_ <= 15) {
-        // shift s in 9..16 (0.5 to 64 um/s per count: 1 and 2 ms at +-2 g
-        // and the usual rates): with M = mant 2^(16 - s) = velHi_ 2^16 +
-        // velLo_ (velHi_ <= 127), acc * mant / 2^s = acc * M / 2^16, and
-        // rounding that by 2^16 is a byte move: two 16x16-bit products, no
-        // bit loop. acc * velLo_ + 2^15 < 2^31: no overflow.
-        return fxMulSU(acc, velHi_) + ((fxMulSU(acc, velLo_) + 32768L) >> 16);
-    }
-    // Any other shift: the exact product fits an int32; the shift goes by
-    // whole bytes first (fxShrVar) and the rounding bit is the last one
-    // shifted out (nested floors), so nothing overflows.
+    // round(acc * mant / 2^shift), halves up, for any shift: the exact
+    // product fits an int32; the shift goes by whole bytes first (fxShrVar)
+    // and the rounding bit is the last one shifted out (nested floors), so
+    // nothing overflows.
     const int32_t p = fxMulSU(acc, velGain_.mant);
     if (velShift1_ == 0xFF) return p;
     const int32_t u = fxShrVar(p, velShift1_);
     return (u >> 1) + (u & 1);
-}
-
-inline __attribute__((always_inline)) int32_t MotionIntegrator::posStep(int32_t v) const
-{
-    if (v == 0) return 0;   // still: nothing to multiply
-    // round(v * mant / 2^shift), halves up: fxMulGainShr (one assembly
-    // block on the AVR) for shift 17..32, which every valid period gives
-    // (125 us .. 256 ms: 28 .. 17); fxMulGain itself otherwise.
-    if (posMode_ == POS_SHIFT_SMALL) return fxMulGainShr(v, posGain_.mant, posShift2_);
-    return fxMulGain(v, posGain_);
 }
 
 uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
@@ -155,18 +137,39 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     acc[2] = lz;
 
     // Velocity, then position (semi-implicit Euler: the position takes the
-    // updated velocity). Two short loops keep few 32-bit values live at
-    // once, so nothing spills to the stack.
-    for (uint8_t i = 0; i < 3; ++i) {
-        accWorld_[i] = acc[i];
-        if (still) {
-            vel_[i] = 0;
-        } else {
-            vel_[i] = addSat(vel_[i], velStep(acc[i]), flags);
+    // updated velocity). The form of each step is chosen once per sample,
+    // outside the loops, with the gain in registers: short loops that keep
+    // few 32-bit values live, so nothing spills to the stack.
+    for (uint8_t i = 0; i < 3; ++i) accWorld_[i] = acc[i];
+    if (still) {
+        for (uint8_t i = 0; i < 3; ++i) vel_[i] = 0;
+        flags |= INT_ZERO_VELOCITY;
+    } else if (velShift1_ >= 8 && velShift1_ <= 15) {
+        // Gain shift 9..16 (0.5 to 64 um/s per count: 1 and 2 ms at +-2 g
+        // and the usual rates): with M = mant 2^(16 - shift) = velHi_ 2^16 +
+        // velLo_ (velHi_ <= 127), acc * mant / 2^shift = acc * M / 2^16 and
+        // rounding that by 2^16 is a byte move: two 16x16-bit products, no
+        // bit loop, the same bits. acc * velLo_ + 2^15 < 2^31: no overflow.
+        const uint16_t hi = velHi_, lo = velLo_;
+        for (uint8_t i = 0; i < 3; ++i) {
+            const int32_t dv = fxMulSU(acc[i], hi) + ((fxMulSU(acc[i], lo) + 32768L) >> 16);
+            vel_[i] = addSat(vel_[i], dv, flags);
         }
+    } else {
+        for (uint8_t i = 0; i < 3; ++i) vel_[i] = addSat(vel_[i], velStep(acc[i]), flags);
     }
-    for (uint8_t i = 0; i < 3; ++i) pos_[i] = addSat(pos_[i], posStep(vel_[i]), flags);
-    if (still) flags |= INT_ZERO_VELOCITY;
+    if (posMode_ == POS_SHIFT_SMALL) {
+        // Gain shift 17..32, which every valid period gives (125 us ..
+        // 256 ms: 28 .. 17): fxMulGainShr, one assembly block on the AVR.
+        const uint16_t m = posGain_.mant;
+        const uint8_t s2 = posShift2_;
+        for (uint8_t i = 0; i < 3; ++i) {
+            const int32_t v = vel_[i];
+            if (v != 0) pos_[i] = addSat(pos_[i], fxMulGainShr(v, m, s2), flags);
+        }
+    } else {
+        for (uint8_t i = 0; i < 3; ++i) pos_[i] = addSat(pos_[i], fxMulGain(vel_[i], posGain_), flags);
+    }
     flags_ = flags;
     return flags;
 }

@@ -71,7 +71,6 @@ private:
     uint8_t posMode_;
     uint8_t posShift2_;   // posGain_.shift - 16
     int32_t velStep(int16_t acc) const;
-    int32_t posStep(int32_t v) const;
     int32_t vel_[3];
     int32_t pos_[3];
     int32_t accWorld_[3];
