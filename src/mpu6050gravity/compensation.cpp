@@ -8,7 +8,9 @@
 
 #ifdef __AVR__
 // The assembly below addresses these fields by fixed offsets.
-static_assert(offsetof(GcMatrix, ones) == 18, "gcApply reads mat.ones at offset 18");
+static_assert(offsetof(GcMatrix, ones) == 18 && offsetof(GcMatrix, mode) == 20 &&
+                  offsetof(GcMatrix, flags) == 21,
+              "gcApply and gcComputeMatrixMu0 address ones, mode, flags at 18, 20, 21");
 static_assert(sizeof(GcVector) == 12 && offsetof(GcVector, y) == 4 && offsetof(GcVector, z) == 8,
               "the assembly stores x, y, z as consecutive int32");
 static_assert(offsetof(GcResult, linear) == 12 && offsetof(GcResult, flags) == 24,
@@ -498,7 +500,179 @@ static inline void putSin(GcMatrix &mat, uint8_t idx, uint16_t s, bool negative)
     (&mat.m[0][0])[idx] = negative ? (q15_t) - (int16_t)s : (q15_t)s;
 }
 
-static uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu)
+// Paper mode, mu = 0: columns x and y need no normalisation.
+#ifdef __AVR__
+// In assembly (the C form below spent about 500 cycles on register saves,
+// the frame and moves around its three calls); same steps, bit-identical.
+// ABI (avr-gcc): &mat r25:r24, alpha r23:r22, beta r21:r20; flags in r24.
+// The factor pairs of column z live in a 12-byte frame (Y+1..12):
+// (sb, ca, sa, cb, ca, cb). GcMatrix offsets: m 0..17, ones 18, mode 20,
+// flags 21 (asserted at the top of this file).
+// Clamp RL:RH to +-GC_ANGLE_LIMIT (15474), OR-ing BIT into r13 if it was
+// beyond (clampAngle).
+#define GC_CLAMP(RL, RH, BIT)                                                   \
+    "ldi  r18, lo8(15474)\n\t"                                                \
+    "ldi  r19, hi8(15474)\n\t"                                                \
+    "cp   r18, " RL "\n\t"                                                    \
+    "cpc  r19, " RH "\n\t"                                                    \
+    "brge 1f\n\t"                                                             \
+    "movw " RL ", r18\n\t"                                                    \
+    "ldi  r18, " BIT "\n\t"                                                   \
+    "or   r13, r18\n\t"                                                       \
+    "rjmp 2f\n"                                                               \
+    "1:\n\t"                                                                  \
+    "ldi  r18, lo8(-15474)\n\t"                                               \
+    "ldi  r19, hi8(-15474)\n\t"                                               \
+    "cp   " RL ", r18\n\t"                                                    \
+    "cpc  " RH ", r19\n\t"                                                    \
+    "brge 2f\n\t"                                                             \
+    "movw " RL ", r18\n\t"                                                    \
+    "ldi  r18, " BIT "\n\t"                                                   \
+    "or   r13, r18\n"                                                         \
+    "2:\n\t"
+
+// r19:r18 = +-(Y+OFF) with the sign bit 0 of REG (a sine: never +-1.0).
+#define GC_SIGNED_SIN(OFF, REG)                                                 \
+    "ldd  r18, Y+" OFF "\n\t"                                                 \
+    "ldd  r19, Y+" OFF "+1\n\t"                                               \
+    "sbrs " REG ", 0\n\t"                                                     \
+    "rjmp 1f\n\t"                                                             \
+    "com  r19\n\t"                                                            \
+    "neg  r18\n\t"                                                            \
+    "sbci r19, 0xFF\n"                                                        \
+    "1:\n\t"
+
+__attribute__((naked, used, externally_visible, noinline)) uint8_t gcComputeMatrixMu0(GcMatrix &,
+                                                                                     bangle_t,
+                                                                                     bangle_t)
+{
+    __asm__ volatile(
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "movw r14, r24\n\t"            // mat
+        "clr  r13\n\t"                 // flags
+        "movw r16, r20\n\t"            // beta
+        GC_CLAMP("r22", "r23", "1")    // GC_ALPHA_CLAMPED
+        GC_CLAMP("r16", "r17", "2")    // GC_BETA_CLAMPED
+        "in   r28, 0x3d\n\t"           // 12-byte frame
+        "in   r29, 0x3e\n\t"
+        "sbiw r28, 12\n\t"
+        "in   r0, 0x3f\n\t"
+        "cli\n\t"
+        "out  0x3e, r29\n\t"
+        "out  0x3f, r0\n\t"
+        "out  0x3d, r28\n\t"
+        // fxSinCosMag(alpha, sa -> Y+5, ca -> Y+3); (beta, sb -> Y+1,
+        // cb -> Y+7). It keeps r2..r17 and Y.
+        "movw r24, r22\n\t"
+        "movw r22, r28\n\t"
+        "subi r22, -5\n\t"
+        "sbci r23, -1\n\t"
+        "movw r20, r28\n\t"
+        "subi r20, -3\n\t"
+        "sbci r21, -1\n\t"
+        "call _Z11fxSinCosMagiRjS_\n\t"
+        "mov  r12, r24\n\t"            // alpha's sign bits
+        "movw r24, r16\n\t"
+        "movw r22, r28\n\t"
+        "subi r22, -1\n\t"
+        "sbci r23, -1\n\t"
+        "movw r20, r28\n\t"
+        "subi r20, -7\n\t"
+        "sbci r21, -1\n\t"
+        "call _Z11fxSinCosMagiRjS_\n\t"   // r24: beta's sign bits
+        "ldd  r18, Y+3\n\t"            // ca, copied to Y+9
+        "ldd  r19, Y+4\n\t"
+        "std  Y+9, r18\n\t"
+        "std  Y+10, r19\n\t"
+        "ldd  r20, Y+7\n\t"            // cb, copied to Y+11
+        "ldd  r21, Y+8\n\t"
+        "std  Y+11, r20\n\t"
+        "std  Y+12, r21\n\t"
+        "movw r30, r14\n\t"            // Z = mat
+        "clr  r26\n\t"                 // ones
+        "clr  r27\n\t"
+        // Column x (cb, 0, sb), column y (0, ca, sa): (0,0) = cb, +1.0 at
+        // 0 deg (bit 0); (1,1) = ca (bit 4); (1,0) = (0,1) = 0.
+        "sbrs r21, 7\n\t"
+        "rjmp 1f\n\t"
+        "ori  r26, 0x01\n\t"
+        "clr  r20\n\t"
+        "clr  r21\n"
+        "1:\n\t"
+        "std  Z+0, r20\n\t"
+        "std  Z+1, r21\n\t"
+        "sbrs r19, 7\n\t"
+        "rjmp 1f\n\t"
+        "ori  r26, 0x10\n\t"
+        "clr  r18\n\t"
+        "clr  r19\n"
+        "1:\n\t"
+        "std  Z+8, r18\n\t"
+        "std  Z+9, r19\n\t"
+        "std  Z+2, r1\n\t"
+        "std  Z+3, r1\n\t"
+        "std  Z+6, r1\n\t"
+        "std  Z+7, r1\n\t"
+        GC_SIGNED_SIN("1", "r24")      // (2,0) = +-sb
+        "std  Z+12, r18\n\t"
+        "std  Z+13, r19\n\t"
+        GC_SIGNED_SIN("5", "r12")      // (2,1) = +-sa
+        "std  Z+14, r18\n\t"
+        "std  Z+15, r19\n\t"
+        "std  Z+18, r26\n\t"
+        "std  Z+19, r27\n\t"
+        // Column z, (6)-(8): (-sb ca, -sa cb, ca cb) / Sab: element 0
+        // negative unless sin beta is, element 1 unless sin alpha is.
+        "ldi  r20, 0x03\n\t"
+        "sbrc r24, 0\n\t"
+        "andi r20, 0xFE\n\t"
+        "sbrc r12, 0\n\t"
+        "andi r20, 0xFD\n\t"
+        "movw r24, r28\n\t"
+        "adiw r24, 1\n\t"
+        "movw r22, r14\n\t"
+        "subi r22, -4\n\t"
+        "sbci r23, -1\n\t"
+        "call fx_gc_normalise\n\t"     // r24: which elements are +1.0
+        "movw r30, r14\n\t"
+        "ldd  r26, Z+18\n\t"
+        "ldd  r27, Z+19\n\t"
+        "sbrc r24, 0\n\t"
+        "ori  r26, 0x04\n\t"
+        "sbrc r24, 1\n\t"
+        "ori  r26, 0x20\n\t"
+        "sbrc r24, 2\n\t"
+        "ori  r27, 0x01\n\t"
+        "std  Z+18, r26\n\t"
+        "std  Z+19, r27\n\t"
+        "std  Z+20, r1\n\t"            // mode = GcMode::Paper
+        "std  Z+21, r13\n\t"           // flags
+        "mov  r24, r13\n\t"
+        "adiw r28, 12\n\t"
+        "in   r0, 0x3f\n\t"
+        "cli\n\t"
+        "out  0x3e, r29\n\t"
+        "out  0x3f, r0\n\t"
+        "out  0x3d, r28\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "pop  r15\n\t"
+        "pop  r14\n\t"
+        "pop  r13\n\t"
+        "pop  r12\n\t"
+        "ret\n\t");
+}
+#else
+uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
 {
     uint8_t flags = 0;
     alpha = clampAngle(alpha, GC_ALPHA_CLAMPED, flags);
@@ -512,37 +686,59 @@ static uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle
     const bool nb = sinNeg(fxSinCosMag(beta, fz[0], fz[3]));
     fz[4] = fz[1];
     fz[5] = fz[3];
-    const uint16_t sa = fz[2], ca = fz[1], sb = fz[0], cb = fz[3];
     mat.ones = 0;
-    if (mu == 0) {
-        // Column x with mu = 0: Sbm = 1, so (1/Dx)(1, -tg mu, tg beta) = (cb, 0, sb).
-        // Column y with mu = 0: (1/Dy)(-tg mu, 1, tg alpha) = (0, ca, sa).
-        putCos(mat, 0, 0x001, cb);
-        mat.m[1][0] = 0;
-        putSin(mat, 6, sb, nb);
-        mat.m[0][1] = 0;
-        putCos(mat, 4, 0x010, ca);
-        putSin(mat, 7, sa, na);
-    } else {
-        mu = clampAngle(mu, GC_MU_CLAMPED, flags);
-        uint16_t sm, cm;
-        const bool nm = sinNeg(fxSinCosMag(mu, sm, cm));
-        // Column x, (22)-(24): (1/Dx)(1, -tg mu, tg beta) = (cb cm, -sm cb, sb cm) / Sbm.
-        const uint16_t fx[6] = {cb, cm, sm, cb, sb, cm};
-        normColumn(mat, 0, 0x001, fx, (uint8_t)((nm ? 0 : 2) | (nb ? 4 : 0)));
-        // Column y, (14)-(16): (1/Dy)(-tg mu, 1, tg alpha) = (-sm ca, ca cm, sa cm) / Sam.
-        const uint16_t fy[6] = {sm, ca, ca, cm, sa, cm};
-        normColumn(mat, 1, 0x002, fy, (uint8_t)((nm ? 0 : 1) | (na ? 4 : 0)));
-    }
+    // Column x with mu = 0: Sbm = 1, so (1/Dx)(1, -tg mu, tg beta) = (cb, 0, sb).
+    // Column y with mu = 0: (1/Dy)(-tg mu, 1, tg alpha) = (0, ca, sa).
+    putCos(mat, 0, 0x001, fz[3]);
+    mat.m[1][0] = 0;
+    putSin(mat, 6, fz[0], nb);
+    mat.m[0][1] = 0;
+    putCos(mat, 4, 0x010, fz[1]);
+    putSin(mat, 7, fz[2], na);
+    normColumn(mat, 2, 0x004, fz, (uint8_t)((nb ? 0 : 1) | (na ? 0 : 2)));
+    mat.mode = GcMode::Paper;
+    mat.flags = flags;
+    return flags;
+}
+#endif
+
+// Paper mode, mu != 0: three normalised columns.
+static uint8_t __attribute__((noinline)) computePaperGeneral(GcMatrix &mat, bangle_t alpha,
+                                                            bangle_t beta, bangle_t mu)
+{
+    uint8_t flags = 0;
+    alpha = clampAngle(alpha, GC_ALPHA_CLAMPED, flags);
+    beta = clampAngle(beta, GC_BETA_CLAMPED, flags);
+    mu = clampAngle(mu, GC_MU_CLAMPED, flags);
+    uint16_t fz[6];
+    const bool na = sinNeg(fxSinCosMag(alpha, fz[2], fz[1]));
+    const bool nb = sinNeg(fxSinCosMag(beta, fz[0], fz[3]));
+    fz[4] = fz[1];
+    fz[5] = fz[3];
+    const uint16_t sa = fz[2], ca = fz[1], sb = fz[0], cb = fz[3];
+    uint16_t sm, cm;
+    const bool nm = sinNeg(fxSinCosMag(mu, sm, cm));
+    mat.ones = 0;
+    // Column x, (22)-(24): (1/Dx)(1, -tg mu, tg beta) = (cb cm, -sm cb, sb cm) / Sbm.
+    const uint16_t fx[6] = {cb, cm, sm, cb, sb, cm};
+    normColumn(mat, 0, 0x001, fx, (uint8_t)((nm ? 0 : 2) | (nb ? 4 : 0)));
+    // Column y, (14)-(16): (1/Dy)(-tg mu, 1, tg alpha) = (-sm ca, ca cm, sa cm) / Sam.
+    const uint16_t fy[6] = {sm, ca, ca, cm, sa, cm};
+    normColumn(mat, 1, 0x002, fy, (uint8_t)((nm ? 0 : 1) | (na ? 4 : 0)));
+    // Column z, (6)-(8): (1/Dz)(-tg beta, -tg alpha, 1) = (-sb ca, -sa cb, ca cb) / Sab.
     normColumn(mat, 2, 0x004, fz, (uint8_t)((nb ? 0 : 1) | (na ? 0 : 2)));
     mat.mode = GcMode::Paper;
     mat.flags = flags;
     return flags;
 }
 
-uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
+// Paper mode, (6)-(30): mu == 0 takes the short path. One body per case for
+// both entry points, so that gcComputeMatrix(..., 0) and gcComputeMatrixMu0
+// agree bit for bit.
+static inline uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu)
 {
-    return computePaper(mat, alpha, beta, 0);
+    if (mu == 0) return gcComputeMatrixMu0(mat, alpha, beta);
+    return computePaperGeneral(mat, alpha, beta, mu);
 }
 
 // Gravity's direction in sensor axes, g (-sin pitch, sin roll cos pitch,

@@ -71,61 +71,67 @@ static inline __attribute__((always_inline)) uint32_t fxMulUU(uint16_t a, uint16
 // a * b, exact, for any int16 a, b (result in [-2^30 + 2^15, 2^30]).
 // MULS gives the signed high-by-high product, MULSU the two mixed ones;
 // MULSU leaves bit 15 of its product in C, which SBC turns into the sign
-// extension of the top byte.
+// extension of the top byte. MULS/MULSU take r16..r23 only: the operands
+// are copied into r20..r23 (clobbered; r19 = 0) so that the compiler may
+// keep them anywhere (an "a"-class constraint failed to allocate inside
+// larger callers).
 static inline __attribute__((always_inline)) int32_t fxMulSS(int16_t a, int16_t b)
 {
 #ifdef __AVR__
     int32_t p;
-    uint8_t z;
-    __asm__("clr  %1\n\t"
-            "mul  %A2, %A3\n\t"
+    __asm__("movw r22, %A1\n\t"
+            "movw r20, %A2\n\t"
+            "clr  r19\n\t"
+            "mul  r22, r20\n\t"
             "movw %A0, r0\n\t"
-            "muls %B2, %B3\n\t"
+            "muls r23, r21\n\t"
             "movw %C0, r0\n\t"
-            "mulsu %B2, %A3\n\t"
-            "sbc  %D0, %1\n\t"
+            "mulsu r23, r20\n\t"
+            "sbc  %D0, r19\n\t"
             "add  %B0, r0\n\t"
             "adc  %C0, r1\n\t"
-            "adc  %D0, %1\n\t"
-            "mulsu %B3, %A2\n\t"
-            "sbc  %D0, %1\n\t"
+            "adc  %D0, r19\n\t"
+            "mulsu r21, r22\n\t"
+            "sbc  %D0, r19\n\t"
             "add  %B0, r0\n\t"
             "adc  %C0, r1\n\t"
-            "adc  %D0, %1\n\t"
+            "adc  %D0, r19\n\t"
             "clr  r1\n\t"
-            : "=&r"(p), "=&r"(z)
-            : "a"(a), "a"(b));
-    (void)z;
+            : "=&r"(p)
+            : "r"(a), "r"(b)
+            : "r19", "r20", "r21", "r22", "r23");
     return p;
 #else
     return (int32_t)a * b;
 #endif
 }
 
-// a * b, exact, for a signed int16 a and an unsigned uint16 b.
+// a * b, exact, for a signed int16 a and an unsigned uint16 b (same
+// register scheme as fxMulSS: a in r23:r22, b in r21:r20).
 static inline __attribute__((always_inline)) int32_t fxMulSU(int16_t a, uint16_t b)
 {
 #ifdef __AVR__
     int32_t p;
-    uint8_t z;
-    __asm__("clr  %1\n\t"
-            "mul  %A2, %A3\n\t"
+    __asm__("movw r22, %A1\n\t"
+            "movw r20, %A2\n\t"
+            "clr  r19\n\t"
+            "mul  r22, r20\n\t"
             "movw %A0, r0\n\t"
-            "mulsu %B2, %B3\n\t"
+            "mulsu r23, r21\n\t"
             "movw %C0, r0\n\t"
-            "mul  %A2, %B3\n\t"
+            "mul  r22, r21\n\t"
             "add  %B0, r0\n\t"
             "adc  %C0, r1\n\t"
-            "adc  %D0, %1\n\t"
-            "mulsu %B2, %A3\n\t"
-            "sbc  %D0, %1\n\t"
+            "adc  %D0, r19\n\t"
+            "mulsu r23, r20\n\t"
+            "sbc  %D0, r19\n\t"
             "add  %B0, r0\n\t"
             "adc  %C0, r1\n\t"
-            "adc  %D0, %1\n\t"
+            "adc  %D0, r19\n\t"
             "clr  r1\n\t"
-            : "=&r"(p), "=&r"(z)
-            : "a"(a), "a"(b));
-    (void)z;
+            : "=&r"(p)
+            : "r"(a), "r"(b)
+            : "r19", "r20", "r21", "r22", "r23");
     return p;
 #else
     return (int32_t)a * (int32_t)b;
