@@ -60,13 +60,16 @@ uint16_t secQ12(bangle_t pitch)
     const uint16_t u = (uint16_t)(pitch < 0 ? -(int32_t)pitch : pitch);   // 0..16384
     const uint16_t i = u >> 6;                                           // 0..256
     if (i >= 256) return EST_RD16(&kSecQ12[256]);
-    const uint16_t s0 = EST_RD16(&kSecQ12[i]);
-    const uint16_t s1 = EST_RD16(&kSecQ12[i + 1]);
-    // (s1 - s0) reaches 2,500 near 85 deg: times a 6-bit fraction that is
-    // more than 16 bits, so the product is formed in 32 (a 16-bit product
-    // here wrapped on the AVR and not on the host: caught by the identity
-    // test).
-    return (uint16_t)(s0 + (uint16_t)((fxMulUU((uint16_t)(s1 - s0), (uint16_t)(u & 63)) + 32u) >> 6));
+    // Entries i and i + 1 in one 4-byte flash read.
+    const uint32_t pair = fxTablePair(&kSecQ12[i]);
+    const uint16_t s0 = (uint16_t)pair;
+    const uint16_t s1 = (uint16_t)(pair >> 16);
+    // round((s1 - s0) f / 64) with the 6-bit fraction f = u & 63: (s1 - s0)
+    // reaches 2,500 near 85 deg, so the product needs more than 16 bits (a
+    // 16-bit product here once wrapped on the AVR and not on the host:
+    // caught by the identity test). As (d 4f + 128) >> 8 = (d f + 32) >> 6
+    // it is one 16x8-bit product and a byte move (fxMulHi8), 4f <= 252.
+    return (uint16_t)(s0 + fxMulHi8((uint16_t)(s1 - s0), (uint8_t)((uint8_t)u << 2)));
 }
 
 int32_t absSat(int32_t v) { return v < 0 ? (v == INT32_MIN ? INT32_MAX : -v) : v; }
@@ -97,6 +100,19 @@ inline __attribute__((always_inline)) int32_t mulSec(int32_t a, uint16_t sec)
     const int16_t hi = (int16_t)((uint32_t)a >> 16);
     const uint16_t lo = (uint16_t)a;
     return fxMulSU(hi, sec) + (int32_t)((fxMulUU(lo, sec) + 32768u) >> 16);
+}
+
+// round(a * b / 2^14), halves up: fxMulQ14 inline, without its saturation
+// (the same bits while |a b| / 2^14 < 2^31). For the roll rate: |yaw rate|
+// <= sqrt(2) 32767 2^14 (q sin roll + r cos roll, Q14) x 46996 / 2^16 (the
+// largest secant, Q12) < 5.5e8 in Q10, times a Q14 sine: far inside.
+inline __attribute__((always_inline)) int32_t mulQ14(int32_t a, int16_t b)
+{
+    const int16_t hi = (int16_t)((uint32_t)a >> 16);
+    const uint16_t lo = (uint16_t)a;
+    const int32_t x = fxMulSU(b, lo) + 8192;   // |lo b| + 2^13 < 2^31
+    // floor(x / 2^14) = 4 floor(x / 2^16) + floor((x mod 2^16) / 2^14).
+    return (fxMulSS(hi, b) + (x >> 16)) * 4 + (int32_t)((uint16_t)x >> 14);
 }
 
 // A binary angle of 65536 per turn as 2^32 per turn.
@@ -285,7 +301,7 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     const int32_t t = fxMulSS(w[1], sr) + fxMulSS(w[2], cr);
     // yaw' = t sec: Q14 x Q12 / 2^16 = Q10.
     const int32_t yawRate = mulSec(t, sec);
-    const int32_t rollRate = fxMulSS(w[0], 1024) + fxMulQ14(yawRate, sp);
+    const int32_t rollRate = ((int32_t)w[0] << 10) + mulQ14(yawRate, sp);
     const int32_t pitchRate = (fxMulSS(w[1], cr) - fxMulSS(w[2], sr)) >> 4;
 
     roll_ += (uint32_t)fxMulGainInline(rollRate, rateGain_);

@@ -56,8 +56,9 @@ static inline __attribute__((always_inline)) int32_t fxShrVar(int32_t v, uint8_t
 
 // round(a * m / 2^(16 + s2)), halves up, for any int32 a, uint16 m and s2 in
 // [1, 16]: fxMulGain(a, {m, 16 + s2}), the same bits. On the AVR one
-// assembly block: the 48-bit product by eight MULs (only its bytes 1..5 are
-// kept: byte 0 cannot carry into the result), then a byte move when s2 >= 8,
+// assembly block: the 48-bit product by eight unsigned MULs (only its bytes
+// 1..5 are kept: byte 0 cannot carry into the result) and the sign
+// correction, then a byte move when s2 >= 8,
 // the remaining bits one at a time, and the last bit shifted out (bit s2 - 1)
 // added back: floor(t / 2^s2) + that bit = floor((t + 2^(s2-1)) / 2^s2) with
 // t = floor(a m / 2^16) (nested floors). About 75 cycles instead of about 140
@@ -67,14 +68,13 @@ static inline __attribute__((always_inline)) int32_t fxMulGainShr(int32_t a, uin
 {
 #ifdef __AVR__
     int32_t t;
-    uint8_t lo, z, a3;
+    uint8_t lo, z;
     __asm__("clr  %[z]\n\t"
-            "mov  %[a3], %D[a]\n\t"
             "mul  %A[a], %A[m]\n\t"     // bytes 0-1: keep byte 1
             "mov  %[lo], r1\n\t"
             "mul  %B[a], %B[m]\n\t"     // bytes 2-3
             "movw %A[t], r0\n\t"
-            "mulsu %[a3], %B[m]\n\t"    // bytes 4-5, signed: the top
+            "mul  %D[a], %B[m]\n\t"     // bytes 4-5 (a's top byte unsigned here)
             "movw %C[t], r0\n\t"
             "mul  %A[a], %B[m]\n\t"     // bytes 1-2
             "add  %[lo], r0\n\t"
@@ -97,12 +97,19 @@ static inline __attribute__((always_inline)) int32_t fxMulGainShr(int32_t a, uin
             "add  %B[t], r0\n\t"
             "adc  %C[t], r1\n\t"
             "adc  %D[t], %[z]\n\t"
-            "mulsu %[a3], %A[m]\n\t"    // bytes 3-4, signed: C = its sign,
-            "sbc  %D[t], %[z]\n\t"      // which extends into byte 5
+            "mul  %D[a], %A[m]\n\t"     // bytes 3-4
             "add  %B[t], r0\n\t"
             "adc  %C[t], r1\n\t"
             "adc  %D[t], %[z]\n\t"
             "clr  r1\n\t"
+            // Unsigned so far: a negative a is a + 2^32 as unsigned, so
+            // take m 2^32 back off (m 2^16 in t). Plain MULs take any
+            // registers (MULS/MULSU only r16..r23: too few in big callers).
+            "sbrs %D[a], 7\n\t"
+            "rjmp 3f\n\t"
+            "sub  %C[t], %A[m]\n\t"
+            "sbc  %D[t], %B[m]\n"
+            "3:\n\t"
             // t = floor(a m / 2^16); now round(t / 2^s2).
             "cpi  %[s], 8\n\t"
             "brlo 1f\n\t"
@@ -129,11 +136,10 @@ static inline __attribute__((always_inline)) int32_t fxMulGainShr(int32_t a, uin
             "adc  %B[t], %[z]\n\t"
             "adc  %C[t], %[z]\n\t"
             "adc  %D[t], %[z]\n\t"
-            : [t] "=&r"(t), [lo] "=&r"(lo), [z] "=&r"(z), [a3] "=&a"(a3), [s] "+d"(s2)
-            : [a] "r"(a), [m] "a"(m));
+            : [t] "=&r"(t), [lo] "=&r"(lo), [z] "=&r"(z), [s] "+d"(s2)
+            : [a] "r"(a), [m] "r"(m));
     (void)lo;
     (void)z;
-    (void)a3;
     return t;
 #else
     const int32_t t = fxMulSU((int16_t)((uint32_t)a >> 16), m) + (int32_t)(fxMulUU((uint16_t)a, m) >> 16);
