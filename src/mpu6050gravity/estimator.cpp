@@ -264,7 +264,9 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     // 0.23 deg/min of yaw drift at +-250 deg/s).
     int16_t w[3];
     for (uint8_t i = 0; i < 3; ++i) {
-        if (g[i] == INT16_MAX || g[i] == INT16_MIN) flags |= EST_GYRO_SATURATED;
+        // g = INT16_MAX or INT16_MIN: one unsigned compare (g + 32767
+        // wraps to 65534 or 65535 just for those two).
+        if ((uint16_t)((uint16_t)g[i] + 32767u) >= 65534u) flags |= EST_GYRO_SATURATED;
         // bias = biasWhole_ + biasFrac_ / 256 counts (from the tracked
         // 1/65536-count bias, split when it changes): the fraction is
         // accumulated and subtracts one more count at each carry.
@@ -398,7 +400,7 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
                 // w is small here (below the stillness threshold), so the
                 // difference in 1/65536 count cannot overflow.
                 const int32_t d = (int32_t)g[i] * 65536L - bias_q16_[i];
-                bias_q16_[i] += d >> biasShift_;   // arithmetic shift: floor
+                bias_q16_[i] += fxShrVar(d, biasShift_);   // arithmetic shift (floor), bytes first
             }
             splitBias();
         }

@@ -6,7 +6,8 @@
 // Inputs: a PRNG-driven attitude that wanders (rates up to about +-200
 // deg/s, so the kinematics, the wrap of pitch and the accelerometer
 // correction all run), accelerometer readings near 1 g with noise and, one
-// sample in 256, a linear acceleration that trips the rejection. Drawn
+// sample in 256, a linear acceleration that trips the rejection; then
+// (estimate_still) the sensor at rest, where the bias is tracked. Drawn
 // outside the brackets; results go to a volatile sink.
 #include <math.h>
 #include "fw_support.h"
@@ -83,7 +84,7 @@ static void __attribute__((noinline)) floatPipeline(FloatPipeline &p, const int1
     }
 }
 
-enum : uint8_t { S_EMPTY = 1, S_ESTIMATE, S_INTEGRATE, S_ESTIMATE_FLOAT, S_PIPELINE_FLOAT };
+enum : uint8_t { S_EMPTY = 1, S_ESTIMATE, S_INTEGRATE, S_ESTIMATE_FLOAT, S_PIPELINE_FLOAT, S_ESTIMATE_STILL };
 
 int main()
 {
@@ -93,6 +94,7 @@ int main()
     stage(S_INTEGRATE, PSTR("integrate"));
     stage(S_ESTIMATE_FLOAT, PSTR("estimate_float"));
     stage(S_PIPELINE_FLOAT, PSTR("pipeline_float"));
+    stage(S_ESTIMATE_STILL, PSTR("estimate_still"));
 
     EstimatorSettings es;
     es.samplePeriod_us = 2000;
@@ -148,6 +150,22 @@ int main()
         floatPipeline(fp, acc, gyro);
         fw_mark(0);
         g_fsink = fp.x[0];
+    }
+    // At rest: gyro noise of a few counts, gravity with accelerometer noise,
+    // a small linear acceleration. After the stillness time (80 ms) every
+    // sample also tracks the gyro bias: the estimator's other worst case.
+    est.reset();
+    est.update(flat, none, nullptr);
+    for (uint16_t i = 0; i < kRuns; ++i) {
+        const int16_t g2[3] = {rndIn(20), rndIn(20), rndIn(20)};
+        const int16_t a2[3] = {rndIn(50), rndIn(50), (int16_t)(16384 + rndIn(50))};
+        const int32_t lin2[3] = {rndIn(100), rndIn(100), rndIn(100)};
+        fw_mark(S_EMPTY);
+        fw_mark(0);
+        fw_mark(S_ESTIMATE_STILL);
+        const uint8_t fl = est.update(a2, g2, lin2);
+        fw_mark(0);
+        g_sink = fl;
     }
     fw_stop();
 }
