@@ -124,13 +124,14 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
                         bangle_t mu);
 // Paper mode with mu = 0: one 1/sqrt instead of three (columns x and y need
 // none: (cb, 0, sb) and (0, ca, sa)). Same result as gcComputeMatrix(..., 0).
+// AVR assembly: 947 cycles (gcComputeMatrix: Paper mu != 0 2,407, Exact 912).
 uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta);
 
 // sum = M (ax, ay, az), rounded to nearest count: per row
 // floor((sum of floor(a m / 2) + 2^13) / 2^14) (products halved so that
 // three fit an int32; off the exact rounding by at most one count). Cannot
 // overflow: each output is at most 3 * 32768 in magnitude (68 000 at worst
-// for a real row of M), kept in int32. AVR assembly: 524 cycles.
+// for a real row of M), kept in int32. AVR assembly: 497 cycles.
 void gcApply(const GcMatrix &mat, int16_t ax, int16_t ay, int16_t az, GcVector &sum);
 
 // linear = (sum.x, sum.y, sum.z - lsbPerG). lsbPerG: counts per g, 1..32767
@@ -145,7 +146,7 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear);
 // 2 counts of gcComputeMatrix + gcApply (their roundings differ), with the
 // same precision bound.
 // Cycles (ATmega328P, worst case, make bench): Exact 792, Paper with mu = 0
-// about 1,960, Paper with mu != 0 about 3,520 (three normalised columns).
+// 1,650, Paper with mu != 0 3,011 (three normalised columns).
 uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                      bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG);
 

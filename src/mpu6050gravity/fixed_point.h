@@ -109,7 +109,8 @@ q14_t fxCosQ14(bangle_t a);
 // 25-entry table with linear interpolation (start within 1.5e-3), one Newton
 // step from 16x16-bit products (the low-by-low halves from one 8x8 MUL).
 // Error: at most 2 LSB of the mantissa (relative 6.1e-5; measured 0.51).
-// Cycles: 315 worst (x = 1: three byte steps), 270 for x in (2^28, 2^32).
+// Cycles: 329 worst (x = 1: three byte steps), about 285 for x in
+// (2^28, 2^32).
 // x = 0 (1/sqrt undefined): returns 0 (never a valid mantissa), shift = 0.
 uint16_t fxRsqrt(uq30_t x, int8_t &shift);
 
