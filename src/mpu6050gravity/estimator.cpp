@@ -129,7 +129,7 @@ int32_t scaleSetting(uint32_t value, uint32_t lsb, uint32_t divisor)
 AngleEstimator::AngleEstimator()
     : rejectCounts_(0), rejectSamples_(0), holdSamples_(0), stillGyro_(0), stillAccel_(0), stillSamples_(0),
       biasShift_(0), roll_(0), pitch_(0), yaw_(0), rejectCount_(0), holdCount_(0), stillCount_(0),
-      phase_(0), flags_(EST_INITIALISING)
+      phase_(0), biasAxis_(0), flags_(EST_INITIALISING)
 {
     rateGain_.mant = 0;
     rateGain_.shift = 16;
@@ -192,10 +192,12 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
     stillAccel_ = scaleSetting(s.stillAccel_mg, s.accelLsbPerG, 1000);
     n = ((uint32_t)s.stillTime_ms * 1000UL + perMs / 2) / perMs;
     stillSamples_ = n == 0 ? 1u : (n > 65535UL ? 65535u : (uint16_t)n);
-    // EMA weight 2^-shift with 2^shift samples ~ the bias time constant.
+    // EMA weight 2^-shift with 2^shift updates ~ the bias time constant.
+    // One axis is updated per still sample, in turn (update()): an axis gets
+    // an update every third sample.
     biasShift_ = 0;
     if (s.biasTimeConstant_s) {
-        const uint32_t samples = (uint32_t)s.biasTimeConstant_s * 1000000UL / perMs;
+        const uint32_t samples = (uint32_t)s.biasTimeConstant_s * 1000000UL / perMs / 3u;
         uint8_t sh = 1;
         while (sh < 20 && ((uint32_t)1 << (sh + 1)) <= samples) ++sh;
         biasShift_ = sh;
@@ -211,6 +213,7 @@ void AngleEstimator::reset()
     holdCount_ = 0;
     stillCount_ = 0;
     phase_ = 0;
+    biasAxis_ = 0;
     flags_ = EST_INITIALISING;
 }
 
@@ -396,13 +399,18 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     if (stillCount_ >= stillSamples_) {
         flags |= EST_STILL;
         if (biasShift_) {
-            for (uint8_t i = 0; i < 3; ++i) {
-                // w is small here (below the stillness threshold), so the
-                // difference in 1/65536 count cannot overflow.
-                const int32_t d = (int32_t)g[i] * 65536L - bias_q16_[i];
-                bias_q16_[i] += fxShrVar(d, biasShift_);   // arithmetic shift (floor), bytes first
-            }
-            splitBias();
+            // One axis per sample, in turn (the shift is set for an update
+            // every third sample): a third of the work of updating all
+            // three, and the bias changes slowly anyway (seconds).
+            const uint8_t i = biasAxis_;
+            biasAxis_ = (uint8_t)(i == 2 ? 0 : i + 1);
+            // w is small here (below the stillness threshold), so the
+            // difference in 1/65536 count cannot overflow.
+            const int32_t d = (int32_t)g[i] * 65536L - bias_q16_[i];
+            const int32_t b = bias_q16_[i] + fxShrVar(d, biasShift_);   // arithmetic shift (floor), bytes first
+            bias_q16_[i] = b;
+            biasWhole_[i] = (int16_t)(b >> 16);   // splitBias() for this axis
+            biasFrac_[i] = (uint8_t)(b >> 8);
         }
     }
     flags_ = flags;

@@ -131,7 +131,7 @@ private:
     int16_t stillGyro_;      // stillness threshold, counts
     int32_t stillAccel_;     // counts
     uint16_t stillSamples_;
-    uint8_t biasShift_;      // EMA of the bias: 2^-biasShift per still sample (0: off)
+    uint8_t biasShift_;      // EMA of the bias: 2^-biasShift per update, one axis per still sample (0: off)
 
     // State.
     uint32_t roll_, pitch_, yaw_;   // 2^32 per turn
@@ -143,6 +143,7 @@ private:
     uint16_t holdCount_;
     uint16_t stillCount_;
     uint8_t phase_;                 // 1: this sample corrects pitch, 0: roll
+    uint8_t biasAxis_;              // the axis whose bias the next still sample updates
     uint8_t flags_;
 };
 
