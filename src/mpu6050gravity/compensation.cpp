@@ -1507,10 +1507,3 @@ uint8_t gcLinearBody(int16_t ax, int16_t ay, int16_t az, bangle_t alpha, bangle_
     return 0;
 }
 #endif
-
-int16_t gcSat16(int32_t v, uint8_t &flags)
-{
-    if (v > INT16_MAX) { flags |= GC_SATURATED; return INT16_MAX; }
-    if (v < INT16_MIN) { flags |= GC_SATURATED; return INT16_MIN; }
-    return (int16_t)v;
-}

@@ -1,7 +1,7 @@
-// The paper's projections (6)-(8), (14)-(16), (22)-(24) and element access of
-// a compensation matrix (declared in compensation.h). Diagnostics: kept out
-// of compensation.cpp so that the per-sample compensation does not carry
-// them.
+// The paper's projections (6)-(8), (14)-(16), (22)-(24), element access of
+// a compensation matrix and gcSat16 (declared in compensation.h): helpers
+// for callers, kept out of compensation.cpp so that the per-sample
+// compensation does not carry them.
 #include "compensation.h"
 #include "fixed_mul.h"
 
@@ -44,4 +44,11 @@ void gcProjectionsZ(const GcMatrix &mat, int16_t zAcc, GcVector &p)
     column(mat, 2, zAcc, p);   // (-z_x, -z_y, z_z)
     p.x = -p.x;                // (8) z_x = tg(beta) z_acc / Dz
     p.y = -p.y;                // (7) z_y = tg(alpha) z_acc / Dz
+}
+
+int16_t gcSat16(int32_t v, uint8_t &flags)
+{
+    if (v > INT16_MAX) { flags |= GC_SATURATED; return INT16_MAX; }
+    if (v < INT16_MIN) { flags |= GC_SATURATED; return INT16_MIN; }
+    return (int16_t)v;
 }
