@@ -367,8 +367,8 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
         // per sample to first order in k, 4e-3 at the defaults) and half the
         // worst-case cycles of running both every sample.
         phase_ = (uint8_t)(phase_ ^ 1u);
-        const int32_t den = fxMulSS(a[1], sr) + fxMulSS(a[2], cr);   // Q14 counts
-        if (phase_ && den > 0) {
+        const int32_t den = phase_ ? fxMulSS(a[1], sr) + fxMulSS(a[2], cr) : 0;   // Q14 counts
+        if (den > 0) {
             // den / 2^14 in counts, clamped to int16 (only a reading above
             // 2 g reaches the clamp); floor by a byte move and two shifts.
             const int32_t dc = (den >> 16) * 4 + (int32_t)((uint16_t)den >> 14);
