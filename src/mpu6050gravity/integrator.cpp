@@ -29,13 +29,22 @@ inline int16_t sat16(int32_t v, uint8_t &flags)
     return (int16_t)v;
 }
 
-// round(v / 2^14) (halves up) for |v| < 2^31 - 2^13: a byte move and a
-// 2-bit shift instead of a 14-step loop (floor(x / 2^14) = 4 floor(x / 2^16)
-// + floor((x mod 2^16) / 2^14)).
-inline int32_t roundQ14(int32_t v)
+// round(v / 2^14) (halves up) clamped to int16, INT_SATURATED in flags when
+// clamped: with x = v + 2^13, floor(x / 2^14) fits int16 exactly when
+// -2^29 <= x < 2^29, and then it is the high half of 4x (two shifts and a
+// byte move, no 14-step loop).
+inline int16_t q14ToCountsSat(int32_t v, uint8_t &flags)
 {
     const int32_t x = v + 8192;
-    return (x >> 16) * 4 + (int32_t)((uint16_t)x >> 14);
+    if (x >= 536870912L) {
+        flags |= INT_SATURATED;
+        return INT16_MAX;
+    }
+    if (x < -536870912L) {
+        flags |= INT_SATURATED;
+        return INT16_MIN;
+    }
+    return (int16_t)(((uint32_t)x << 2) >> 16);
 }
 
 int32_t divRound1000(int32_t v)
@@ -132,8 +141,8 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     const int16_t cy = (int16_t)((neg & FX_COS_NEGATIVE) ? -(int16_t)((cm + 1u) >> 1) : (int16_t)((cm + 1u) >> 1));
     // Q14 products rounded back to counts (|sum| <= 2^30: no overflow).
     int16_t acc[3];
-    acc[0] = sat16(roundQ14(fxMulSS(lx, cy) - fxMulSS(ly, sy)), flags);
-    acc[1] = sat16(roundQ14(fxMulSS(lx, sy) + fxMulSS(ly, cy)), flags);
+    acc[0] = q14ToCountsSat(fxMulSS(lx, cy) - fxMulSS(ly, sy), flags);
+    acc[1] = q14ToCountsSat(fxMulSS(lx, sy) + fxMulSS(ly, cy), flags);
     acc[2] = lz;
 
     // Velocity, then position (semi-implicit Euler: the position takes the
