@@ -1,5 +1,9 @@
 // Internal to the library: 16x16 -> 32-bit and 16x8-bit products in inline
-// assembly for the ATmega328P, with plain C twins for the host.
+// assembly for the ATmega328P, with plain C twins for the host; the flash
+// tables of fixed_point.cpp (C names, read from assembly too) and the
+// quarter-wave sin lookup fxQuarterSin shared by fixed_point.cpp and
+// fixed_scalar.cpp. Not part of the public API (MPU6050Gravity.h does not
+// include it); other library code may use it.
 //
 // Why: avr-gcc 5.4 at -Os often widens a product of 16-bit halves to a
 // 32x32-bit __mulsi3 call (about 60 cycles) and its libgcc 16x16 helpers cost
