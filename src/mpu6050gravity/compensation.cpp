@@ -702,9 +702,16 @@ uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
 }
 #endif
 
-// Paper mode, mu != 0: three normalised columns.
-static uint8_t __attribute__((noinline)) computePaperGeneral(GcMatrix &mat, bangle_t alpha,
-                                                            bangle_t beta, bangle_t mu)
+// Paper mode, mu != 0: three normalised columns. On the AVR under a fixed
+// assembler name, public and externally_visible: fx_gc_paper calls it from
+// assembly (which link-time optimisation cannot see).
+#ifdef __AVR__
+uint8_t computePaperGeneral(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu)
+    __asm__("fx_gc_paper_general") __attribute__((used, externally_visible, noinline));
+#else
+static
+#endif
+uint8_t computePaperGeneral(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu)
 {
     uint8_t flags = 0;
     alpha = clampAngle(alpha, GC_ALPHA_CLAMPED, flags);
@@ -1266,18 +1273,126 @@ static inline uint8_t finish(GcResult &out, int16_t lsbPerG, uint8_t flags)
 
 // gcCompensate in Paper mode.
 #ifdef __AVR__
-// Same argument list as gcCompensate, under a fixed assembler name: the
-// dispatcher below jumps to it with the arguments untouched. Public and
-// externally_visible so that link-time optimisation (the Arduino IDE builds
-// with -flto), which cannot see the reference from assembly, keeps the
-// name.
-uint8_t compensatePaper(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
-                        bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
-    __asm__("fx_gc_paper") __attribute__((used, externally_visible, noinline));
+// In assembly, with gcCompensate's argument registers (out r25:r24, ax
+// r21:r20, ay r19:r18, az r17:r16, alpha r15:r14, beta r13:r12, mu r11:r10,
+// lsbPerG r9:r8; mode unused): the dispatcher jumps here with them in place.
+// The matrix lives in a 22-byte frame (Y+1); the flags wait in out->flags
+// between the calls. Same steps as the C form below: the matrix
+// (gcComputeMatrixMu0 for mu = 0, else computePaperGeneral), gcApply, then
+// linear and the flags as finish(). The C form spent about 200 cycles on its
+// frame, register saves and moves; this one about 100.
+static_assert(sizeof(GcMatrix) == 22, "fx_gc_paper's frame holds one GcMatrix");
+__attribute__((naked, used, externally_visible, noinline)) uint8_t compensatePaperAsm(
+    GcResult &, GcMode, int16_t, int16_t, int16_t, bangle_t, bangle_t, bangle_t, int16_t)
+    __asm__("fx_gc_paper");
+__attribute__((naked, used, externally_visible, noinline)) uint8_t compensatePaperAsm(
+    GcResult &, GcMode, int16_t, int16_t, int16_t, bangle_t, bangle_t, bangle_t, int16_t)
+{
+    __asm__ volatile(
+        "push r2\n\t"
+        "push r3\n\t"
+        "push r4\n\t"
+        "push r5\n\t"
+        "push r6\n\t"
+        "push r7\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "movw r2, r24\n\t"             // out
+        "movw r4, r20\n\t"             // ax
+        "movw r6, r18\n\t"             // ay (az stays in r17:r16)
+        "in   r28, 0x3d\n\t"           // 22-byte frame: the matrix at Y+1
+        "in   r29, 0x3e\n\t"
+        "sbiw r28, 22\n\t"
+        "in   r0, 0x3f\n\t"
+        "cli\n\t"
+        "out  0x3e, r29\n\t"
+        "out  0x3f, r0\n\t"
+        "out  0x3d, r28\n\t"
+        "movw r24, r28\n\t"
+        "adiw r24, 1\n\t"
+        "movw r22, r14\n\t"            // alpha
+        "movw r20, r12\n\t"            // beta
+        "cp   r10, r1\n\t"
+        "cpc  r11, r1\n\t"
+        "brne 1f\n\t"
+        "call _Z18gcComputeMatrixMu0R8GcMatrixii\n\t"
+        "rjmp 2f\n"
+        "1:\n\t"
+        "movw r18, r10\n\t"            // mu
+        "call fx_gc_paper_general\n"
+        "2:\n\t"
+        "movw r30, r2\n\t"
+        "std  Z+24, r24\n\t"           // out->flags = the matrix's flags
+        "movw r24, r28\n\t"            // gcApply(mat, ax, ay, az, out->sum)
+        "adiw r24, 1\n\t"
+        "movw r22, r4\n\t"
+        "movw r20, r6\n\t"
+        "movw r18, r16\n\t"
+        "movw r16, r2\n\t"
+        "call _Z7gcApplyRK8GcMatrixiiiR8GcVector\n\t"
+        // linear = (sum.x, sum.y, sum.z - lsbPerG); lsbPerG <= 0:
+        // GC_BAD_SCALE and z kept.
+        "movw r30, r2\n\t"
+        "ldd  r24, Z+0\n\t"
+        "std  Z+12, r24\n\t"
+        "ldd  r24, Z+1\n\t"
+        "std  Z+13, r24\n\t"
+        "ldd  r24, Z+2\n\t"
+        "std  Z+14, r24\n\t"
+        "ldd  r24, Z+3\n\t"
+        "std  Z+15, r24\n\t"
+        "ldd  r24, Z+4\n\t"
+        "std  Z+16, r24\n\t"
+        "ldd  r24, Z+5\n\t"
+        "std  Z+17, r24\n\t"
+        "ldd  r24, Z+6\n\t"
+        "std  Z+18, r24\n\t"
+        "ldd  r24, Z+7\n\t"
+        "std  Z+19, r24\n\t"
+        "ldd  r24, Z+8\n\t"
+        "ldd  r25, Z+9\n\t"
+        "ldd  r26, Z+10\n\t"
+        "ldd  r27, Z+11\n\t"
+        "ldd  r18, Z+24\n\t"
+        "cp   r1, r8\n\t"
+        "cpc  r1, r9\n\t"
+        "brge 3f\n\t"
+        "sub  r24, r8\n\t"
+        "sbc  r25, r9\n\t"
+        "sbc  r26, r1\n\t"
+        "sbc  r27, r1\n\t"
+        "rjmp 4f\n"
+        "3:\n\t"
+        "ori  r18, 0x10\n"             // GC_BAD_SCALE
+        "4:\n\t"
+        "std  Z+20, r24\n\t"
+        "std  Z+21, r25\n\t"
+        "std  Z+22, r26\n\t"
+        "std  Z+23, r27\n\t"
+        "std  Z+24, r18\n\t"
+        "mov  r24, r18\n\t"
+        "adiw r28, 22\n\t"
+        "in   r0, 0x3f\n\t"
+        "cli\n\t"
+        "out  0x3e, r29\n\t"
+        "out  0x3f, r0\n\t"
+        "out  0x3d, r28\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "pop  r7\n\t"
+        "pop  r6\n\t"
+        "pop  r5\n\t"
+        "pop  r4\n\t"
+        "pop  r3\n\t"
+        "pop  r2\n\t"
+        "ret\n\t");
+}
 #else
-static
-#endif
-uint8_t compensatePaper(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
+static uint8_t compensatePaper(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                                bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
 {
     (void)mode;
@@ -1286,6 +1401,7 @@ uint8_t compensatePaper(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int1
     gcApply(mat, ax, ay, az, out.sum);
     return finish(out, lsbPerG, flags);
 }
+#endif
 
 #ifdef __AVR__
 // gcCompensate: a two-way jump on mode (r22) with every argument left in
