@@ -146,7 +146,7 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear);
 // 2 counts of gcComputeMatrix + gcApply (their roundings differ), with the
 // same precision bound.
 // Cycles (ATmega328P, worst case, make bench): Exact 792, Paper with mu = 0
-// 1,650, Paper with mu != 0 3,011 (three normalised columns).
+// 1,610, Paper with mu != 0 2,972 (three normalised columns).
 uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                      bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG);
 
