@@ -12,7 +12,9 @@
 //     kinematics, so a rotation about any axis at any attitude is followed
 //     (a plain per-axis sum is wrong as soon as two axes turn);
 //  2. roll and pitch are pulled toward the accelerometer's tilt with the gain
-//     k = T / (tau + T) (T the sample period, tau the time constant); the
+//     k = T / (tau + T) (T the sample period, tau the time constant), one of
+//     the two per sample in turn with 2k (the same time constant, half the
+//     worst-case cycles); the
 //     tilt error is measured by turning the reading into the estimate's
 //     frame (small-angle form of the error, exact at equilibrium), so no
 //     atan2 runs per sample;
@@ -22,7 +24,11 @@
 //     (rejection); after a time-out it is used again (recovery), so a long
 //     acceleration cannot leave the filter on the gyro alone for ever;
 //  4. while the sensor is still (gyro and linear acceleration small for a
-//     while) the gyro bias is tracked, so yaw drift at rest stays small.
+//     while) the gyro bias is tracked, one axis per sample in turn, so yaw
+//     drift at rest stays small.
+//
+// Cost on the ATmega328P (make bench, 16 MHz, worst case): about 2,300
+// cycles a sample in motion, 2,500 at rest (bias tracking).
 //
 // Settings are physical units (ms, mg, centi-deg/s) converted once in
 // begin(); update() does no division. State: 32-bit binary angles (2^32 per
