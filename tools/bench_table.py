@@ -15,7 +15,8 @@ PATH = os.path.join(ROOT, "build", "bench.csv")
 # stage, what it is, float baseline stage (or None)
 ROWS = [
     ("read_sample", "TWI interrupt handlers for one 14-byte read (bus wait excluded)", None),
-    ("estimate", "complementary filter, one sample (AngleEstimator::update)", "estimate_float"),
+    ("estimate", "complementary filter, one sample (AngleEstimator::update), moving", "estimate_float"),
+    ("estimate_still", "the same at rest (gyro-bias tracking runs too)", "estimate_float"),
     ("compensate_paper", "equations (28)-(30), any mu", "compensate_paper_float"),
     ("compensate_paper_mu0", "equations (28)-(30), mu = 0 (the pipeline's case)", "compensate_paper_float"),
     ("compensate_exact", "exact levelling Ry(pitch) Rx(roll) f - g", None),
