@@ -136,9 +136,9 @@ AngleEstimator::AngleEstimator()
     errGain_ = rollErrGain_ = rateGain_;
     for (uint8_t i = 0; i < 3; ++i) {
         bias_q16_[i] = 0;
-        biasWhole_[i] = 0;
-        biasFrac_[i] = 0;
-        frac_[i] = 0;
+        biasStep_[i].whole = 0;
+        biasStep_[i].frac = 0;
+        biasStep_[i].acc = 0;
     }
 }
 
@@ -228,8 +228,8 @@ void AngleEstimator::splitBias()
     // bias = whole + frac / 256 counts, whole = floor (arithmetic shift).
     for (uint8_t i = 0; i < 3; ++i) {
         const int32_t b = bias_q16_[i];
-        biasWhole_[i] = (int16_t)(b >> 16);
-        biasFrac_[i] = (uint8_t)(b >> 8);
+        biasStep_[i].whole = (int16_t)(b >> 16);
+        biasStep_[i].frac = (uint8_t)(b >> 8);
     }
 }
 
@@ -266,21 +266,23 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     // bias removed exactly (a rounded bias would leave up to half a count:
     // 0.23 deg/min of yaw drift at +-250 deg/s).
     int16_t w[3];
-    for (uint8_t i = 0; i < 3; ++i) {
+    BiasStep *bs = biasStep_;
+    for (uint8_t i = 0; i < 3; ++i, ++bs) {
+        const int16_t gi = g[i];
         // g = INT16_MAX or INT16_MIN: one unsigned compare (g + 32767
         // wraps to 65534 or 65535 just for those two).
-        if ((uint16_t)((uint16_t)g[i] + 32767u) >= 65534u) flags |= EST_GYRO_SATURATED;
-        // bias = biasWhole_ + biasFrac_ / 256 counts (from the tracked
-        // 1/65536-count bias, split when it changes): the fraction is
-        // accumulated and subtracts one more count at each carry.
-        const uint16_t acc = (uint16_t)(frac_[i] + biasFrac_[i]);
-        frac_[i] = (uint8_t)acc;
+        if ((uint16_t)((uint16_t)gi + 32767u) >= 65534u) flags |= EST_GYRO_SATURATED;
+        // bias = whole + frac / 256 counts (from the tracked 1/65536-count
+        // bias, split when it changes): the fraction is accumulated and
+        // subtracts one more count at each carry.
+        const uint16_t acc = (uint16_t)(bs->acc + bs->frac);
+        bs->acc = (uint8_t)acc;
         // g - whole - carry clamped to [-INT16_MAX, INT16_MAX], in 16-bit
         // steps: a wrapped difference lies beyond the range on its own side,
         // so the clamp takes the side of the operands.
         int16_t v;
-        if (__builtin_sub_overflow(g[i], biasWhole_[i], &v)) {
-            v = g[i] < 0 ? (int16_t)-INT16_MAX : INT16_MAX;
+        if (__builtin_sub_overflow(gi, bs->whole, &v)) {
+            v = gi < 0 ? (int16_t)-INT16_MAX : INT16_MAX;
         } else {
             if (acc >> 8) v = v == INT16_MIN ? (int16_t)-INT16_MAX : (int16_t)(v - 1);
             if (v == INT16_MIN) v = (int16_t)-INT16_MAX;
@@ -409,8 +411,8 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
             const int32_t d = (int32_t)g[i] * 65536L - bias_q16_[i];
             const int32_t b = bias_q16_[i] + fxShrVar(d, biasShift_);   // arithmetic shift (floor), bytes first
             bias_q16_[i] = b;
-            biasWhole_[i] = (int16_t)(b >> 16);   // splitBias() for this axis
-            biasFrac_[i] = (uint8_t)(b >> 8);
+            biasStep_[i].whole = (int16_t)(b >> 16);   // splitBias() for this axis
+            biasStep_[i].frac = (uint8_t)(b >> 8);
         }
     }
     flags_ = flags;

@@ -142,9 +142,14 @@ private:
     // State.
     uint32_t roll_, pitch_, yaw_;   // 2^32 per turn
     int32_t bias_q16_[3];           // gyro bias, 1/65536 count
-    int16_t biasWhole_[3];          // the bias as whole counts (floor) ...
-    uint8_t biasFrac_[3];           // ... plus this many 1/256 count
-    uint8_t frac_[3];               // sigma-delta remainder of the bias, 1/256 count
+    // The bias per axis as the per-sample step uses it, side by side so that
+    // one pointer walks all three axes.
+    struct BiasStep {
+        int16_t whole;              // the bias as whole counts (floor) ...
+        uint8_t frac;               // ... plus this many 1/256 count
+        uint8_t acc;                // sigma-delta remainder of the bias, 1/256 count
+    };
+    BiasStep biasStep_[3];
     uint16_t rejectCount_;
     uint16_t holdCount_;
     uint16_t stillCount_;
