@@ -126,6 +126,9 @@ int main(void)
 
     PipelineConfig cfg;
     cfg.mode = PIPELINE_MODE;
+#ifdef PIPELINE_DIVIDER
+    cfg.sensor.sampleRateDivider = PIPELINE_DIVIDER;   // SMPLRT_DIV: 0 = 1 kHz at DLPF 1..6
+#endif
 #ifdef PIPELINE_REJECT_MG
     cfg.estimator.rejectThreshold_mg = PIPELINE_REJECT_MG;
 #endif
