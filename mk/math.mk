@@ -35,7 +35,8 @@ $(BUILD)/host-math/gc_vectors_host: test/firmware/gc_vectors.cpp $(GEN_DIR)/gc_v
 
 # Host math tests again with UBSan and ASan; UBSan aborts on the first error.
 SAN_FLAGS := -fsanitize=undefined,address -fno-sanitize-recover=all -fno-omit-frame-pointer
-SAN_MATH_SRCS := $(addprefix $(LIB_DIR)/,$(addsuffix .cpp,fixed_point compensation $(MATH_EXTRA_NAMES)))
+# Every host-buildable library file (the top-level HOST_LIB_SRCS).
+SAN_MATH_SRCS = $(HOST_LIB_SRCS)
 $(BUILD)/host-san/test_%: test/host/test_%.cpp test/host/math_check.h $(SAN_MATH_SRCS) $(wildcard $(LIB_DIR)/*.h) | tools-check
 	@mkdir -p $(dir $@)
 	$(HOST_CXX) $(HOST_CXXFLAGS) $(SAN_FLAGS) $< $(SAN_MATH_SRCS) -lm -o $@
@@ -43,7 +44,8 @@ $(BUILD)/host-san/gc-eval: tools/gc_eval.cpp $(SAN_MATH_SRCS) $(wildcard $(LIB_D
 	@mkdir -p $(dir $@)
 	$(HOST_CXX) $(HOST_CXXFLAGS) $(SAN_FLAGS) $< $(SAN_MATH_SRCS) -lm -o $@
 
-MATH_SAN_TESTS := $(BUILD)/host-san/test_fixed_point $(BUILD)/host-san/test_compensation $(BUILD)/host-san/gc-eval
+MATH_SAN_TESTS := $(BUILD)/host-san/test_fixed_point $(BUILD)/host-san/test_compensation $(BUILD)/host-san/gc-eval \
+                  $(BUILD)/host-san/test_fixed_wide $(BUILD)/host-san/test_estimator
 
 TEST_EXTRA += $(BUILD)/firmware/gc_vectors.elf $(BUILD)/firmware-lto/gc_vectors.elf \
               $(BUILD)/host-math/gc_vectors_host $(MATH_SAN_TESTS) \

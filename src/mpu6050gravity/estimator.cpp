@@ -308,7 +308,7 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     const int32_t t = fxMulSS(w[1], sr) + fxMulSS(w[2], cr);
     // yaw' = t sec: Q14 x Q12 / 2^16 = Q10.
     const int32_t yawRate = mulSec(t, sec);
-    const int32_t rollRate = ((int32_t)w[0] << 10) + mulQ14(yawRate, sp);
+    const int32_t rollRate = (int32_t)w[0] * 1024 + mulQ14(yawRate, sp);   // * 1024: a left shift of a negative value is undefined
     const int32_t pitchRate = (fxMulSS(w[1], cr) - fxMulSS(w[2], sr)) >> 4;
 
     roll_ += (uint32_t)fxMulGainInline(rollRate, rateGain_);
