@@ -26,6 +26,7 @@
 
 #include "MPU6050Gravity.h"
 #include "fw_support.h"
+#include "pipeline_io.h"
 
 #ifndef LOAD_DLPF
 #define LOAD_DLPF 1
@@ -49,88 +50,6 @@
 
 static MPU6050Gravity imu;
 
-static volatile uint32_t clockMs;
-
-ISR(TIMER1_COMPA_vect) { clockMs = clockMs + 1; }
-
-// The pipeline's clock: Timer1 CTC at 1 ms, TCNT1 counts 0.5 us (clk/8,
-// ATmega328P 15.11.2); a compare flag not yet serviced adds its millisecond.
-extern "C" unsigned long micros(void)
-{
-    const uint8_t sreg = SREG;
-    cli();
-    uint32_t ms = clockMs;
-    const uint16_t t = TCNT1;
-    if ((TIFR1 & _BV(OCF1A)) && t < 1000u) ++ms;
-    SREG = sreg;
-    return ms * 1000u + (t >> 1);
-}
-
-static uint32_t millisNow()
-{
-    const uint8_t sreg = SREG;
-    cli();
-    const uint32_t ms = clockMs;
-    SREG = sreg;
-    return ms;
-}
-
-static void clockBegin()
-{
-    TCCR1A = 0;
-    TCCR1B = _BV(WGM12) | _BV(CS11);
-    OCR1A = 1999;
-    TCNT1 = 0;
-    TIFR1 = _BV(OCF1A);
-    TIMSK1 = _BV(OCIE1A);
-}
-
-static void field(int32_t v)
-{
-    fw_put_i32(v);
-    fw_putc(',');
-}
-
-static void printRow(const MotionResult &r)
-{
-    field((int32_t)r.t_ms);
-    field(r.roll_cdeg);
-    field(r.pitch_cdeg);
-    field(r.yaw_cdeg);
-    field(r.alpha_cdeg);
-    field(r.beta_cdeg);
-    field(r.mu_cdeg);
-    field(r.xSum_mg);
-    field(r.ySum_mg);
-    field(r.zSum_mg);
-    field(r.linX_mg);
-    field(r.linY_mg);
-    field(r.linZ_mg);
-    field(r.velX_mm_s);
-    field(r.velY_mm_s);
-    field(r.velZ_mm_s);
-    field(r.posX_mm);
-    field(r.posY_mm);
-    field(r.posZ_mm);
-    field(r.flags);
-    field((int32_t)imu.processedSamples());
-    field((int32_t)imu.droppedSamples());
-    field(imu.errorCount());
-    const PipelineFaults &f = imu.faults();
-    field(f.lost);
-    field(f.recoveries);
-    field(f.resets);
-    field(f.badId);
-    field(f.freezes);
-    field(f.repeats);
-    field(f.outliers);
-    field(f.noInt);
-    field(f.polled);
-    field(f.stale);
-    fw_put_u32(f.timeouts);
-    fw_newline();
-}
-
 // One update(); prints a row every LOAD_DECIMATE results. true: a result.
 static bool step(uint8_t &n)
 {
@@ -140,7 +59,7 @@ static bool step(uint8_t &n)
     if (++n >= LOAD_DECIMATE) {
         n = 0;
         fw_mark(3);
-        printRow(imu.result());
+        fw_print_row(imu.result(), imu);
     }
     return true;
 }
@@ -149,7 +68,7 @@ int main(void)
 {
     fw_uart_begin(1000000);
     fw_uart_buffered(true);
-    clockBegin();
+    fw_clock_begin();
     sei();
 
     PipelineConfig cfg;
@@ -174,15 +93,13 @@ int main(void)
         }
         fw_stop();
     }
-    fw_puts_P(PSTR("t_ms,roll,pitch,yaw,alpha,beta,mu,x_sum,y_sum,z_sum,lin_x,lin_y,lin_z,"
-                   "vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors,"
-                   "lost,recoveries,resets,badid,freezes,repeats,outliers,noint,polled,stale,timeouts\n"));
-    const uint32_t start = millisNow();
+    fw_print_header();
+    const uint32_t start = fw_millis();
     uint32_t nextBlock = start + LOAD_BLOCK_EVERY_MS;
     uint8_t n = 0;
     set_sleep_mode(SLEEP_MODE_IDLE);
     for (;;) {
-        const uint32_t now = millisNow();
+        const uint32_t now = fw_millis();
         if (now - start >= LOAD_RUN_MS) break;
 #if LOAD_BLOCK_MS
         if ((int32_t)(now - nextBlock) >= 0) {
@@ -206,8 +123,8 @@ int main(void)
     fw_mark(5);
     // 2 ms: the last burst or FIFO frames, and less than the 3 periods after
     // which the fault rules would start probing the sleeping part.
-    const uint32_t stopAt = millisNow() + 2;
-    while ((int32_t)(millisNow() - stopAt) < 0) {
+    const uint32_t stopAt = fw_millis() + 2;
+    while ((int32_t)(fw_millis() - stopAt) < 0) {
         if (!step(n)) sleep_mode();
     }
     fw_mark(6);
@@ -223,7 +140,7 @@ int main(void)
     fw_kv(" errors", imu.errorCount());
     fw_kv(" stale", imu.faults().stale);
     fw_newline();
-    printRow(imu.result());
+    fw_print_row(imu.result(), imu);
     while (fw_uart_pending()) {
     }
     fw_stop();

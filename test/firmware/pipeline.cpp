@@ -27,6 +27,7 @@
 
 #include "MPU6050Gravity.h"
 #include "fw_support.h"
+#include "pipeline_io.h"
 
 #ifndef PIPELINE_MODE
 #define PIPELINE_MODE GcMode::Exact
@@ -38,79 +39,6 @@
 
 static MPU6050Gravity imu;
 
-static volatile uint32_t clockMs;
-
-ISR(TIMER1_COMPA_vect) { clockMs = clockMs + 1; }
-
-// Microseconds since the clock started: milliseconds from the compare
-// interrupt plus TCNT1 at 0.5 us a count (prescaler 8 at 16 MHz,
-// ATmega328P 15.11.2); a compare flag not yet serviced adds its millisecond.
-extern "C" unsigned long micros(void)
-{
-    const uint8_t sreg = SREG;
-    cli();
-    uint32_t ms = clockMs;
-    const uint16_t t = TCNT1;
-    if ((TIFR1 & _BV(OCF1A)) && t < 1000u) ++ms;
-    SREG = sreg;
-    return ms * 1000u + (t >> 1);
-}
-
-static void clockBegin()
-{
-    TCCR1A = 0;
-    TCCR1B = _BV(WGM12) | _BV(CS11);   // CTC on OCR1A, clk/8
-    OCR1A = 1999;                      // 2000 counts: 1 ms
-    TCNT1 = 0;
-    TIFR1 = _BV(OCF1A);
-    TIMSK1 = _BV(OCIE1A);
-}
-
-static void field(int32_t v)
-{
-    fw_put_i32(v);
-    fw_putc(',');
-}
-
-static void printRow(const MotionResult &r)
-{
-    field((int32_t)r.t_ms);
-    field(r.roll_cdeg);
-    field(r.pitch_cdeg);
-    field(r.yaw_cdeg);
-    field(r.alpha_cdeg);
-    field(r.beta_cdeg);
-    field(r.mu_cdeg);
-    field(r.xSum_mg);
-    field(r.ySum_mg);
-    field(r.zSum_mg);
-    field(r.linX_mg);
-    field(r.linY_mg);
-    field(r.linZ_mg);
-    field(r.velX_mm_s);
-    field(r.velY_mm_s);
-    field(r.velZ_mm_s);
-    field(r.posX_mm);
-    field(r.posY_mm);
-    field(r.posZ_mm);
-    field(r.flags);
-    field((int32_t)imu.processedSamples());
-    field((int32_t)imu.droppedSamples());
-    field(imu.errorCount());
-    const PipelineFaults &f = imu.faults();
-    field(f.lost);
-    field(f.recoveries);
-    field(f.resets);
-    field(f.badId);
-    field(f.freezes);
-    field(f.repeats);
-    field(f.outliers);
-    field(f.noInt);
-    field(f.polled);
-    field(f.stale);
-    fw_put_u32(f.timeouts);
-    fw_newline();
-}
 
 int main(void)
 {
@@ -121,7 +49,7 @@ int main(void)
 #else
     wdt_disable();
 #endif
-    clockBegin();
+    fw_clock_begin();
     sei();
 
     PipelineConfig cfg;
@@ -142,9 +70,7 @@ int main(void)
         wdt_reset();
         _delay_ms(100);
     }
-    fw_puts_P(PSTR("t_ms,roll,pitch,yaw,alpha,beta,mu,x_sum,y_sum,z_sum,lin_x,lin_y,lin_z,"
-                   "vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors,"
-                   "lost,recoveries,resets,badid,freezes,repeats,outliers,noint,polled,stale,timeouts\n"));
+    fw_print_header();
     uint8_t n = 0;
     set_sleep_mode(SLEEP_MODE_IDLE);
     for (;;) {
@@ -157,7 +83,7 @@ int main(void)
             if (++n >= PIPELINE_DECIMATE) {
                 n = 0;
                 fw_mark(3);
-                printRow(imu.result());
+                fw_print_row(imu.result(), imu);
             }
         } else {
             // Nothing to do until the next interrupt (data-ready, TWI, UART,
