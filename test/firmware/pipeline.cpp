@@ -29,16 +29,20 @@
 #include "fw_support.h"
 #include "pipeline_io.h"
 
+// Build-time settings, for the variants that include this file:
+//   PIPELINE_MODE       GcMode::Exact or GcMode::Paper [Exact]
+//   PIPELINE_DECIMATE   results per CSV row [10: 50 rows a second at 500 Hz]
+//   PIPELINE_DIVIDER    SMPLRT_DIV [the library's default]
+//   PIPELINE_REJECT_MG  accelerometer rejection threshold, 0 = off [the library's]
+//   PIPELINE_WATCHDOG   defined: the watchdog in reset mode
 #ifndef PIPELINE_MODE
 #define PIPELINE_MODE GcMode::Exact
 #endif
-// Accelerometer rejection threshold in mg (0: off); default: the library's.
 #ifndef PIPELINE_DECIMATE
 #define PIPELINE_DECIMATE 10
 #endif
 
 static MPU6050Gravity imu;
-
 
 int main(void)
 {
