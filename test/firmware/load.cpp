@@ -99,6 +99,13 @@ int main(void)
     uint8_t n = 0;
     set_sleep_mode(SLEEP_MODE_IDLE);
     for (;;) {
+        // A burst is shifting and nothing is queued: nothing for update()
+        // to do until the next interrupt (its 19 TWI interrupts would
+        // otherwise each wake the loop into a full update() call).
+        if (imu.device().readPending() && imu.device().queuedSamples() == 0) {
+            sleep_mode();
+            continue;
+        }
         const uint32_t now = fw_millis();
         if (now - start >= LOAD_RUN_MS) break;
 #if LOAD_BLOCK_MS

@@ -79,6 +79,13 @@ int main(void)
     set_sleep_mode(SLEEP_MODE_IDLE);
     for (;;) {
         wdt_reset();
+        // A burst is shifting and nothing is queued: nothing for update()
+        // to do until the next interrupt (the burst's 19 TWI interrupts
+        // would otherwise each wake the loop into a full update() call).
+        if (imu.device().readPending() && imu.device().queuedSamples() == 0) {
+            sleep_mode();
+            continue;
+        }
         const uint32_t before = imu.processedSamples();
         if (imu.update()) {
             // GPIOR0 marks each sample taken (build/mpusim --markers): the

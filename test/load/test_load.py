@@ -40,8 +40,9 @@ MG_STALE = 0x0400
 # compensation, integrator: about 6,000 cycles of the 16,000 a 1 kHz
 # sample period has) plus the driver's interrupt-driven burst and the
 # pipeline's fault rules. Measured today: see the printed values. Tighten
-# this as the arithmetic gets faster.
-AWAKE_BOUND_PCT = 92.0
+# this as the arithmetic gets faster. Measured 72.6 % (DLPF 1) and 70.7 %
+# (DLPF 4) once the main loop sleeps through a burst in flight.
+AWAKE_BOUND_PCT = 80.0
 # FIFO mode: blocking FIFO_COUNT and FIFO_R_W reads on top (busy waits).
 FIFO_AWAKE_BOUND_PCT = 99.0
 
