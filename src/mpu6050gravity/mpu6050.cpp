@@ -100,25 +100,38 @@ void selectRisingEdge()
 #endif
 }
 
-void enableAvrInterrupt(bool on)
+// Pin 2 as an input, rising-edge mode, its flag cleared, still masked: done
+// before INT_ENABLE is written, so an edge from the first sample after that
+// write stays latched in the flag and is taken when the interrupt is
+// unmasked (clearing the flag after the write could lose it silently).
+void armAvrInterrupt()
 {
 #if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
     // Arduino pin 2 = PE4 = INT4; rising edge: EICRB ISC41:ISC40 = 3.
+    EIMSK &= static_cast<uint8_t>(~_BV(INT4));
+    DDRE &= static_cast<uint8_t>(~_BV(PE4));
+    EICRB |= _BV(ISC41) | _BV(ISC40);
+    EIFR = _BV(INTF4);
+#else
+    // Arduino pin 2 = PD2 = INT0; rising edge: EICRA ISC01:ISC00 = 3
+    // (ATmega328P 13.2.1). Never left in low-level mode.
+    EIMSK &= static_cast<uint8_t>(~_BV(INT0));
+    DDRD &= static_cast<uint8_t>(~_BV(PD2));
+    EICRA |= _BV(ISC01) | _BV(ISC00);
+    EIFR = _BV(INTF0);
+#endif
+}
+
+void enableAvrInterrupt(bool on)
+{
+#if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
     if (on) {
-        DDRE &= static_cast<uint8_t>(~_BV(PE4));
-        EICRB |= _BV(ISC41) | _BV(ISC40);
-        EIFR = _BV(INTF4);
         EIMSK |= _BV(INT4);
     } else {
         EIMSK &= static_cast<uint8_t>(~_BV(INT4));
     }
 #else
-    // Arduino pin 2 = PD2 = INT0; rising edge: EICRA ISC01:ISC00 = 3
-    // (ATmega328P 13.2.1). Never left in low-level mode.
     if (on) {
-        DDRD &= static_cast<uint8_t>(~_BV(PD2));
-        EICRA |= _BV(ISC01) | _BV(ISC00);
-        EIFR = _BV(INTF0);
         EIMSK |= _BV(INT0);
     } else {
         EIMSK &= static_cast<uint8_t>(~_BV(INT0));
@@ -436,6 +449,7 @@ MpuStatus MPU6050Device::enableDataReadyInterrupt(MpuIntMode mode)
     if (!ready_) return MpuStatus::NotReady;
     MpuStatus st = writeRegister(MPU6050_REG_INT_PIN_CFG, kIntPinCfg);
     if (st != MpuStatus::Ok) return st;
+    armAvrInterrupt();
     st = writeRegister(MPU6050_REG_INT_ENABLE, kIntEnableDataReady);
     if (st != MpuStatus::Ok) return st;
     const uint8_t sreg = SREG;
