@@ -10,37 +10,20 @@
 // (estimate_still) the sensor at rest, where the bias is tracked. Drawn
 // outside the brackets; results go to a volatile sink.
 #include <math.h>
+#include "fw_bench.h"
 #include "fw_support.h"
 #include "mpu6050gravity/estimator.h"
 #include "mpu6050gravity/integrator.h"
 
 static const uint16_t kRuns = 1000;
 
-static uint32_t g_rng = 0x9E3779B9UL;
-static uint32_t rnd()
-{
-    g_rng ^= g_rng << 13;
-    g_rng ^= g_rng >> 17;
-    g_rng ^= g_rng << 5;
-    return g_rng;
-}
-// Uniform in [-span, span].
-static int16_t rndIn(int16_t span)
-{
-    return (int16_t)((int32_t)(rnd() % (2UL * (uint32_t)span + 1)) - span);
-}
+static FwRng g_rng = {0x9E3779B9UL};
+static uint32_t rnd() { return g_rng.next(); }
+static int16_t rndIn(int16_t span) { return g_rng.in(span); }
 
 static volatile int32_t g_sink;
 static volatile float g_fsink;
 
-static void stage(uint8_t id, const char *nameP)
-{
-    fw_puts_P(PSTR("stage "));
-    fw_put_u32(id);
-    fw_putc(' ');
-    fw_puts_P(nameP);
-    fw_newline();
-}
 
 // The filter as peers write it for the AVR, in avr-libc float: angles from
 // atan2 of the accelerometer, gyro integrated per axis, blended with the
@@ -89,12 +72,12 @@ enum : uint8_t { S_EMPTY = 1, S_ESTIMATE, S_INTEGRATE, S_ESTIMATE_FLOAT, S_PIPEL
 int main()
 {
     fw_uart_begin(1000000);
-    stage(S_EMPTY, PSTR("empty"));
-    stage(S_ESTIMATE, PSTR("estimate"));
-    stage(S_INTEGRATE, PSTR("integrate"));
-    stage(S_ESTIMATE_FLOAT, PSTR("estimate_float"));
-    stage(S_PIPELINE_FLOAT, PSTR("pipeline_float"));
-    stage(S_ESTIMATE_STILL, PSTR("estimate_still"));
+    fw_bench_stage(S_EMPTY, PSTR("empty"));
+    fw_bench_stage(S_ESTIMATE, PSTR("estimate"));
+    fw_bench_stage(S_INTEGRATE, PSTR("integrate"));
+    fw_bench_stage(S_ESTIMATE_FLOAT, PSTR("estimate_float"));
+    fw_bench_stage(S_PIPELINE_FLOAT, PSTR("pipeline_float"));
+    fw_bench_stage(S_ESTIMATE_STILL, PSTR("estimate_still"));
 
     EstimatorSettings es;
     es.samplePeriod_us = 2000;

@@ -9,20 +9,15 @@
 // result goes to a volatile sink, so the compiler can neither fold nor drop
 // the work.
 #include <math.h>
+#include "fw_bench.h"
 #include "fw_support.h"
 #include "mpu6050gravity/compensation.h"
 #include "mpu6050gravity/fixed_point.h"
 
 static const uint16_t kRuns = 1000;
 
-static uint32_t g_rng = 0x2545F491UL;
-static uint32_t rnd()
-{
-    g_rng ^= g_rng << 13;
-    g_rng ^= g_rng >> 17;
-    g_rng ^= g_rng << 5;
-    return g_rng;
-}
+static FwRng g_rng = {0x2545F491UL};
+static uint32_t rnd() { return g_rng.next(); }
 static int16_t rnd16() { return (int16_t)(uint16_t)(rnd() >> 16); }
 // Uniform-ish angle in [-GC_ANGLE_LIMIT, GC_ANGLE_LIMIT] (85 deg).
 static bangle_t rndAngle85()
@@ -33,14 +28,6 @@ static bangle_t rndAngle85()
 static volatile int32_t g_sink;
 static volatile float g_fsink;
 
-static void stage(uint8_t id, const char *nameP)
-{
-    fw_puts_P(PSTR("stage "));
-    fw_put_u32(id);
-    fw_putc(' ');
-    fw_puts_P(nameP);
-    fw_newline();
-}
 
 // The baseline a user would write: (28)-(30) in tan form with avr-libc float.
 // Not inlined, so the marker writes bracket exactly one call.
@@ -75,18 +62,18 @@ enum : uint8_t {
 int main()
 {
     fw_uart_begin(1000000);
-    stage(S_EMPTY, PSTR("empty"));
-    stage(S_PAPER, PSTR("compensate_paper"));
-    stage(S_PAPER_MU0, PSTR("compensate_paper_mu0"));
-    stage(S_EXACT, PSTR("compensate_exact"));
-    stage(S_PAPER_FLOAT, PSTR("compensate_paper_float"));
-    stage(S_MATRIX_PAPER, PSTR("matrix_paper"));
-    stage(S_MATRIX_PAPER_MU0, PSTR("matrix_paper_mu0"));
-    stage(S_MATRIX_EXACT, PSTR("matrix_exact"));
-    stage(S_APPLY, PSTR("apply"));
-    stage(S_SINCOS, PSTR("fx_sincos"));
-    stage(S_RSQRT, PSTR("fx_rsqrt"));
-    stage(S_ATAN2, PSTR("fx_atan2"));
+    fw_bench_stage(S_EMPTY, PSTR("empty"));
+    fw_bench_stage(S_PAPER, PSTR("compensate_paper"));
+    fw_bench_stage(S_PAPER_MU0, PSTR("compensate_paper_mu0"));
+    fw_bench_stage(S_EXACT, PSTR("compensate_exact"));
+    fw_bench_stage(S_PAPER_FLOAT, PSTR("compensate_paper_float"));
+    fw_bench_stage(S_MATRIX_PAPER, PSTR("matrix_paper"));
+    fw_bench_stage(S_MATRIX_PAPER_MU0, PSTR("matrix_paper_mu0"));
+    fw_bench_stage(S_MATRIX_EXACT, PSTR("matrix_exact"));
+    fw_bench_stage(S_APPLY, PSTR("apply"));
+    fw_bench_stage(S_SINCOS, PSTR("fx_sincos"));
+    fw_bench_stage(S_RSQRT, PSTR("fx_rsqrt"));
+    fw_bench_stage(S_ATAN2, PSTR("fx_atan2"));
 
     GcResult res;
     GcMatrix mat;

@@ -10,34 +10,18 @@
 #include <avr/interrupt.h>
 
 #include "MPU6050Gravity.h"
+#include "fw_bench.h"
 #include "fw_support.h"
 
 static const uint16_t kRuns = 1000;
 
-static uint32_t g_rng = 0x1F123BB5UL;
-static uint32_t rnd()
-{
-    g_rng ^= g_rng << 13;
-    g_rng ^= g_rng >> 17;
-    g_rng ^= g_rng << 5;
-    return g_rng;
-}
-static int16_t rndIn(int16_t span)
-{
-    return (int16_t)((int32_t)(rnd() % (2UL * (uint32_t)span + 1)) - span);
-}
+static FwRng g_rng = {0x1F123BB5UL};
+static uint32_t rnd() { return g_rng.next(); }
+static int16_t rndIn(int16_t span) { return g_rng.in(span); }
 
 static volatile int32_t g_sink;
 static MPU6050Gravity imu;
 
-static void stage(uint8_t id, const char *nameP)
-{
-    fw_puts_P(PSTR("stage "));
-    fw_put_u32(id);
-    fw_putc(' ');
-    fw_puts_P(nameP);
-    fw_newline();
-}
 
 enum : uint8_t { S_EMPTY = 1, S_PIPELINE, S_PIPELINE_PAPER };
 
@@ -74,9 +58,9 @@ int main()
 {
     fw_uart_begin(1000000);
     sei();
-    stage(S_EMPTY, PSTR("empty"));
-    stage(S_PIPELINE, PSTR("pipeline"));
-    stage(S_PIPELINE_PAPER, PSTR("pipeline_paper"));
+    fw_bench_stage(S_EMPTY, PSTR("empty"));
+    fw_bench_stage(S_PIPELINE, PSTR("pipeline"));
+    fw_bench_stage(S_PIPELINE_PAPER, PSTR("pipeline_paper"));
     PipelineConfig cfg;
     cfg.calibrationSamples = 64;
     if (imu.begin(cfg) != MpuStatus::Ok) {
