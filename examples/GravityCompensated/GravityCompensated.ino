@@ -2,9 +2,9 @@
 //
 // It prints a CSV header, then after start-up (keep the sensor still and
 // flat for about a second) a comment line with the sample period and one row
-// per 20 samples (50 rows a second at 1 kHz). Lines starting with '#' are
+// per 20 ms of samples (50 rows a second). Lines starting with '#' are
 // comments (start-up failures too).
-//   # sample_period_us=1000
+//   # sample_period_us=2000
 //   t_ms,roll,pitch,yaw,alpha,beta,mu,x_sum,y_sum,z_sum,lin_x,lin_y,lin_z,
 //   vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors
 // Units: t_ms ms; roll..mu centi-degrees; x_sum..lin_z mg; vel_* mm/s;
@@ -20,7 +20,7 @@
 
 MPU6050Gravity imu;
 
-static const uint8_t ROW_EVERY = 20;   // samples per row
+static uint8_t rowEvery = 10;          // samples per row: 20 ms of samples, set in setup()
 static char row[240];                  // 23 fields of at most 11 characters, commas, newline
 static uint8_t rowLen = 0;             // characters in row
 static uint8_t rowSent = 0;            // characters already handed to Serial
@@ -88,17 +88,21 @@ void setup()
     Serial.print(F("# sample_period_us="));   // short: fits Serial's buffer
     Serial.print(imu.device().samplePeriod_us());
     Serial.print('\n');
+    // A row every 20 ms of samples: 50 rows a second at any sample rate
+    // up to 1 kHz (10 samples a row at the default 500 Hz).
+    const uint32_t every = 20000UL / imu.device().samplePeriod_us();
+    rowEvery = every == 0 ? 1 : (every > 255 ? 255 : (uint8_t)every);
 }
 
 void loop()
 {
     static uint8_t n = 0;
-    if (imu.update() && ++n >= ROW_EVERY) {
+    if (imu.update() && ++n >= rowEvery) {
         n = 0;
-        // The serial line is faster than the rows (at 1 kHz about 5.5 kB/s
-        // of 11.5),
-        // so the previous row has always gone by now; if it has not, finish
-        // it (blocking) rather than lose or garble it.
+        // The serial line is faster than the rows (50 rows a second are
+        // about 5.5 kB/s of its 11.5), so the previous row has always gone
+        // by now; if it has not, finish it (blocking) rather than lose or
+        // garble it.
         while (rowSent < rowLen) Serial.write(row[rowSent++]);
         formatRow(imu.result());
     }

@@ -124,13 +124,17 @@ period = int(per.group(1)) if per else 0
 check("GravityCompensated_period", period in [1000 * (1 + d) for d in range(256)] + [125 * (1 + d) for d in range(256)],
       "comment '# sample_period_us=N' %r: N must be 125 or 1000 times (1 + divider)" % (per and per.group(0)))
 period = period or 1000
-step = 20 * period // 1000
-# Rows from the end of start-up (at most 1.2 s) to 5 s, one per 20 samples.
-want_rows = int(3.8e6 / (20 * period))
-check("GravityCompensated_row_count", len(rows) >= want_rows, "%d rows in 5 s, want >= %d (one per 20 samples of %d us)" % (len(rows), want_rows, period))
+# The contract: at least 50 rows a second; the sketch prints one per 20 ms
+# of samples (20000 / period samples).
+every = max(1, 20000 // period)
+step = every * period // 1000
+# Rows from the end of start-up (at most 1.2 s) to 5 s.
+want_rows = int(3.8e6 / (every * period))
+check("GravityCompensated_row_count", len(rows) >= want_rows and want_rows >= 190,
+      "%d rows in 5 s, want >= %d (one per %d samples of %d us)" % (len(rows), want_rows, every, period))
 steps = sorted(set(b["t_ms"] - a["t_ms"] for a, b in zip(rows, rows[1:])))
-check("GravityCompensated_every_20_samples", steps == [step] and all(r["samples"] % 20 == 0 for r in rows),
-      "t_ms steps %s (want only %d ms: 20 samples of %d us)" % (steps[:5], step, period))
+check("GravityCompensated_every_20_ms", steps == [step] and all(r["samples"] % every == 0 for r in rows),
+      "t_ms steps %s (want only %d ms: %d samples of %d us)" % (steps[:5], step, every, period))
 check("GravityCompensated_no_errors", rows and rows[-1]["errors"] == 0, "errors column %r" % (rows[-1:] and rows[-1]["errors"]))
 if rows:
     print("# GravityCompensated: %d samples processed, %d dropped" % (rows[-1]["samples"], rows[-1]["dropped"]))
