@@ -2,16 +2,13 @@
 # twin of the AVR identity firmware, and the sanitizer build of the host tests.
 GEN_DIR := $(BUILD)/gen
 
-# The math split into objects by who links them (fixed_point.cpp: the
+# The math is split into objects by who links them (fixed_point.cpp: the
 # tables and fxSinCosMag, all the compensation takes; fixed_scalar.cpp:
 # single-value sin/cos and fxRsqrt; fixed_angle.cpp: atan2 and angle
 # conversions; fixed_sat.cpp: saturating arithmetic; compensation_proj.cpp:
-# the diagnostic projections).
-# The top-level HOST_LIB_NAMES lists the original objects only: the extra
-# ones join the host math library here ($^ of its rule takes every
-# prerequisite).
+# the diagnostic projections). The host library of the top-level Makefile
+# takes every library file that touches no hardware, these included.
 MATH_EXTRA_NAMES := fixed_scalar fixed_angle fixed_sat compensation_proj
-$(HOST_LIB): $(patsubst %,$(BUILD)/host/mpu6050gravity/%.o,$(MATH_EXTRA_NAMES))
 
 # PROGMEM table of test/data/vectors.csv for test/firmware/gc_vectors.cpp.
 $(GEN_DIR)/gc_vectors_data.h: test/data/vectors.csv test/math/gen_vectors_header.py
