@@ -9,26 +9,12 @@
 //     and be counted: same line with case=auto8k.
 #include <avr/interrupt.h>
 
+#include "drv_check.h"
 #include "fw_support.h"
 #include "mpu6050gravity/mpu6050.h"
 
 static MPU6050Device imu;
 MPU6050_DATA_READY_ISR(imu)
-
-static void fail(const char *what, MpuStatus st)
-{
-    fw_puts(" error=");
-    fw_puts(what);
-    fw_puts(" status=");
-    fw_puts_P(mpuStatusName(st));
-    fw_newline();
-    fw_stop();
-}
-
-static void ok(MpuStatus st, const char *what)
-{
-    if (st != MpuStatus::Ok) fail(what, st);
-}
 
 // |(ay, az)| against 1 g at +-2 g (16384 counts), squared, in int32.
 static bool unitMagnitude(const Mpu6050Raw &s)
@@ -40,8 +26,8 @@ static bool unitMagnitude(const Mpu6050Raw &s)
 
 static void autoRun(const char *name, uint8_t dlpf, uint16_t ticks)
 {
-    ok(imu.setDlpf(dlpf), "dlpf");
-    ok(imu.enableDataReadyInterrupt(MpuIntMode::AutoRead), "enable");
+    drv_ok(imu.setDlpf(dlpf), "dlpf");
+    drv_ok(imu.enableDataReadyInterrupt(MpuIntMode::AutoRead), "enable");
     uint16_t got = 0, bad = 0, other = 0;
     TCNT1 = 0;
     for (uint32_t guard = 0; TCNT1 < ticks && guard < 4000000UL; ++guard) {
@@ -54,7 +40,7 @@ static void autoRun(const char *name, uint8_t dlpf, uint16_t ticks)
             ++other;
         }
     }
-    ok(imu.disableDataReadyInterrupt(), "disable");
+    drv_ok(imu.disableDataReadyInterrupt(), "disable");
     // Take a sample completed just before the disable.
     Mpu6050Raw s;
     if (imu.pollSample(s) == MpuStatus::Ok) {
@@ -84,10 +70,10 @@ int main()
     c.dlpf = 0;
     c.sampleRateDivider = 0;   // 8 kHz
     c.gyroRange = MpuGyroRange::Dps2000;
-    ok(imu.begin(c), "begin");
+    drv_ok(imu.begin(c), "begin");
     Mpu6050Raw s;
     for (uint16_t i = 0; i < 300; ++i) {
-        ok(imu.readSample(s), "read");
+        drv_ok(imu.readSample(s), "read");
         fw_puts("b");
         fw_kv("ay", s.ay);
         fw_kv("az", s.az);

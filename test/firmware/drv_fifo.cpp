@@ -10,25 +10,11 @@
 // Timer1 at 16 us per tick times the windows.
 #include <avr/interrupt.h>
 
+#include "drv_check.h"
 #include "fw_support.h"
 #include "mpu6050gravity/mpu6050.h"
 
 static MPU6050Device imu;
-
-static void fail(const char *what, MpuStatus st)
-{
-    fw_puts(" error=");
-    fw_puts(what);
-    fw_puts(" status=");
-    fw_puts_P(mpuStatusName(st));
-    fw_newline();
-    fw_stop();
-}
-
-static void ok(MpuStatus st, const char *what)
-{
-    if (st != MpuStatus::Ok) fail(what, st);
-}
 
 // Wait until TCNT1 >= ticks (Timer1 counts by hardware; the guard bounds it).
 static void waitTicks(uint16_t ticks)
@@ -41,11 +27,11 @@ static int16_t be16(const uint8_t *b) { return (int16_t)((uint16_t)(b[0] << 8) |
 
 static void windowCount(uint8_t caseNo, uint8_t sources, uint16_t ticks)
 {
-    ok(imu.fifoBegin(sources), "fifoBegin");
+    drv_ok(imu.fifoBegin(sources), "fifoBegin");
     TCNT1 = 0;
     waitTicks(ticks);
     uint16_t count = 0;
-    ok(imu.readFifoCount(count), "count");
+    drv_ok(imu.readFifoCount(count), "count");
     const uint16_t t = TCNT1;
     fw_kv("case", caseNo);
     fw_kv("frame", imu.fifoFrameSize());
@@ -63,11 +49,11 @@ int main()
     Mpu6050Config c;
     c.dlpf = 1;
     c.sampleRateDivider = 0;   // 1 kHz
-    ok(imu.begin(c), "begin");
+    drv_ok(imu.begin(c), "begin");
 
     windowCount(1, MPU6050_FIFO_ACCEL | MPU6050_FIFO_GYRO, 3125);   // 50 ms
     uint8_t f[14];
-    ok(imu.readFifo(f, 12), "read");
+    drv_ok(imu.readFifo(f, 12), "read");
     fw_kv("f_ax", be16(f));
     fw_kv("f_ay", be16(f + 2));
     fw_kv("f_az", be16(f + 4));
@@ -76,35 +62,35 @@ int main()
     fw_kv("f_gz", be16(f + 10));
     fw_newline();
 
-    ok(imu.setSampleRateDivider(4), "div");   // 200 Hz
+    drv_ok(imu.setSampleRateDivider(4), "div");   // 200 Hz
     windowCount(2, MPU6050_FIFO_ACCEL | MPU6050_FIFO_TEMP | MPU6050_FIFO_GYRO, 12500);   // 200 ms
-    ok(imu.readFifo(f, 14), "read2");
+    drv_ok(imu.readFifo(f, 14), "read2");
     fw_kv("f_az", be16(f + 4));
     fw_kv("f_temp", be16(f + 6));
     fw_kv("f_gz", be16(f + 12));
     fw_newline();
 
-    ok(imu.setSampleRateDivider(0), "div0");
-    ok(imu.fifoBegin(MPU6050_FIFO_ACCEL | MPU6050_FIFO_GYRO), "fifoBegin3");
+    drv_ok(imu.setSampleRateDivider(0), "div0");
+    drv_ok(imu.fifoBegin(MPU6050_FIFO_ACCEL | MPU6050_FIFO_GYRO), "fifoBegin3");
     TCNT1 = 0;
     waitTicks(2500);   // 40 ms: about 480 bytes
     uint16_t count = 0;
     bool oflow = true;
-    ok(imu.readFifoCount(count), "count3");
-    ok(imu.readFifoOverflow(oflow), "oflow3");
+    drv_ok(imu.readFifoCount(count), "count3");
+    drv_ok(imu.readFifoOverflow(oflow), "oflow3");
     fw_kv("case", 3);
     fw_kv("early_count", count);
     fw_kv("early_oflow", oflow);
     TCNT1 = 0;
     waitTicks(9375);   // 150 ms more: 1024 bytes are full after about 85 ms
-    ok(imu.readFifoCount(count), "count4");
-    ok(imu.readFifoOverflow(oflow), "oflow4");
+    drv_ok(imu.readFifoCount(count), "count4");
+    drv_ok(imu.readFifoOverflow(oflow), "oflow4");
     fw_kv("late_count", count);
     fw_kv("late_oflow", oflow);
-    ok(imu.readFifoOverflow(oflow), "oflow5");   // INT_STATUS was cleared by the read
+    drv_ok(imu.readFifoOverflow(oflow), "oflow5");   // INT_STATUS was cleared by the read
     fw_kv("again_oflow", oflow);
-    ok(imu.fifoReset(), "reset");
-    ok(imu.readFifoCount(count), "count5");
+    drv_ok(imu.fifoReset(), "reset");
+    drv_ok(imu.readFifoCount(count), "count5");
     fw_kv("reset_count", count);
     fw_newline();
     fw_puts("done=1");

@@ -7,20 +7,11 @@
 // Each sample is the first one sampled after the range write.
 #include <avr/interrupt.h>
 
+#include "drv_check.h"
 #include "fw_support.h"
 #include "mpu6050gravity/mpu6050.h"
 
 static MPU6050Device imu;
-
-static void fail(const char *what, MpuStatus st)
-{
-    fw_puts(" error=");
-    fw_puts(what);
-    fw_puts(" status=");
-    fw_puts_P(mpuStatusName(st));
-    fw_newline();
-    fw_stop();
-}
 
 // A sample sampled after this call: drop the pending data-ready, wait for
 // the next (bounded: 1000 polls of >= 50 us, the rate is 1 kHz).
@@ -32,7 +23,7 @@ static void freshSample(Mpu6050Raw &s)
         do {
             st = imu.readSampleIfReady(s);
         } while (st == MpuStatus::NoData && ++n < 1000);
-        if (st != MpuStatus::Ok) fail("sample", st);
+        if (st != MpuStatus::Ok) drv_fail("sample", st);
     }
 }
 
@@ -45,7 +36,7 @@ int main()
     uint8_t pwr = 0, z[2] = {0xAA, 0xAA};
     TwiStatus ts = twiReadByte(MPU6050_ADDRESS_AD0_LOW, MPU6050_REG_PWR_MGMT_1, pwr);
     if (ts == TwiStatus::Ok) ts = twiRead(MPU6050_ADDRESS_AD0_LOW, 0x3F, z, 2);
-    if (ts != TwiStatus::Ok) fail("pre", MpuStatus::BusError);
+    if (ts != TwiStatus::Ok) drv_fail("pre", MpuStatus::BusError);
     fw_kv("pre_pwr", pwr);
     fw_kv("pre_az", (int16_t)((uint16_t)(z[0] << 8) | z[1]));
     fw_newline();
@@ -54,7 +45,7 @@ int main()
     c.dlpf = 1;
     c.sampleRateDivider = 0;   // 1 kHz: quick fresh samples
     MpuStatus st = imu.begin(c);
-    if (st != MpuStatus::Ok) fail("begin", st);
+    if (st != MpuStatus::Ok) drv_fail("begin", st);
     imu.readRegister(MPU6050_REG_PWR_MGMT_1, pwr);
     fw_kv("post_pwr", pwr);
     fw_newline();
@@ -64,7 +55,7 @@ int main()
                                  MpuAccelRange::G16};
     for (uint8_t i = 0; i < 4; ++i) {
         st = imu.setAccelRange(ar[i]);
-        if (st != MpuStatus::Ok) fail("arange", st);
+        if (st != MpuStatus::Ok) drv_fail("arange", st);
         freshSample(s);
         fw_kv("arange", i);
         fw_kv("ax", s.ax);
@@ -79,7 +70,7 @@ int main()
                                 MpuGyroRange::Dps2000};
     for (uint8_t i = 0; i < 4; ++i) {
         st = imu.setGyroRange(gr[i]);
-        if (st != MpuStatus::Ok) fail("grange", st);
+        if (st != MpuStatus::Ok) drv_fail("grange", st);
         freshSample(s);
         fw_kv("grange", i);
         fw_kv("gx", s.gx);

@@ -4,6 +4,7 @@
 // Timer1 ticks of 16 us (prescaler 256: 31250 ticks = 0.5 s).
 #include <avr/interrupt.h>
 
+#include "drv_check.h"
 #include "fw_support.h"
 #include "mpu6050gravity/mpu6050.h"
 
@@ -12,22 +13,12 @@ MPU6050_DATA_READY_ISR(imu)
 
 static const uint16_t kWindowTicks = 31250;   // 0.5 s at 16 us per tick
 
-static void fail(const char *what, MpuStatus st)
-{
-    fw_puts(" error=");
-    fw_puts(what);
-    fw_puts(" status=");
-    fw_puts_P(mpuStatusName(st));
-    fw_newline();
-    fw_stop();
-}
-
 static void measure(uint8_t dlpf, uint8_t div)
 {
     MpuStatus st = imu.setDlpf(dlpf);
     if (st == MpuStatus::Ok) st = imu.setSampleRateDivider(div);
     if (st == MpuStatus::Ok) st = imu.enableDataReadyInterrupt(MpuIntMode::CountOnly);
-    if (st != MpuStatus::Ok) fail("config", st);
+    if (st != MpuStatus::Ok) drv_fail("config", st);
     // Let the new rate settle for one old period at most (10 ms covers all).
     TCCR1A = 0;
     TCCR1B = _BV(CS12);
@@ -54,7 +45,7 @@ static void measure(uint8_t dlpf, uint8_t div)
     fw_kv("eimsk", EIMSK);
     fw_newline();
     st = imu.disableDataReadyInterrupt();
-    if (st != MpuStatus::Ok) fail("disable", st);
+    if (st != MpuStatus::Ok) drv_fail("disable", st);
 }
 
 int main()
@@ -62,7 +53,7 @@ int main()
     fw_uart_begin(1000000);
     sei();
     const MpuStatus st = imu.begin();
-    if (st != MpuStatus::Ok) fail("begin", st);
+    if (st != MpuStatus::Ok) drv_fail("begin", st);
     measure(1, 0);
     measure(1, 9);
     measure(0, 7);

@@ -1,0 +1,18 @@
+#include "drv_check.h"
+
+#include "fw_support.h"
+
+void drv_fail(const char *what, MpuStatus st)
+{
+    fw_puts(" error=");
+    fw_puts(what);
+    fw_puts(" status=");
+    fw_puts_P(mpuStatusName(st));
+    fw_newline();
+    fw_stop();
+}
+
+void drv_ok(MpuStatus st, const char *what)
+{
+    if (st != MpuStatus::Ok) drv_fail(what, st);
+}

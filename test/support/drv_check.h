@@ -1,0 +1,13 @@
+// Driver test firmware (test/firmware/drv_*.cpp): stop with a readable
+// line when a driver call fails, so the test sees " error=WHAT status=NAME".
+#ifndef DRV_CHECK_H
+#define DRV_CHECK_H
+
+#include "mpu6050gravity/mpu6050.h"
+
+// Print " error=<what> status=<status name>" and end the run (fw_stop).
+void drv_fail(const char *what, MpuStatus st) __attribute__((noreturn));
+// drv_fail() unless st is Ok.
+void drv_ok(MpuStatus st, const char *what);
+
+#endif
