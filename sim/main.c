@@ -29,6 +29,8 @@ static const char usage_text[] =
 "  --addr 0x68|0x69   I2C address of the part (AD0 pin), default 0x68\n"
 "  --load             print 'load: cycles= asleep= awake= samples=' on stderr\n"
 "  --vcd FILE.vcd     TWI messages and INT pin as a VCD trace\n"
+"  --profile FILE.csv awake CPU cycles per flash address as pc,cycles\n"
+"                     (byte address; tools/profile.py sums them by function)\n"
 "  --help             this text\n"
 "UART0 output goes to stdout byte for byte.\n"
 "exit status: 0 time limit reached or firmware stopped (cli; sleep),\n"
@@ -88,7 +90,7 @@ static void quiet_logger(avr_t *avr, const int level, const char *fmt, va_list a
 int main(int argc, char **argv)
 {
 	const char *scenario_path = NULL, *truth = NULL, *samples = NULL,
-		   *markers = NULL, *vcd = NULL, *elf = NULL;
+		   *markers = NULL, *vcd = NULL, *elf = NULL, *profile = NULL;
 	double seconds = 10.0;
 	uint64_t seed = 0;
 	int have_seed = 0, load = 0;
@@ -107,7 +109,7 @@ int main(int argc, char **argv)
 		if (a[0] == '-' && a[1] == '-') {
 			static const char *const with_value[] = {
 				"--scenario", "--seconds", "--truth", "--seed", "--addr",
-				"--markers", "--samples", "--vcd", NULL
+				"--markers", "--samples", "--vcd", "--profile", NULL
 			};
 			int known = 0;
 			for (int k = 0; with_value[k]; k++)
@@ -131,6 +133,8 @@ int main(int argc, char **argv)
 				markers = v;
 			} else if (!strcmp(a, "--vcd")) {
 				vcd = v;
+			} else if (!strcmp(a, "--profile")) {
+				profile = v;
 			} else if (!strcmp(a, "--seed")) {
 				if (parse_u64(v, &seed))
 					usage_error("--seed: '%s' is not an unsigned integer", v);
@@ -231,9 +235,36 @@ int main(int argc, char **argv)
 	uint64_t limit = (uint64_t)(seconds * (double)VMPU_CPU_HZ + 0.5);
 	avr_cycle_timer_register(avr, limit, end_timer, NULL);
 
+	/* Profile: every avr_run() step executes one instruction (or takes an
+	 * interrupt, or sleeps); its cycles, less those the sleep hook counted,
+	 * go to the address the step started at. The sum is the awake total of
+	 * --load. Interrupt entry (4 cycles in the core's model) is charged to
+	 * the instruction it interrupted. */
+	FILE *prof = NULL;
+	uint64_t *prof_cycles = NULL;
+	const uint32_t prof_words = (uint32_t)(avr->flashend + 1) / 2;
+	if (profile) {
+		prof = fopen(profile, "w");
+		prof_cycles = calloc(prof_words, sizeof *prof_cycles);
+		if (!prof || !prof_cycles) {
+			fprintf(stderr, "mpusim: --profile: cannot write '%s': %s\n", profile,
+				prof ? "out of memory" : strerror(errno));
+			if (prof)
+				fclose(prof);
+			free(prof_cycles);
+			trace_close(&tr);
+			return EXIT_USAGE;
+		}
+	}
+
 	int state = cpu_Running;
 	while (avr->cycle < limit) {
+		const avr_flashaddr_t pc = avr->pc;
+		const avr_cycle_count_t c0 = avr->cycle;
+		const uint64_t s0 = asleep_cycles;
 		state = avr_run(avr);
+		if (prof_cycles && pc / 2 < prof_words)
+			prof_cycles[pc / 2] += (avr->cycle - c0) - (asleep_cycles - s0);
 		if (state == cpu_Done || state == cpu_Crashed)
 			break;
 	}
@@ -251,6 +282,18 @@ int main(int argc, char **argv)
 		fprintf(stderr, "load: cycles=%llu asleep=%llu awake=%llu samples=%llu\n",
 			(unsigned long long)total, (unsigned long long)asleep,
 			(unsigned long long)(total - asleep), (unsigned long long)mpu.samples);
+	}
+	if (prof) {
+		fprintf(prof, "pc,cycles\n");
+		for (uint32_t w = 0; w < prof_words; w++)
+			if (prof_cycles[w])
+				fprintf(prof, "0x%04x,%llu\n", (unsigned)(w * 2),
+					(unsigned long long)prof_cycles[w]);
+		if (fclose(prof) != 0 && rc == EXIT_OK) {
+			fprintf(stderr, "mpusim: --profile: error writing '%s'\n", profile);
+			rc = EXIT_USAGE;
+		}
+		free(prof_cycles);
 	}
 	if (trace_close(&tr) && rc == EXIT_OK)
 		rc = EXIT_USAGE;

@@ -1,0 +1,88 @@
+#!/usr/bin/python3
+"""Sum an `mpusim --profile` file by function.
+
+usage: tools/profile.py FIRMWARE.elf PROFILE.csv [--top N]
+
+Reads the function symbols (text, with sizes) of the ELF with avr-nm and
+prints, for the N functions with the most awake cycles, the cycles and
+their share of the total. Addresses no function covers (vectors, the C
+start-up, code without a sized symbol) are listed as '?'. Exit status 2 on
+bad input, with the file and line that is wrong."""
+import bisect
+import subprocess
+import sys
+
+
+def fail(msg):
+    sys.stderr.write("profile.py: %s\n" % msg)
+    sys.exit(2)
+
+
+def functions(elf):
+    try:
+        out = subprocess.run(["avr-nm", "-S", "-C", "--defined-only", elf], stdout=subprocess.PIPE,
+                             stderr=subprocess.PIPE)
+    except OSError as e:
+        fail("cannot run avr-nm: %s" % e)
+    if out.returncode != 0:
+        fail("avr-nm %s: %s" % (elf, out.stderr.decode().strip()))
+    syms = []
+    for line in out.stdout.decode().splitlines():
+        f = line.split(None, 3)
+        if len(f) == 4 and f[2] in "Tt":
+            start, size = int(f[0], 16), int(f[1], 16)
+            if size:
+                syms.append((start, start + size, f[3]))
+    syms.sort()
+    return syms
+
+
+def main(argv):
+    top = 25
+    args = []
+    i = 0
+    while i < len(argv):
+        if argv[i] == "--top" and i + 1 < len(argv):
+            try:
+                top = int(argv[i + 1])
+            except ValueError:
+                fail("--top: '%s' is not a number" % argv[i + 1])
+            i += 2
+            continue
+        args.append(argv[i])
+        i += 1
+    if len(args) != 2:
+        fail("usage: profile.py FIRMWARE.elf PROFILE.csv [--top N]")
+    elf, path = args
+    syms = functions(elf)
+    starts = [s[0] for s in syms]
+    by = {}
+    total = 0
+    try:
+        f = open(path)
+    except OSError as e:
+        fail("%s: %s" % (path, e.strerror))
+    with f:
+        for n, line in enumerate(f, 1):
+            line = line.strip()
+            if n == 1:
+                if line != "pc,cycles":
+                    fail("%s:1: expected the header 'pc,cycles', got '%s'" % (path, line))
+                continue
+            try:
+                pc_s, cyc_s = line.split(",")
+                pc, cyc = int(pc_s, 16), int(cyc_s)
+            except ValueError:
+                fail("%s:%d: expected 0xADDR,CYCLES, got '%s'" % (path, n, line))
+            total += cyc
+            k = bisect.bisect_right(starts, pc) - 1
+            name = syms[k][2] if k >= 0 and pc < syms[k][1] else "?"
+            by[name] = by.get(name, 0) + cyc
+    print("%12s %6s  %s" % ("cycles", "share", "function"))
+    for name, cyc in sorted(by.items(), key=lambda kv: -kv[1])[:top]:
+        print("%12d %5.1f%%  %s" % (cyc, 100.0 * cyc / total if total else 0.0, name))
+    print("%12d %5.1f%%  total awake" % (total, 100.0))
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
