@@ -31,6 +31,8 @@ static const char usage_text[] =
 "  --vcd FILE.vcd     TWI messages and INT pin as a VCD trace\n"
 "  --profile FILE.csv awake CPU cycles per flash address as pc,cycles\n"
 "                     (byte address; tools/profile.py sums them by function)\n"
+"  --profile-window A:B  profile only from a GPIOR0 write of A to the next\n"
+"                     write of B (marker values 0..255), any number of times\n"
 "  --help             this text\n"
 "UART0 output goes to stdout byte for byte.\n"
 "exit status: 0 time limit reached or firmware stopped (cli; sleep),\n"
@@ -64,9 +66,17 @@ static void uart_hook(struct avr_irq_t *irq, uint32_t value, void *param)
 	putchar((int)(value & 0xFF));
 }
 
+/* --profile-window: counting switches on at a GPIOR0 write of prof_on and
+ * off at one of prof_off (-1: no window, always on). */
+static int prof_on = -1, prof_off = -1, prof_active = 1;
+
 static void gpior0_write(avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param)
 {
 	avr->data[addr] = v;
+	if (v == prof_on)
+		prof_active = 1;
+	else if (v == prof_off)
+		prof_active = 0;
 	trace_marker(param, avr->cycle, v);
 }
 
@@ -109,7 +119,7 @@ int main(int argc, char **argv)
 		if (a[0] == '-' && a[1] == '-') {
 			static const char *const with_value[] = {
 				"--scenario", "--seconds", "--truth", "--seed", "--addr",
-				"--markers", "--samples", "--vcd", "--profile", NULL
+				"--markers", "--samples", "--vcd", "--profile", "--profile-window", NULL
 			};
 			int known = 0;
 			for (int k = 0; with_value[k]; k++)
@@ -135,6 +145,14 @@ int main(int argc, char **argv)
 				vcd = v;
 			} else if (!strcmp(a, "--profile")) {
 				profile = v;
+			} else if (!strcmp(a, "--profile-window")) {
+				unsigned on, off;
+				char end;
+				if (sscanf(v, "%u:%u%c", &on, &off, &end) != 2 || on > 255 || off > 255 || on == off)
+					usage_error("--profile-window: '%s' is not A:B, two different marker values 0..255", v);
+				prof_on = (int)on;
+				prof_off = (int)off;
+				prof_active = 0;
 			} else if (!strcmp(a, "--seed")) {
 				if (parse_u64(v, &seed))
 					usage_error("--seed: '%s' is not an unsigned integer", v);
@@ -238,11 +256,13 @@ int main(int argc, char **argv)
 	/* Profile: every avr_run() step executes one instruction (or takes an
 	 * interrupt, or sleeps); its cycles, less those the sleep hook counted,
 	 * go to the address the step started at. The sum is the awake total of
-	 * --load. Interrupt entry (4 cycles in the core's model) is charged to
+	 * --load (with no window). Interrupt entry (4 cycles in the core's model) is charged to
 	 * the instruction it interrupted. */
 	FILE *prof = NULL;
 	uint64_t *prof_cycles = NULL;
 	const uint32_t prof_words = (uint32_t)(avr->flashend + 1) / 2;
+	if (prof_on >= 0 && !profile)
+		usage_error("--profile-window needs --profile FILE.csv%s", "");
 	if (profile) {
 		prof = fopen(profile, "w");
 		prof_cycles = calloc(prof_words, sizeof *prof_cycles);
@@ -263,7 +283,7 @@ int main(int argc, char **argv)
 		const avr_cycle_count_t c0 = avr->cycle;
 		const uint64_t s0 = asleep_cycles;
 		state = avr_run(avr);
-		if (prof_cycles && pc / 2 < prof_words)
+		if (prof_cycles && prof_active && pc / 2 < prof_words)
 			prof_cycles[pc / 2] += (avr->cycle - c0) - (asleep_cycles - s0);
 		if (state == cpu_Done || state == cpu_Crashed)
 			break;

@@ -19,6 +19,7 @@ def fail(msg):
 
 
 def functions(elf):
+    """[(start, end, name)] of the sized text symbols of an ELF, sorted."""
     try:
         out = subprocess.run(["avr-nm", "-S", "-C", "--defined-only", elf], stdout=subprocess.PIPE,
                              stderr=subprocess.PIPE)
@@ -35,6 +36,41 @@ def functions(elf):
                 syms.append((start, start + size, f[3]))
     syms.sort()
     return syms
+
+
+def read_profile(path):
+    """[(pc, cycles)] of an mpusim --profile file; ValueError names the line."""
+    rows = []
+    try:
+        f = open(path)
+    except OSError as e:
+        raise ValueError("%s: %s" % (path, e.strerror))
+    with f:
+        for n, line in enumerate(f, 1):
+            line = line.strip()
+            if n == 1:
+                if line != "pc,cycles":
+                    raise ValueError("%s:1: expected the header 'pc,cycles', got '%s'" % (path, line))
+                continue
+            try:
+                pc_s, cyc_s = line.split(",")
+                rows.append((int(pc_s, 16), int(cyc_s)))
+            except ValueError:
+                raise ValueError("%s:%d: expected 0xADDR,CYCLES, got '%s'" % (path, n, line))
+    return rows
+
+
+def by_function(syms, rows):
+    """{function name or '?': cycles} and the total."""
+    starts = [s[0] for s in syms]
+    by = {}
+    total = 0
+    for pc, cyc in rows:
+        total += cyc
+        k = bisect.bisect_right(starts, pc) - 1
+        name = syms[k][2] if k >= 0 and pc < syms[k][1] else "?"
+        by[name] = by.get(name, 0) + cyc
+    return by, total
 
 
 def main(argv):
@@ -55,29 +91,11 @@ def main(argv):
         fail("usage: profile.py FIRMWARE.elf PROFILE.csv [--top N]")
     elf, path = args
     syms = functions(elf)
-    starts = [s[0] for s in syms]
-    by = {}
-    total = 0
     try:
-        f = open(path)
-    except OSError as e:
-        fail("%s: %s" % (path, e.strerror))
-    with f:
-        for n, line in enumerate(f, 1):
-            line = line.strip()
-            if n == 1:
-                if line != "pc,cycles":
-                    fail("%s:1: expected the header 'pc,cycles', got '%s'" % (path, line))
-                continue
-            try:
-                pc_s, cyc_s = line.split(",")
-                pc, cyc = int(pc_s, 16), int(cyc_s)
-            except ValueError:
-                fail("%s:%d: expected 0xADDR,CYCLES, got '%s'" % (path, n, line))
-            total += cyc
-            k = bisect.bisect_right(starts, pc) - 1
-            name = syms[k][2] if k >= 0 and pc < syms[k][1] else "?"
-            by[name] = by.get(name, 0) + cyc
+        rows = read_profile(path)
+    except ValueError as e:
+        fail(str(e))
+    by, total = by_function(syms, rows)
     print("%12s %6s  %s" % ("cycles", "share", "function"))
     for name, cyc in sorted(by.items(), key=lambda kv: -kv[1])[:top]:
         print("%12d %5.1f%%  %s" % (cyc, 100.0 * cyc / total if total else 0.0, name))

@@ -203,15 +203,6 @@ TwiStatus blocking(uint8_t address, uint8_t reg, uint8_t *buffer, uint8_t length
 
 }  // namespace
 
-// Cycle measurement (test/firmware/drv_isrcycles.cpp, built by
-// mk/driver.mk with -DTWI_ISR_MARKERS): GPIOR0 = 0xE1 on entry to the
-// handler body, 0xE0 on leaving it. Off in the library.
-#ifdef TWI_ISR_MARKERS
-#define TWI_MARK(v) (GPIOR0 = (v))
-#else
-#define TWI_MARK(v) ((void)0)
-#endif
-
 // The state machine. One call per TWINT (datasheet 22.6: the application
 // reads TWSR, writes TWDR/TWCR, and clears TWINT to start the next step).
 namespace {
@@ -324,12 +315,92 @@ inline __attribute__((always_inline)) void twiStep()
 }
 }  // namespace
 
-ISR(TWI_vect)
+// The TWI interrupt, in two parts. A 14-byte read takes 19 interrupts and
+// 13 of them are the same step: a data byte received and ACKed (0x50, Table
+// 22-3) with more to come. That step runs in a short handler that saves
+// five registers (about 70 cycles with entry and reti, where the general
+// handler saves thirteen for its calls and costs about 125). Every other
+// case (phase, status, the last two bytes) restores those registers and
+// jumps to the general handler, which starts over as if entered from the
+// vector: one code path decides everything but that one step.
+//
+// Fast step, as twiStep()'s PhRxData case with st == 0x50 and
+// index + 1 < length (so the byte is not the last and 0x58 cannot end the
+// read here): buffer[index] = TWDR; ++index; then TWCR = ACK the next
+// byte if more than one remains after it, else NACK it. SREG, r24, r25,
+// r30, r31 are saved; r1 is not assumed zero.
+extern "C" void twi_isr_general() __attribute__((signal, used, externally_visible));
+
+ISR(TWI_vect, ISR_NAKED)
 {
-    TWI_MARK(0xE1);
-    twiStep();
-    TWI_MARK(0xE0);
+    asm volatile(
+        "push r24\n\t"
+        "in r24, __SREG__\n\t"
+        "push r24\n\t"
+        "push r25\n\t"
+        "push r30\n\t"
+        "push r31\n\t"
+        "lds r24, %[phase]\n\t"
+        "cpi r24, %[rx]\n\t"
+        "brne 1f\n\t"
+        "lds r24, %[twsr]\n\t"
+        "andi r24, 0xF8\n\t"
+        "cpi r24, %[rxack]\n\t"
+        "brne 1f\n\t"
+        "lds r24, %[index]\n\t"
+        "lds r25, %[length]\n\t"
+        "subi r25, 1\n\t"               // r25 = length - 1
+        "brcs 1f\n\t"                   // length 0: the general handler
+        "cp r24, r25\n\t"
+        "brsh 1f\n\t"                   // index >= length - 1: the last byte, or none
+        "sub r25, r24\n\t"              // r25 = bytes left after this one (>= 1)
+        "lds r30, %[buf]\n\t"
+        "lds r31, %[buf]+1\n\t"
+        "add r30, r24\n\t"
+        "brcc 2f\n\t"
+        "subi r31, 0xFF\n\t"            // + carry
+        "2:\n\t"
+        "subi r24, 0xFF\n\t"            // ++index
+        "sts %[index], r24\n\t"
+        "lds r24, %[twdr]\n\t"
+        "st Z, r24\n\t"                 // buffer[index], read before TWCR starts the next byte
+        "ldi r24, %[ack]\n\t"
+        "cpi r25, 2\n\t"
+        "brsh 3f\n\t"
+        "ldi r24, %[nack]\n\t"
+        "3:\n\t"
+        "sts %[twcr], r24\n\t"
+        "pop r31\n\t"
+        "pop r30\n\t"
+        "pop r25\n\t"
+        "pop r24\n\t"
+        "out __SREG__, r24\n\t"
+        "pop r24\n\t"
+        "reti\n\t"
+        "1:\n\t"
+        "pop r31\n\t"
+        "pop r30\n\t"
+        "pop r25\n\t"
+        "pop r24\n\t"
+        "out __SREG__, r24\n\t"
+        "pop r24\n\t"
+        "jmp twi_isr_general\n\t"
+        :
+        : [phase] "i"(&s.phase), [index] "i"(&s.index), [length] "i"(&s.length), [buf] "i"(&s.buffer),
+          [twsr] "n"(_SFR_MEM_ADDR(TWSR)), [twdr] "n"(_SFR_MEM_ADDR(TWDR)), [twcr] "n"(_SFR_MEM_ADDR(TWCR)),
+          [rx] "n"(PhRxData), [rxack] "n"(kStRxAck), [ack] "n"(kCmdNextAck), [nack] "n"(kCmdNext));
 }
+
+// The general handler: a signal function (saves what it uses, ends with
+// reti), entered only by the jump above; its name is not a vector's, which
+// the compiler would otherwise take for a misspelling.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmisspelled-isr"
+void twi_isr_general()
+{
+    twiStep();
+}
+#pragma GCC diagnostic pop
 
 void twiBegin(TwiClock clock, bool internalPullups)
 {

@@ -1,12 +1,11 @@
 #!/usr/bin/python3
 """Rows of build/bench.csv that are not marker brackets around a call:
 
-- read_sample: CPU cycles in the TWI interrupt handler for one 14-byte
-  read, bus wait excluded (the handler bodies, bracketed by GPIOR0 markers
-  in build/firmware/drv_isrcycles.elf, plus the entry and exit cost of each
-  of the 19 interrupts, counted from the handler's disassembly as in
-  test/driver/test_isrcycles.py, plus 4 cycles of interrupt response and 3
-  of the vector jump per interrupt, which simavr does not charge);
+- read_sample: CPU cycles in the TWI interrupt handlers for one 14-byte
+  read, bus wait excluded (test/lib/isrcycles.py: mpusim's profile of 50
+  reads in build/firmware/drv_isrcycles.elf, plus 4 cycles of interrupt
+  response and 3 of the vector jump per interrupt, which simavr does not
+  charge);
 - flash_bytes, ram_bytes: the smallest sketch that uses the pipeline
   (test/bench/sketches/MinimalPipeline), as arduino-builder reports them for
   arduino:avr:uno with the Arduino core and Serial.
@@ -22,8 +21,8 @@ import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BUILD = os.path.join(ROOT, "build")
-ELF = os.path.join(BUILD, "firmware", "drv_isrcycles.elf")
-COST = {"push": 2, "pop": 2, "in": 1, "out": 1, "eor": 1, "ldi": 1, "clr": 1, "reti": 4}
+sys.path.insert(0, os.path.join(ROOT, "test", "lib"))
+import isrcycles  # noqa: E402
 
 
 def fail(msg):
@@ -31,43 +30,16 @@ def fail(msg):
 
 
 def read_sample():
-    markers = os.path.join(BUILD, "bench-isr-markers.csv")
-    p = subprocess.run([os.path.join(BUILD, "mpusim"), "--markers", markers, "--seconds", "5", ELF],
-                       stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    if p.returncode != 0:
-        fail("%s: mpusim exit %d: %s" % (ELF, p.returncode, p.stderr.decode().strip()))
-    dis = subprocess.run(["avr-objdump", "-d", ELF], stdout=subprocess.PIPE).stdout.decode()
-    m = re.search(r"<__vector_24>:\n(.*?)reti", dis, re.S)
-    if not m:
-        fail("no __vector_24 in %s" % ELF)
-    lines = [l for l in m.group(1).splitlines() if l.count("\t") >= 2 and l.split("\t")[2].strip()]
-    idx = [k for k, l in enumerate(lines) if "out\t0x1e" in l]
-    pro, epi = lines[:idx[0] - 1], lines[idx[-1] + 1:]
-    unknown = [l for l in pro + epi if l.split("\t")[2].split()[0] not in COST]
-    if unknown:
-        fail("instructions without a known cost in the handler's entry/exit: %r" % unknown)
-    overhead = sum(COST[l.split("\t")[2].split()[0]] for l in pro + epi) + 4 + 4 + 3
-    reads, cur, entries, body, t_in = [], False, 0, 0, None
-    with open(markers) as f:
-        next(f)
-        for line in f:
-            c, v = (int(x) for x in line.strip().split(","))
-            if v == 3:
-                cur, entries, body = True, 0, 0
-            elif v == 4 and cur:
-                reads.append((entries, body))
-                cur = False
-            elif v == 0xE1:
-                t_in = c
-            elif v == 0xE0 and t_in is not None:
-                if cur:
-                    entries += 1
-                    body += c - t_in
-                t_in = None
-    if not reads or any(e != 19 for e, _ in reads):
-        fail("expected 14-byte reads of 19 interrupts each, got %r" % sorted(set(e for e, _ in reads)))
-    totals = [b + 19 * overhead for _, b in reads]
-    return ("read_sample", min(totals), sum(totals) / float(len(totals)), max(totals))
+    try:
+        m = isrcycles.measure(os.path.join(BUILD, "bench-tmp", "isr"))
+    except isrcycles.IsrError as e:
+        fail(str(e))
+    if m["interrupts"] != 19 * m["reads"]:
+        fail("expected 14-byte reads of 19 interrupts each, got %d for %d reads" % (m["interrupts"], m["reads"]))
+    # Every read runs the same instructions (the data bytes do not change
+    # the path): the profile gives their total, so min = mean = max.
+    c = round(m["per_read"])
+    return ("read_sample", c, m["per_read"], c)
 
 
 def sketch_size():

@@ -1,6 +1,6 @@
-// Cycles of the TWI interrupt handler per 14-byte read. Linked with the
-// TWI master built with -DTWI_ISR_MARKERS (mk/driver.mk): the handler body
-// writes GPIOR0 = 0xE1 on entry and 0xE0 on exit. The main loop brackets
+// Cycles of the TWI interrupt handler per 14-byte read, measured with
+// `mpusim --profile --profile-window 3:4` (test/driver/test_isrcycles.py,
+// test/bench/bench_extra.py). The main loop brackets
 // each read with markers 1 / 2 (blocking readSample) or 3 / 4 (non-blocking
 // start, then twiResult() polled).
 #include <avr/interrupt.h>

@@ -57,6 +57,21 @@ def main():
     check("timer_handler_counted", WAKEUPS * 20 <= v <= WAKEUPS * 100,
           "__vector_11 %d cycles for %d interrupts" % (v, WAKEUPS))
 
+    # A window: markers 1 and 2 bracket the busy wait alone (the cycles of
+    # the instruction that writes 1 and of loading the 2 included).
+    win = tmp("profile-window.csv")
+    rc, out, err = mpusim(FW, "--seconds", "1", "--profile", win, "--profile-window", "1:2")
+    with open(win) as f:
+        next(f)
+        wtotal = sum(int(line.split(",")[1]) for line in f)
+    check("window_holds_busy_wait", rc == 0 and BUSY <= wtotal <= BUSY + 8, "rc=%d window %d cycles" % (rc, wtotal))
+    for bad_w in ("1", "1:1", "1:300", "a:b", "1:2x"):
+        rc, out, err = mpusim(FW, "--seconds", "0.01", "--profile", win, "--profile-window", bad_w)
+        check("window_refused_%s" % bad_w.replace(":", "_"), rc == 2 and "--profile-window" in err and bad_w in err,
+              "rc=%d err=%s" % (rc, err[:200]))
+    rc, out, err = mpusim(FW, "--seconds", "0.01", "--profile-window", "1:2")
+    check("window_needs_profile", rc == 2 and "--profile" in err, "rc=%d err=%s" % (rc, err[:200]))
+
     # Bad input names the file and line.
     bad = tmp("profile-bad.csv")
     with open(bad, "w") as f:
