@@ -65,7 +65,31 @@ void fw_put_u32(uint32_t v)
 {
     // Digits by repeated subtraction of powers of ten: the AVR has no
     // divider, and a 32-bit division per digit (about 600 cycles each) made
-    // one CSV row cost 50,000 cycles.
+    // one CSV row cost 50,000 cycles. Most fields of a row are small (flags,
+    // fault counters): one digit goes out at once, and values below 2^16
+    // take 16-bit steps from their own first power of ten (the 1 kHz load
+    // test prints 50 rows a second).
+    if (v < 10u) {
+        fw_putc((char)('0' + (uint8_t)v));
+        return;
+    }
+    if (v <= 0xFFFFu) {
+        static const uint16_t kPow10s[4] PROGMEM = {10000u, 1000u, 100u, 10u};
+        uint16_t w = (uint16_t)v;
+        uint8_t i = 0;
+        while (w < pgm_read_word(&kPow10s[i])) ++i;   // w >= 10: stops at 10 at the latest
+        for (; i < 4; ++i) {
+            const uint16_t p = pgm_read_word(&kPow10s[i]);
+            char d = '0';
+            while (w >= p) {
+                w = (uint16_t)(w - p);
+                ++d;
+            }
+            fw_putc(d);
+        }
+        fw_putc((char)('0' + (uint8_t)w));
+        return;
+    }
     static const uint32_t kPow10[9] PROGMEM = {1000000000UL, 100000000UL, 10000000UL,
                                                1000000UL,    100000UL,    10000UL,
                                                1000UL,       100UL,       10UL};
