@@ -442,6 +442,27 @@ MpuStatus MPU6050Device::correct(Mpu6050Raw &s) const
     return MpuStatus::Ok;
 }
 
+MpuStatus MPU6050Device::correctAxes(const Mpu6050Raw &s, int16_t accel[3], int16_t gyro[3]) const
+{
+    const bool off = calibration_.samples == 0;
+    if (off || calibration_.accelRange != accelRange_ || calibration_.gyroRange != gyroRange_) {
+        accel[0] = s.ax;
+        accel[1] = s.ay;
+        accel[2] = s.az;
+        gyro[0] = s.gx;
+        gyro[1] = s.gy;
+        gyro[2] = s.gz;
+        return off ? MpuStatus::Ok : MpuStatus::CalibrationMismatch;
+    }
+    accel[0] = subSat16(s.ax, calibration_.accelOffset[0]);
+    accel[1] = subSat16(s.ay, calibration_.accelOffset[1]);
+    accel[2] = subSat16(s.az, calibration_.accelOffset[2]);
+    gyro[0] = subSat16(s.gx, calibration_.gyroBias[0]);
+    gyro[1] = subSat16(s.gy, calibration_.gyroBias[1]);
+    gyro[2] = subSat16(s.gz, calibration_.gyroBias[2]);
+    return MpuStatus::Ok;
+}
+
 // ---- data-ready interrupt ------------------------------------------------
 
 MpuStatus MPU6050Device::enableDataReadyInterrupt(MpuIntMode mode)
@@ -538,12 +559,15 @@ MpuStatus MPU6050Device::pollSample(Mpu6050Raw &out)
         SREG = sreg;
         return MpuStatus::NoData;
     }
-    const Mpu6050Raw copy =
-        queue_[static_cast<uint8_t>((queueHead_ - n) & (MPU6050_SAMPLE_QUEUE - 1u))];
+    // Straight from the queue slot into out, with interrupts still off
+    // (about 60 cycles: the handler must not refill the slot meanwhile),
+    // and field by field: a struct assignment is a byte loop here, and
+    // this runs once per sample.
+    const Mpu6050Raw &q = queue_[static_cast<uint8_t>((queueHead_ - n) & (MPU6050_SAMPLE_QUEUE - 1u))];
+    copyRaw(out, q);
     queueCount_ = static_cast<uint8_t>(n - 1u);
     SREG = sreg;
-    out = copy;
-    last_ = copy;
+    copyRaw(last_, out);
     return MpuStatus::Ok;
 }
 

@@ -123,6 +123,20 @@ struct Mpu6050Raw {
     int16_t gx, gy, gz;   // gyroscope, LSB per deg/s by the gyro range
 };
 
+// d = s, field by field: avr-gcc turns a struct assignment into a byte loop
+// (about 100 cycles for these 14 bytes), the seven word moves take about
+// half. For per-sample paths; the same result as d = s.
+inline void copyRaw(Mpu6050Raw &d, const Mpu6050Raw &s)
+{
+    d.ax = s.ax;
+    d.ay = s.ay;
+    d.az = s.az;
+    d.temp = s.temp;
+    d.gx = s.gx;
+    d.gy = s.gy;
+    d.gz = s.gz;
+}
+
 // At-rest calibration, in counts at the ranges it was taken at. Save and
 // restore it as a whole (e.g. to EEPROM). samples == 0 means "none".
 struct Mpu6050Calibration {
@@ -249,6 +263,11 @@ public:
     // CalibrationMismatch (sample untouched) when the current ranges differ
     // from those of the calibration.
     MpuStatus correct(Mpu6050Raw &sample) const;
+    // The same correction into two arrays (X, Y, Z) for the per-sample
+    // path, which wants axes as arrays: accel and gyro get the corrected
+    // counts (the raw ones, and CalibrationMismatch, when the ranges
+    // differ), temperature is left out. Same status as correct().
+    MpuStatus correctAxes(const Mpu6050Raw &sample, int16_t accel[3], int16_t gyro[3]) const;
 
     // Register access (blocking). Ok, NotReady, BadArgument (null buffer),
     // or a bus error.

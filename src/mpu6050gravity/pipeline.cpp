@@ -518,8 +518,13 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
         flags |= MG_DROPPED;
         lastDropped_ = dropped;
     }
-    const Mpu6050Raw last = prev_;
-    prev_ = s;
+    // Against the previous sample, before it is replaced (one field-wise
+    // copy instead of two struct copies): all seven words the same is a
+    // frozen part; the gyro words changing is noise.
+    const bool gyroSame = s.gx == prev_.gx && s.gy == prev_.gy && s.gz == prev_.gz;
+    const bool repeat = gyroSame && s.ax == prev_.ax && s.ay == prev_.ay && s.az == prev_.az &&
+                        s.temp == prev_.temp;
+    copyRaw(prev_, s);
     if (state_ == PipelineState::Warmup) {
         if (now - warmStart_us_ < kWarmup_us) {
             pendingFlags_ |= flags | MG_SENSOR_ERROR | MG_STALE;
@@ -550,8 +555,6 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
         return true;
     }
     // Frozen data: a real part never repeats all seven words (noise).
-    const bool repeat = s.ax == last.ax && s.ay == last.ay && s.az == last.az && s.temp == last.temp &&
-                        s.gx == last.gx && s.gy == last.gy && s.gz == last.gz;
     if (noiseSeen_ && repeat) {
         ++faults_.repeats;
         if (skipRun_ < 255) ++skipRun_;
@@ -562,8 +565,7 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
         advanceTime();
         return true;
     }
-    if (!noiseSeen_ && estimator_.still() &&
-        (s.gx != last.gx || s.gy != last.gy || s.gz != last.gz)) {
+    if (!noiseSeen_ && estimator_.still() && !gyroSame) {
         if (++noiseCount_ >= kNoiseArm) noiseSeen_ = true;
     }
     if (repeatRun_ >= kFreezeRepeats || skipRun_ >= kSkipRestart) restartPending_ = true;
@@ -583,16 +585,11 @@ void MPU6050Gravity::processSample(const Mpu6050Raw &raw)
 
 void MPU6050Gravity::process(const Mpu6050Raw &raw)
 {
-    Mpu6050Raw s = raw;
-    device_.correct(s);   // same ranges as the calibration: begin() set both
-    const int16_t acc[3] = {s.ax, s.ay, s.az};
-    const int16_t gyr[3] = {s.gx, s.gy, s.gz};
+    int16_t acc[3], gyr[3];
+    device_.correctAxes(raw, acc, gyr);   // same ranges as the calibration: begin() set both
     uint16_t flags = 0;
     // A reading at full scale is a clipped one (PS 6.2: 16-bit ADCs).
-    const int16_t rawAcc[3] = {raw.ax, raw.ay, raw.az};
-    for (uint8_t i = 0; i < 3; ++i) {
-        if (rawAcc[i] == INT16_MAX || rawAcc[i] == INT16_MIN) flags |= MG_SATURATED;
-    }
+    if (fullScale(raw.ax) || fullScale(raw.ay) || fullScale(raw.az)) flags |= MG_SATURATED;
 
     // 2. Estimate, fed with the previous sample's gravity-free acceleration.
     flags |= estFlags(estimator_.update(acc, gyr, haveFeed_ ? feedLinear_ : nullptr));
@@ -604,7 +601,7 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     const bangle_t mu = config_.muFromYaw ? yaw : (bangle_t)0;
     // One call: it takes the mu = 0 path of the paper's model and the
     // two-rotation form of the exact levelling by itself.
-    const uint8_t gf = gcCompensate(comp_, config_.mode, s.ax, s.ay, s.az, alpha, beta, mu,
+    const uint8_t gf = gcCompensate(comp_, config_.mode, acc[0], acc[1], acc[2], alpha, beta, mu,
                                     (int16_t)lsbPerG_);
     if (gf & GC_CLAMPED) flags |= MG_CLAMPED;
     if (gf & (GC_SATURATED | GC_BAD_SCALE)) flags |= MG_SATURATED;
@@ -618,7 +615,7 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
         feedLinear_[2] = comp_.linear.z;
     } else {
         GcVector body;
-        gcLinearBody(s.ax, s.ay, s.az, alpha, beta, (int16_t)lsbPerG_, body);
+        gcLinearBody(acc[0], acc[1], acc[2], alpha, beta, (int16_t)lsbPerG_, body);
         feedLinear_[0] = body.x;
         feedLinear_[1] = body.y;
         feedLinear_[2] = body.z;
