@@ -608,7 +608,10 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
 
     // The feed for the next estimate: the exact gravity-free acceleration
     // (in Paper mode the model's own residual would look like acceleration
-    // at two-axis tilts, so the exact one is taken in sensor axes).
+    // at two-axis tilts, so the exact one is taken in sensor axes). In
+    // Exact mode it is also what the integrator takes: one copy serves.
+    const int32_t *lin = feedLinear_;
+    int32_t level[3];
     if (config_.mode == GcMode::Exact) {
         feedLinear_[0] = comp_.linear.x;
         feedLinear_[1] = comp_.linear.y;
@@ -619,11 +622,14 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
         feedLinear_[0] = body.x;
         feedLinear_[1] = body.y;
         feedLinear_[2] = body.z;
+        level[0] = comp_.linear.x;
+        level[1] = comp_.linear.y;
+        level[2] = comp_.linear.z;
+        lin = level;
     }
     haveFeed_ = (flags & MG_INITIALISING) == 0;
 
     // 4. Velocity and displacement in world axes.
-    const int32_t lin[3] = {comp_.linear.x, comp_.linear.y, comp_.linear.z};
     if (integrator_.update(lin, yaw, estimator_.still()) & INT_SATURATED) {
         flags |= MG_SATURATED;
     }
