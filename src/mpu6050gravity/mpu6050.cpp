@@ -70,12 +70,17 @@ __attribute__((noinline)) int16_t saturate16(int32_t v)
     return static_cast<int16_t>(v);
 }
 
-// a - b saturated at the int16 limits.
-inline int16_t subSat16(int16_t a, int16_t b)
+// a - b saturated at the int16 limits. The difference wraps exactly when a
+// and b differ in sign and the result's sign differs from a's; the limit
+// then takes a's side. Written on the bits (avr-gcc 5.4 spends about 35
+// cycles on __builtin_sub_overflow for this; six run per sample).
+inline __attribute__((always_inline)) int16_t subSat16(int16_t a, int16_t b)
 {
-    int16_t r;
-    if (__builtin_sub_overflow(a, b, &r)) return b < 0 ? INT16_MAX : INT16_MIN;
-    return r;
+    const uint16_t r = (uint16_t)((uint16_t)a - (uint16_t)b);
+    if ((int16_t)(((uint16_t)a ^ (uint16_t)b) & ((uint16_t)a ^ r)) < 0) {
+        return a < 0 ? INT16_MIN : INT16_MAX;
+    }
+    return (int16_t)r;
 }
 
 bool idAccepted(uint8_t id, uint8_t acceptIds)

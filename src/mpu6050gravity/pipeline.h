@@ -302,6 +302,8 @@ private:
     uint32_t processed_;
     uint32_t t_ms_;
     uint16_t t_frac_us_;
+    uint16_t periodWhole_ms_; // period_us_ split for advanceTime()
+    uint16_t periodRem_us_;
     uint16_t pendingFlags_;
     uint16_t lastDropped_;
     MotionResult result_;
