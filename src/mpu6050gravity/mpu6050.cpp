@@ -83,6 +83,13 @@ inline __attribute__((always_inline)) int16_t subSat16(int16_t a, int16_t b)
     return (int16_t)r;
 }
 
+// A word read big-endian into a little-endian int16: its two bytes swapped.
+inline __attribute__((always_inline)) int16_t swapBytes(int16_t v)
+{
+    const uint16_t u = static_cast<uint16_t>(v);
+    return static_cast<int16_t>(static_cast<uint16_t>((u << 8) | (u >> 8)));
+}
+
 bool idAccepted(uint8_t id, uint8_t acceptIds)
 {
     if (id == MPU6050_WHO_AM_I_GENUINE) return true;
@@ -159,7 +166,7 @@ MPU6050Device::MPU6050Device()
       dlpf_(0), divider_(0), pwrMgmt1_(kPwrMgmt1AfterReset), fifoFrame_(0),
       fifoOverflowSeen_(false), pollTimeout_(2000), calibration_(), last_(), intMode_(0),
       readPending_(false), queueHead_(0), queueCount_(0), asyncError_(TwiStatus::Ok), drdyCount_(0),
-      overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0), burst_(),
+      overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0),
       queue_()
 {
     calibration_.accelRange = MpuAccelRange::G2;
@@ -515,7 +522,16 @@ void MPU6050Device::handleDataReady()
         overrunCount_ = static_cast<uint16_t>(overrunCount_ + 1u);
         return;
     }
-    const TwiStatus st = twiStartRead(address_, MPU6050_REG_ACCEL_XOUT_H, burst_, sizeof burst_,
+    // The burst lands straight in the next queue slot (no staging buffer,
+    // no copy). With the queue full that slot holds the oldest sample: it
+    // is dropped now, counted, and so never read half overwritten.
+    if (queueCount_ == MPU6050_SAMPLE_QUEUE) {
+        queueCount_ = static_cast<uint8_t>(queueCount_ - 1u);
+        droppedCount_ = static_cast<uint16_t>(droppedCount_ + 1u);
+    }
+    static_assert(sizeof(Mpu6050Raw) == 14, "a queue slot must be the 14 bytes of ACCEL_XOUT_H..GYRO_ZOUT_L");
+    uint8_t *slot = reinterpret_cast<uint8_t *>(&queue_[queueHead_]);
+    const TwiStatus st = twiStartRead(address_, MPU6050_REG_ACCEL_XOUT_H, slot, sizeof(Mpu6050Raw),
                                       &MPU6050Device::burstDone, this);
     if (st == TwiStatus::Ok) {
         readPending_ = true;
@@ -532,14 +548,18 @@ void MPU6050Device::burstDone(TwiStatus result, void *context)
     d->readPending_ = false;
     if (result == TwiStatus::Ok) {
         const uint8_t head = d->queueHead_;
-        decode(d->burst_, d->queue_[head]);
+        // RM 4.17-4.19: big-endian words in register order, the order of
+        // Mpu6050Raw's fields: swap each word's bytes in place.
+        Mpu6050Raw &q = d->queue_[head];
+        q.ax = swapBytes(q.ax);
+        q.ay = swapBytes(q.ay);
+        q.az = swapBytes(q.az);
+        q.temp = swapBytes(q.temp);
+        q.gx = swapBytes(q.gx);
+        q.gy = swapBytes(q.gy);
+        q.gz = swapBytes(q.gz);
         d->queueHead_ = static_cast<uint8_t>((head + 1u) & (MPU6050_SAMPLE_QUEUE - 1u));
-        if (d->queueCount_ < MPU6050_SAMPLE_QUEUE) {
-            d->queueCount_ = static_cast<uint8_t>(d->queueCount_ + 1u);
-        } else {
-            // Full: the slot just written held the oldest sample.
-            d->droppedCount_ = static_cast<uint16_t>(d->droppedCount_ + 1u);
-        }
+        d->queueCount_ = static_cast<uint8_t>(d->queueCount_ + 1u);   // room made at the start
         d->completedCount_ = static_cast<uint16_t>(d->completedCount_ + 1u);
     } else {
         d->asyncError_ = result;
@@ -568,8 +588,14 @@ MpuStatus MPU6050Device::pollSample(Mpu6050Raw &out)
     // (about 60 cycles: the handler must not refill the slot meanwhile),
     // and field by field: a struct assignment is a byte loop here, and
     // this runs once per sample.
-    const Mpu6050Raw &q = queue_[static_cast<uint8_t>((queueHead_ - n) & (MPU6050_SAMPLE_QUEUE - 1u))];
-    copyRaw(out, q);
+    const Mpu6050Raw *q = &queue_[static_cast<uint8_t>((queueHead_ - n) & (MPU6050_SAMPLE_QUEUE - 1u))];
+#ifdef __AVR__
+    // The slot's own address in a pointer register: its fields are then at
+    // displacements 0..13 (LDD reaches 63), not this + 60..73, which made
+    // the compiler rebuild the address for every word.
+    asm("" : "+b"(q));
+#endif
+    copyRaw(out, *q);
     queueCount_ = static_cast<uint8_t>(n - 1u);
     SREG = sreg;
     copyRaw(last_, out);
@@ -651,6 +677,13 @@ MpuStatus MPU6050Device::readFifo(uint8_t *buffer, uint8_t length)
     if (buffer == nullptr || length == 0) return MpuStatus::BadArgument;
     // RM 4.32: FIFO_R_W does not auto-increment; a burst pops length bytes.
     return readRegisters(MPU6050_REG_FIFO_R_W, buffer, length);
+}
+
+uint8_t *MPU6050Device::scratch()
+{
+    static_assert(sizeof queue_ == scratchBytes, "scratchBytes must be the queue's size");
+    if (intMode_ == 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return nullptr;
+    return reinterpret_cast<uint8_t *>(queue_);
 }
 
 MpuStatus MPU6050Device::readFifoOverflow(bool &overflow)

@@ -320,6 +320,13 @@ public:
     MpuStatus fifoReset();                         // empty it, keep it running
     MpuStatus readFifoCount(uint16_t &bytes);      // FIFO_COUNTH/L: 0..1024
     MpuStatus readFifo(uint8_t *buffer, uint8_t length);   // pop length bytes from FIFO_R_W
+    // The AutoRead queue's storage (scratchBytes bytes) as a buffer for
+    // FIFO reads, so that a FIFO-mode caller needs no buffer of its own:
+    // nullptr while the data-ready interrupt runs in AutoRead mode (the
+    // interrupt owns the queue then). Any other mode, or none: the queue
+    // is unused and its content is not kept.
+    static const uint8_t scratchBytes = MPU6050_SAMPLE_QUEUE * 14u;
+    uint8_t *scratch();
     // Reads INT_STATUS (clearing it): overflow = FIFO_OFLOW_INT, or an
     // overflow seen earlier by readSampleIfReady()/calibrate().
     MpuStatus readFifoOverflow(bool &overflow);
@@ -393,7 +400,6 @@ private:
     volatile uint16_t droppedCount_;
     volatile uint16_t completedCount_;
     volatile uint16_t errorCount_;
-    uint8_t burst_[14];
     Mpu6050Raw queue_[MPU6050_SAMPLE_QUEUE];
 };
 

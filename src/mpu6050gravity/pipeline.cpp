@@ -124,11 +124,16 @@ MpuStatus MPU6050Gravity::begin()
 
 MpuStatus MPU6050Gravity::begin(const PipelineConfig &config)
 {
-    config_ = config;
+    sensor_ = config.sensor;
+    mode_ = config.mode;
+    muFromYaw_ = config.muFromYaw;
+    useFifo_ = config.useFifo;
+    fifoFramesPerRead_ = config.fifoFramesPerRead;
+    clock_us_ = config.clock_us;
     if (active_ == this) active_ = nullptr;
     state_ = PipelineState::Idle;
-    if (!config_.clock_us && micros) config_.clock_us = reinterpret_cast<uint32_t (*)()>(micros);
-    haveClock_ = config_.clock_us != nullptr;
+    if (!clock_us_ && micros) clock_us_ = reinterpret_cast<uint32_t (*)()>(micros);
+    haveClock_ = clock_us_ != nullptr;
     memset(&faults_, 0, sizeof faults_);
     noiseSeen_ = false;
     noiseCount_ = errorRun_ = repeatRun_ = skipRun_ = healthCount_ = lostCalls_ = 0;
@@ -191,7 +196,7 @@ MpuStatus MPU6050Gravity::begin(const PipelineConfig &config)
 // count and the FIFO (re)started, accel + gyro frames (RM 4.7).
 MpuStatus MPU6050Gravity::startSampling()
 {
-    if (!config_.useFifo) return device_.enableDataReadyInterrupt(MpuIntMode::AutoRead);
+    if (!useFifo_) return device_.enableDataReadyInterrupt(MpuIntMode::AutoRead);
     fifoFill_ = fifoPos_ = 0;
     // Pulses first, then the FIFO: every frame in it has a pulse counted.
     MpuStatus st = device_.enableDataReadyInterrupt(MpuIntMode::CountOnly);
@@ -203,7 +208,7 @@ MpuStatus MPU6050Gravity::startSampling()
 
 uint32_t MPU6050Gravity::now_us() const
 {
-    return haveClock_ ? config_.clock_us() : 0u;
+    return haveClock_ ? clock_us_() : 0u;
 }
 
 uint32_t MPU6050Gravity::droppedSamples() const
@@ -266,13 +271,14 @@ bool MPU6050Gravity::fifoUpdate(uint32_t now)
             fifoOverflow(now);
             return false;
         }
-        uint8_t n = (uint8_t)(count / frame > config_.fifoFramesPerRead ? config_.fifoFramesPerRead
-                                                                       : count / frame);
+        uint8_t n = (uint8_t)(count / frame > fifoFramesPerRead_ ? fifoFramesPerRead_ : count / frame);
         if (n == 0) {
             if (state_ != PipelineState::Polled) fifoTaken_ = d;   // a pulse without a frame
             return false;
         }
-        if (device_.readFifo(fifoBuf_, (uint8_t)(n * frame)) != MpuStatus::Ok) {
+        // readFifo() refuses a null buffer (AutoRead running: not in FIFO
+        // mode) with BadArgument, which lands here as a failed read.
+        if (device_.readFifo(device_.scratch(), (uint8_t)(n * frame)) != MpuStatus::Ok) {
             busError(now);
             return false;
         }
@@ -282,7 +288,7 @@ bool MPU6050Gravity::fifoUpdate(uint32_t now)
     }
     // RM 4.7: frames hold the sources in register order: accel X, Y, Z,
     // then gyro X, Y, Z, big-endian.
-    const uint8_t *b = fifoBuf_ + 12u * fifoPos_;
+    const uint8_t *b = device_.scratch() + 12u * fifoPos_;   // the frames read above
     ++fifoPos_;
     Mpu6050Raw s;
     s.ax = (int16_t)(((uint16_t)b[0] << 8) | b[1]);
@@ -320,7 +326,7 @@ bool MPU6050Gravity::update()
         if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
         now = lastSample_us_;   // restored: tryRestore() took the time after its bus traffic
     }
-    if (config_.useFifo) {
+    if (useFifo_) {
         if (fifoUpdate(now)) return true;
         if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
         if (!haveClock_) return false;
@@ -418,7 +424,7 @@ void MPU6050Gravity::tryRestore(uint32_t now)
 {
     lastProbe_us_ = now;
     bool wasAsleep = false;
-    MpuStatus st = device_.restore(config_.sensor, wasAsleep);
+    MpuStatus st = device_.restore(sensor_, wasAsleep);
     if (st == MpuStatus::BadWhoAmI) {
         ++faults_.badId;
         return;
@@ -605,10 +611,10 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     const bangle_t alpha = estimator_.alpha();
     const bangle_t beta = estimator_.beta();
     const bangle_t yaw = (bangle_t)(estimator_.yaw() + yawOffset_);
-    const bangle_t mu = config_.muFromYaw ? yaw : (bangle_t)0;
+    const bangle_t mu = muFromYaw_ ? yaw : (bangle_t)0;
     // One call: it takes the mu = 0 path of the paper's model and the
     // two-rotation form of the exact levelling by itself.
-    const uint8_t gf = gcCompensate(comp_, config_.mode, acc[0], acc[1], acc[2], alpha, beta, mu,
+    const uint8_t gf = gcCompensate(comp_, mode_, acc[0], acc[1], acc[2], alpha, beta, mu,
                                     (int16_t)lsbPerG_);
     if (gf & GC_CLAMPED) flags |= MG_CLAMPED;
     if (gf & (GC_SATURATED | GC_BAD_SCALE)) flags |= MG_SATURATED;
@@ -619,7 +625,7 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     // Exact mode it is also what the integrator takes: one copy serves.
     const int32_t *lin = feedLinear_;
     int32_t level[3];
-    if (config_.mode == GcMode::Exact) {
+    if (mode_ == GcMode::Exact) {
         feedLinear_[0] = comp_.linear.x;
         feedLinear_[1] = comp_.linear.y;
         feedLinear_[2] = comp_.linear.z;
@@ -655,7 +661,7 @@ const MotionResult &MPU6050Gravity::result()
     r.yaw_cdeg = fxAngleToCentideg((bangle_t)(estimator_.yaw() + yawOffset_));
     r.alpha_cdeg = fxAngleToCentideg(estimator_.alpha());
     r.beta_cdeg = fxAngleToCentideg(estimator_.beta());
-    r.mu_cdeg = config_.muFromYaw ? r.yaw_cdeg : 0;
+    r.mu_cdeg = muFromYaw_ ? r.yaw_cdeg : 0;
     // No division (about 650 cycles each): lsbPerG is 2^(14 - AFS_SEL)
     // (PS 6.2), mm from um by a multiply-shift.
     const uint8_t sh = accelShift_;

@@ -261,7 +261,7 @@ public:
     const MotionIntegrator &integrator() const { return integrator_; }
     // The last compensation result in counts (x_sum, y_sum, z_sum; linear).
     const GcResult &compensation() const { return comp_; }
-    GcMode mode() const { return config_.mode; }
+    GcMode mode() const { return mode_; }
 
     // result()'s conversions, rounded to nearest, halves away from zero,
     // without a division: counts * 1000 / 2^shift mg (shift 11..14, the
@@ -289,7 +289,14 @@ private:
     bool fifoUpdate(uint32_t now);
     void fifoOverflow(uint32_t now);
 
-    PipelineConfig config_;
+    // What begin() keeps of the configuration (the rest is used up there):
+    // the sensor settings for re-initialisation, and what update() reads.
+    Mpu6050Config sensor_;
+    GcMode mode_;
+    bool muFromYaw_;
+    bool useFifo_;
+    uint8_t fifoFramesPerRead_;
+    uint32_t (*clock_us_)();
     MPU6050Device device_;
     AngleEstimator estimator_;
     MotionIntegrator integrator_;
@@ -333,9 +340,12 @@ private:
     // FIFO mode.
     uint32_t fifoDropped_;    // samples lost to FIFO overflows
     uint16_t fifoTaken_;      // data-ready pulses accounted for (frames read or dropped)
-    uint8_t fifoFill_;        // frames in fifoBuf_
-    uint8_t fifoPos_;         // next frame of fifoBuf_ to take
-    uint8_t fifoBuf_[12 * MPU6050_PIPELINE_FIFO_FRAMES];
+    uint8_t fifoFill_;        // frames in the FIFO buffer
+    uint8_t fifoPos_;         // next frame of the FIFO buffer to take
+    // The FIFO buffer is the driver's AutoRead queue storage
+    // (MPU6050Device::scratch(): unused in FIFO mode).
+    static_assert(12u * MPU6050_PIPELINE_FIFO_FRAMES <= MPU6050Device::scratchBytes,
+                  "FIFO frames must fit the driver's queue storage");
 };
 
 #endif

@@ -106,8 +106,9 @@ class LoadRun:
                 ticks.append(round(float(line.split(",", 1)[0]) * F_CPU))
         t4 = self.mark.get(4, 0)
         self.before = sum(1 for t in ticks if t < t4)
-        # A tick just before marker 4 could belong to either side.
+        # A tick just before marker 4 could belong to either side (basic()).
         self.ambiguous = [t for t in ticks if t4 - 4000 <= t < t4]
+        self.amb = len(self.ambiguous)
         self.after = self.load.get("samples", 0) - self.before
 
     def basic(self):
@@ -117,12 +118,18 @@ class LoadRun:
         check("%s: --load line and samples file agree" % n,
               self.load.get("samples", -1) > 0 and self.before > 0,
               "load=%r before=%d" % (self.load, self.before))
-        check("%s: no sample tick within 250 us before begin() returned" % n,
-              not self.ambiguous, "ticks at cycles %r, marker 4 at %d"
-              % (self.ambiguous, self.mark.get(4, 0)))
+        # begin() switches the data-ready interrupt on (and in FIFO mode
+        # then the FIFO) shortly before it returns (marker 4): a tick in
+        # between may be the firmware's although it falls before the
+        # marker. The sensor's count after begin() is therefore exact up to
+        # the ticks of the last 250 us before the marker (self.amb), which
+        # may fall on either side.
+        drdy = self.end.get("drdy", -1)
+        lo, hi = self.after % 65536, (self.after + self.amb) % 65536
         check("%s: data-ready count equals the sensor's samples after begin()" % n,
-              self.end.get("drdy") == self.after % 65536,
-              "drdy=%r sensor after begin=%d" % (self.end.get("drdy"), self.after))
+              lo <= drdy <= hi,
+              "drdy=%r sensor after begin=%d (+%d ticks within 250 us before marker 4 at %d: %r)"
+              % (drdy, self.after, self.amb, self.mark.get(4, 0), self.ambiguous))
 
     def awake_pct(self):
         return 100.0 * self.load.get("awake", 0) / max(1, self.load.get("cycles", 1))
@@ -133,9 +140,9 @@ def no_loss(r, bound):
     r.basic()
     e = r.end
     check("%s: processed equals the sensor's samples after begin()" % n,
-          e.get("processed") == r.after,
-          "processed=%r sensor=%d (load %r, %d before begin)"
-          % (e.get("processed"), r.after, r.load, r.before))
+          r.after <= e.get("processed", -1) <= r.after + r.amb,
+          "processed=%r sensor=%d (+%d just before marker 4; load %r, %d before begin)"
+          % (e.get("processed"), r.after, r.amb, r.load, r.before))
     check("%s: zero dropped, zero errors" % n, e.get("dropped") == 0 and e.get("errors") == 0,
           "end=%r" % e)
     bad_t = [(x["t_ms"], x["samples"]) for x in r.rows if x["t_ms"] != x["samples"] * PERIOD_MS]
@@ -161,7 +168,7 @@ def counted_loss(r, blocks, block_ms, slack):
     e = r.end
     total = e.get("processed", 0) + e.get("dropped", 0)
     check("%s: processed + dropped equals the sensor's samples (within %d)" % (n, slack),
-          abs(total - r.after) <= slack,
+          -slack <= total - r.after <= slack + r.amb,
           "processed=%r dropped=%r sum=%d sensor=%d"
           % (e.get("processed"), e.get("dropped"), total, r.after))
     # Each block of block_ms at 1 kHz makes block_ms samples; the loop
