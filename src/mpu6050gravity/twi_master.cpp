@@ -316,19 +316,19 @@ inline __attribute__((always_inline)) void twiStep()
 }  // namespace
 
 // The TWI interrupt, in two parts. A 14-byte read takes 19 interrupts and
-// 13 of them are the same step: a data byte received and ACKed (0x50, Table
-// 22-3) with more to come. That step runs in a short handler that saves
-// five registers (about 70 cycles with entry and reti, where the general
-// handler saves thirteen for its calls and costs about 125). Every other
-// case (phase, status, the last two bytes) restores those registers and
-// jumps to the general handler, which starts over as if entered from the
-// vector: one code path decides everything but that one step.
-//
-// Fast step, as twiStep()'s PhRxData case with st == 0x50 and
-// index + 1 < length (so the byte is not the last and 0x58 cannot end the
-// read here): buffer[index] = TWDR; ++index; then TWCR = ACK the next
-// byte if more than one remains after it, else NACK it. SREG, r24, r25,
-// r30, r31 are saved; r1 is not assumed zero.
+// all but the last follow the protocol's expected path (Tables 22-2, 22-3):
+// START sent (0x08) -> SLA+W; SLA+W ACKed (0x18, or 0x28 from simavr) ->
+// the register; register ACKed (0x28) on a read -> repeated START; 0x10 ->
+// SLA+R; SLA+R ACKed (0x40) -> receive; a byte received and ACKed (0x50)
+// with more to come -> store it, ACK or NACK the next. Those steps run in a
+// short handler that saves five registers (about 60-70 cycles with entry
+// and reti, where the general handler saves thirteen for its calls and
+// costs about 110). Anything else (another status, the last byte, a write's
+// data, an error) restores those registers and jumps to the general
+// handler, which starts over as if entered from the vector, so that one
+// code path (twiStep) decides every case the short one does not take; on
+// the steps both take they do the same. SREG, r24, r25, r30, r31 are
+// saved; r1 is not assumed zero.
 extern "C" void twi_isr_general() __attribute__((signal, used, externally_visible));
 
 ISR(TWI_vect, ISR_NAKED)
@@ -340,35 +340,128 @@ ISR(TWI_vect, ISR_NAKED)
         "push r25\n\t"
         "push r30\n\t"
         "push r31\n\t"
+        "lds r25, %[twsr]\n\t"
+        "andi r25, 0xF8\n\t"            // r25 = status
         "lds r24, %[phase]\n\t"
-        "cpi r24, %[rx]\n\t"
-        "brne 1f\n\t"
-        "lds r24, %[twsr]\n\t"
-        "andi r24, 0xF8\n\t"
-        "cpi r24, %[rxack]\n\t"
-        "brne 1f\n\t"
+        "cpi r24, %[phRx]\n\t"
+        "brne 5f\n\t"
+        // A byte received and ACKed, not the last: store it (first: 13 of
+        // a 14-byte read's 19 interrupts).
+        "cpi r25, %[stRxAck]\n\t"
+        "brne 99f\n\t"
         "lds r24, %[index]\n\t"
         "lds r25, %[length]\n\t"
         "subi r25, 1\n\t"               // r25 = length - 1
-        "brcs 1f\n\t"                   // length 0: the general handler
+        "brcs 99f\n\t"                  // length 0: the general handler
         "cp r24, r25\n\t"
-        "brsh 1f\n\t"                   // index >= length - 1: the last byte, or none
+        "brsh 99f\n\t"                  // index >= length - 1: the last byte, or none
         "sub r25, r24\n\t"              // r25 = bytes left after this one (>= 1)
         "lds r30, %[buf]\n\t"
         "lds r31, %[buf]+1\n\t"
         "add r30, r24\n\t"
-        "brcc 2f\n\t"
-        "subi r31, 0xFF\n\t"            // + carry
-        "2:\n\t"
+        "brcc 61f\n\t"
+        "subi r31, 0xFF\n"               // + carry
+        "61:\n\t"
         "subi r24, 0xFF\n\t"            // ++index
         "sts %[index], r24\n\t"
         "lds r24, %[twdr]\n\t"
         "st Z, r24\n\t"                 // buffer[index], read before TWCR starts the next byte
         "ldi r24, %[ack]\n\t"
         "cpi r25, 2\n\t"
-        "brsh 3f\n\t"
+        "brsh 62f\n\t"
+        "ldi r24, %[nack]\n"
+        "62:\n\t"
+        "sts %[twcr], r24\n\t"
+        "pop r31\n\t"
+        "pop r30\n\t"
+        "pop r25\n\t"
+        "pop r24\n\t"
+        "out __SREG__, r24\n\t"
+        "pop r24\n\t"
+        "reti\n"
+        // Everything else: the general handler.
+        "99:\n\t"
+        "pop r31\n\t"
+        "pop r30\n\t"
+        "pop r25\n\t"
+        "pop r24\n\t"
+        "out __SREG__, r24\n\t"
+        "pop r24\n\t"
+        "jmp twi_isr_general\n"
+        "5:\n\t"
+        "cpi r24, %[phStart]\n\t"
+        "breq 10f\n\t"
+        "cpi r24, %[phAddrW]\n\t"
+        "breq 20f\n\t"
+        "cpi r24, %[phTx]\n\t"
+        "breq 30f\n\t"
+        "cpi r24, %[phRep]\n\t"
+        "breq 40f\n\t"
+        "cpi r24, %[phAddrR]\n\t"
+        "breq 50f\n\t"
+        "rjmp 99b\n"
+        // START sent: SLA+W.
+        "10:\n\t"
+        "cpi r25, %[stStart]\n\t"
+        "brne 99b\n\t"
+        "lds r24, %[sla]\n\t"
+        "lsl r24\n\t"
+        "sts %[twdr], r24\n\t"
+        "ldi r24, %[phAddrW]\n\t"
+        "rjmp 90f\n"
+        // SLA+W ACKed: the register address.
+        "20:\n\t"
+        "cpi r25, %[stSlawAck]\n\t"
+        "breq 21f\n\t"
+        "cpi r25, %[stDataAck]\n\t"
+        "brne 99b\n"
+        "21:\n\t"
+        "lds r24, %[reg]\n\t"
+        "sts %[twdr], r24\n\t"
+        "ldi r24, %[phTx]\n\t"
+        "rjmp 90f\n"
+        // Register ACKed on a read: repeated START (a write's data: general).
+        "30:\n\t"
+        "cpi r25, %[stDataAck]\n\t"
+        "brne 98f\n\t"
+        "lds r24, %[isRead]\n\t"
+        "tst r24\n\t"
+        "breq 98f\n\t"
+        "ldi r24, %[phRep]\n\t"
+        "sts %[phase], r24\n\t"
+        "ldi r24, %[cmdStart]\n\t"
+        "rjmp 91f\n"
+        // Repeated START sent: SLA+R.
+        "40:\n\t"
+        "cpi r25, %[stRepStart]\n\t"
+        "brne 98f\n\t"
+        "lds r24, %[sla]\n\t"
+        "lsl r24\n\t"
+        "ori r24, 1\n\t"
+        "sts %[twdr], r24\n\t"
+        "ldi r24, %[phAddrR]\n\t"
+        "rjmp 90f\n"
+        // SLA+R ACKed: receive, ACK unless one byte only.
+        "50:\n\t"
+        "cpi r25, %[stSlarAck]\n\t"
+        "brne 98f\n\t"
+        "ldi r24, %[phRx]\n\t"
+        "sts %[phase], r24\n\t"
+        "lds r25, %[length]\n\t"
+        "ldi r24, %[ack]\n\t"
+        "cpi r25, 2\n\t"
+        "brsh 91f\n\t"
         "ldi r24, %[nack]\n\t"
-        "3:\n\t"
+        "rjmp 91f\n"
+        // Within branch range of the blocks above: on to the general handler.
+        "98:\n\t"
+        "rjmp 99b\n"
+        // TWDR written: phase = r24, then send (TWINT cleared).
+        "90:\n\t"
+        "sts %[phase], r24\n\t"
+        "ldi r24, %[next]\n"
+        // TWCR = r24 and return.
+        "91:\n\t"
         "sts %[twcr], r24\n\t"
         "pop r31\n\t"
         "pop r30\n\t"
@@ -377,18 +470,15 @@ ISR(TWI_vect, ISR_NAKED)
         "out __SREG__, r24\n\t"
         "pop r24\n\t"
         "reti\n\t"
-        "1:\n\t"
-        "pop r31\n\t"
-        "pop r30\n\t"
-        "pop r25\n\t"
-        "pop r24\n\t"
-        "out __SREG__, r24\n\t"
-        "pop r24\n\t"
-        "jmp twi_isr_general\n\t"
         :
         : [phase] "i"(&s.phase), [index] "i"(&s.index), [length] "i"(&s.length), [buf] "i"(&s.buffer),
+          [sla] "i"(&s.sla), [reg] "i"(&s.reg), [isRead] "i"(&s.isRead),
           [twsr] "n"(_SFR_MEM_ADDR(TWSR)), [twdr] "n"(_SFR_MEM_ADDR(TWDR)), [twcr] "n"(_SFR_MEM_ADDR(TWCR)),
-          [rx] "n"(PhRxData), [rxack] "n"(kStRxAck), [ack] "n"(kCmdNextAck), [nack] "n"(kCmdNext));
+          [phStart] "n"(PhStart), [phAddrW] "n"(PhAddrW), [phTx] "n"(PhTxData), [phRep] "n"(PhRepStart),
+          [phAddrR] "n"(PhAddrR), [phRx] "n"(PhRxData),
+          [stStart] "n"(kStStart), [stRepStart] "n"(kStRepStart), [stSlawAck] "n"(kStSlawAck),
+          [stDataAck] "n"(kStDataAck), [stSlarAck] "n"(kStSlarAck), [stRxAck] "n"(kStRxAck),
+          [ack] "n"(kCmdNextAck), [nack] "n"(kCmdNext), [next] "n"(kCmdNext), [cmdStart] "n"(kCmdStart));
 }
 
 // The general handler: a signal function (saves what it uses, ends with

@@ -4,10 +4,10 @@
 plus the 7 cycles of interrupt response and vector jump per interrupt that
 simavr does not charge). Each read must take exactly 19 interrupts.
 
-Budget guarded: 1,800 cycles per read (measured 1,7xx with the short
-handler for received bytes; 2,512 before it). An interrupt-driven read
-must stay a small share of the ~6,240 cycles a 14-byte read occupies a
-400 kHz bus."""
+Budget guarded: 1,450 cycles per read (measured 1,409 with the short
+handler for every step but the last byte; 2,512 with one general
+handler). An interrupt-driven read must stay a small share of the ~6,240
+cycles a 14-byte read occupies a 400 kHz bus."""
 import os
 import sys
 
@@ -15,7 +15,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
 from testlib import check, finish, tmp  # noqa: E402
 import isrcycles  # noqa: E402
 
-BUDGET = 1800
+BUDGET = 1450
 
 
 def main():

@@ -41,9 +41,10 @@ static void autoRun(const char *name, uint8_t dlpf, uint16_t ticks)
         }
     }
     drv_ok(imu.disableDataReadyInterrupt(), "disable");
-    // Take a sample completed just before the disable.
+    // Take the samples completed just before or during the disable (its
+    // register writes take a while: at 8 kHz more than one may be queued).
     Mpu6050Raw s;
-    if (imu.pollSample(s) == MpuStatus::Ok) {
+    while (imu.pollSample(s) == MpuStatus::Ok) {
         ++got;
         if (!unitMagnitude(s)) ++bad;
     }
