@@ -101,7 +101,8 @@ bool isBusError(MpuStatus st)
 }  // namespace
 
 MPU6050Gravity::MPU6050Gravity()
-    : haveFeed_(false), lsbPerG_(16384), accelShift_(14), period_us_(1000), processed_(0), t_ms_(0),
+    : mode_(GcMode::Exact), muFromYaw_(false), fifo_(nullptr), fifoStatus_(MpuStatus::Ok), fifoFramesPerRead_(4),
+      clock_us_(nullptr), haveFeed_(false), lsbPerG_(16384), accelShift_(14), period_us_(1000), processed_(0), t_ms_(0),
       t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), pendingFlags_(MG_INITIALISING), lastDropped_(0),
       state_(PipelineState::Idle),
       haveClock_(false), noiseSeen_(false), noiseCount_(0), errorRun_(0), repeatRun_(0),
@@ -116,18 +117,12 @@ MPU6050Gravity::MPU6050Gravity()
     result_ = MotionResult();
 }
 
-MpuStatus MPU6050Gravity::begin()
-{
-    PipelineConfig defaults;
-    return begin(defaults);
-}
-
-MpuStatus MPU6050Gravity::begin(const PipelineConfig &config)
+MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo)
 {
     sensor_ = config.sensor;
     mode_ = config.mode;
     muFromYaw_ = config.muFromYaw;
-    useFifo_ = config.useFifo;
+    fifo_ = config.useFifo ? fifo : nullptr;
     fifoFramesPerRead_ = config.fifoFramesPerRead;
     clock_us_ = config.clock_us;
     if (active_ == this) active_ = nullptr;
@@ -196,7 +191,23 @@ MpuStatus MPU6050Gravity::begin(const PipelineConfig &config)
 // count and the FIFO (re)started, accel + gyro frames (RM 4.7).
 MpuStatus MPU6050Gravity::startSampling()
 {
-    if (!useFifo_) return device_.enableDataReadyInterrupt(MpuIntMode::AutoRead);
+    if (!fifo_) return device_.enableDataReadyInterrupt(MpuIntMode::AutoRead);
+    fifoStatus_ = MpuStatus::Ok;
+    fifo_(*this, FifoStart, 0);
+    return fifoStatus_;
+}
+
+bool MPU6050Gravity::fifoHook(MPU6050Gravity &self, FifoOp op, uint32_t now)
+{
+    if (op == FifoStart) {
+        self.fifoStatus_ = self.fifoStart();
+        return self.fifoStatus_ == MpuStatus::Ok;
+    }
+    return self.fifoUpdate(now);
+}
+
+MpuStatus MPU6050Gravity::fifoStart()
+{
     fifoFill_ = fifoPos_ = 0;
     // Pulses first, then the FIFO: every frame in it has a pulse counted.
     MpuStatus st = device_.enableDataReadyInterrupt(MpuIntMode::CountOnly);
@@ -326,8 +337,8 @@ bool MPU6050Gravity::update()
         if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
         now = lastSample_us_;   // restored: tryRestore() took the time after its bus traffic
     }
-    if (useFifo_) {
-        if (fifoUpdate(now)) return true;
+    if (fifo_) {
+        if (fifo_(*this, FifoStep, now)) return true;
         if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
         if (!haveClock_) return false;
         if (state_ == PipelineState::Polled) {

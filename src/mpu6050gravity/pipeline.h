@@ -212,8 +212,12 @@ public:
     // step that failed (NoAck: nothing at the address; BadWhoAmI: see
     // device().whoAmI(); Timeout; ...); nothing runs after a failure.
     // BadArgument when an estimator setting is out of range.
-    MpuStatus begin();
-    MpuStatus begin(const PipelineConfig &config);
+    //
+    // begin() takes the defaults and links only what they use: not the
+    // FIFO mode's code (about 1.4 KB of flash), which begin(config) brings
+    // in for config.useFifo.
+    MpuStatus begin() { return beginWith(PipelineConfig(), nullptr); }
+    MpuStatus begin(const PipelineConfig &config) { return beginWith(config, &MPU6050Gravity::fifoHook); }
 
     // Process the newest sample if one has arrived: true when result() is
     // new: a sample was processed, or (with a clock) no sample arrived for a
@@ -285,7 +289,15 @@ private:
     void healthCheck(uint32_t now);
     void restartAttitude();
     uint32_t now_us() const;
+    // FIFO mode, reached only through the hook begin() passes (see begin()):
+    // op FifoStart starts sampling (Ok/failure in the return value, as
+    // bool: true = Ok), op FifoStep is fifoUpdate().
+    enum FifoOp : uint8_t { FifoStart = 0, FifoStep = 1 };
+    typedef bool (*FifoHook)(MPU6050Gravity &self, FifoOp op, uint32_t now);
+    static bool fifoHook(MPU6050Gravity &self, FifoOp op, uint32_t now);
+    MpuStatus beginWith(const PipelineConfig &config, FifoHook fifo);
     MpuStatus startSampling();
+    MpuStatus fifoStart();
     bool fifoUpdate(uint32_t now);
     void fifoOverflow(uint32_t now);
 
@@ -294,7 +306,8 @@ private:
     Mpu6050Config sensor_;
     GcMode mode_;
     bool muFromYaw_;
-    bool useFifo_;
+    FifoHook fifo_;           // nullptr: AutoRead mode
+    MpuStatus fifoStatus_;    // what the last FifoStart returned
     uint8_t fifoFramesPerRead_;
     uint32_t (*clock_us_)();
     MPU6050Device device_;

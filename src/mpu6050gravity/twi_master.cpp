@@ -329,7 +329,7 @@ inline __attribute__((always_inline)) void twiStep()
 // code path (twiStep) decides every case the short one does not take; on
 // the steps both take they do the same. SREG, r24, r25, r30, r31 are
 // saved; r1 is not assumed zero.
-extern "C" void twi_isr_general() __attribute__((signal, used, externally_visible));
+extern "C" void twi_isr_general() __attribute__((naked, used, externally_visible));
 
 ISR(TWI_vect, ISR_NAKED)
 {
@@ -481,16 +481,57 @@ ISR(TWI_vect, ISR_NAKED)
           [ack] "n"(kCmdNextAck), [nack] "n"(kCmdNext), [next] "n"(kCmdNext), [cmdStart] "n"(kCmdStart));
 }
 
-// The general handler: a signal function (saves what it uses, ends with
-// reti), entered only by the jump above; its name is not a vector's, which
-// the compiler would otherwise take for a misspelling.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmisspelled-isr"
-void twi_isr_general()
+// The general handler: entered only by the jump above, with the registers
+// as the interrupt found them. It saves what a C call may clobber (r0, r1,
+// SREG, r18-r27, r30, r31), runs twiStep() out of line and returns from the
+// interrupt. Written out rather than as a signal function, whose name the
+// compiler would take for a misspelled vector (a warning in link-time
+// optimised builds, where a pragma no longer reaches it).
+extern "C" void twi_step_general() __attribute__((used, externally_visible, noinline));
+void twi_step_general()
 {
     twiStep();
 }
-#pragma GCC diagnostic pop
+
+void twi_isr_general()
+{
+    asm volatile(
+        "push r1\n\t"
+        "push r0\n\t"
+        "in r0, __SREG__\n\t"
+        "push r0\n\t"
+        "clr r1\n\t"
+        "push r18\n\t"
+        "push r19\n\t"
+        "push r20\n\t"
+        "push r21\n\t"
+        "push r22\n\t"
+        "push r23\n\t"
+        "push r24\n\t"
+        "push r25\n\t"
+        "push r26\n\t"
+        "push r27\n\t"
+        "push r30\n\t"
+        "push r31\n\t"
+        "call twi_step_general\n\t"
+        "pop r31\n\t"
+        "pop r30\n\t"
+        "pop r27\n\t"
+        "pop r26\n\t"
+        "pop r25\n\t"
+        "pop r24\n\t"
+        "pop r23\n\t"
+        "pop r22\n\t"
+        "pop r21\n\t"
+        "pop r20\n\t"
+        "pop r19\n\t"
+        "pop r18\n\t"
+        "pop r0\n\t"
+        "out __SREG__, r0\n\t"
+        "pop r0\n\t"
+        "pop r1\n\t"
+        "reti\n\t");
+}
 
 void twiBegin(TwiClock clock, bool internalPullups)
 {

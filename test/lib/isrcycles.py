@@ -4,11 +4,11 @@ build/firmware/drv_isrcycles.elf brackets 50 non-blocking 14-byte reads
 with GPIOR0 markers 3 and 4. `mpusim --profile --profile-window 3:4` gives
 the cycles of every instruction executed in those brackets; the handlers'
 share is the cycles at addresses of __vector_24 (the short handler of the
-receive-and-ACK step) and twi_isr_general (everything else). simavr charges
-nothing for taking an interrupt; silicon takes 4 cycles (datasheet 6.7,
-"Interrupt Response Time") plus 3 for the vector's jmp, which simavr runs
-but at the vector table, outside the handlers: 7 cycles per interrupt are
-added. The interrupts are counted exactly: each one executes the first
+expected steps) and twi_isr_general / twi_step_general (everything else).
+simavr charges nothing for taking an interrupt; silicon takes 4 cycles
+(datasheet 6.7, "Interrupt Response Time") plus 3 for the vector's jmp,
+which simavr runs but at the vector table, outside the handlers: 7 cycles
+per interrupt are added. The interrupts are counted exactly: each one executes the first
 instruction of __vector_24 (a 2-cycle push) once. A read takes 19 of them
 by the protocol (START, SLA+W, register, repeated START, SLA+R, 14 data
 bytes: Tables 22-2, 22-3)."""
@@ -23,7 +23,7 @@ import profile as avrprofile  # noqa: E402  (tools/profile.py)
 
 ELF = os.path.join(ROOT, "build", "firmware", "drv_isrcycles.elf")
 MPUSIM = os.path.join(ROOT, "build", "mpusim")
-HANDLERS = ("__vector_24", "twi_isr_general")
+HANDLERS = ("__vector_24", "twi_isr_general", "twi_step_general")
 ENTRY_CYCLES = 4 + 3
 
 
