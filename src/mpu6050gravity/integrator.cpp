@@ -2,6 +2,8 @@
 #include "integrator.h"
 #include "fixed_mul.h"
 
+#include <stddef.h>
+
 namespace {
 
 // a + b saturated at the int32 limits, INT_SATURATED in flags when it is.
@@ -123,6 +125,249 @@ inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t 
     return (u >> 1) + (u & 1);
 }
 
+#ifdef __AVR__
+// The velocity and position steps of all three axes in one assembly loop,
+// for the common gains (velocity shift 9..16, position shift 17..32: every
+// sample period from 0.5 to 60 ms at the usual ranges): the same
+// arithmetic and bits as the C loops in update() (velocity from the two
+// products of the byte-aligned gain, saturating add; then, when the
+// velocity is not zero, fxMulGainShr's rounding product and another
+// saturating add), per axis instead of per loop, with every value in
+// registers: the C form spends about 700 cycles here, mostly moving 32-bit
+// values between registers and the stack around the products.
+//
+// state: vel[3] then pos[3] (int32, contiguous); acc: three int16 counts;
+// hi, lo: velHi_, velLo_; m, s2: the position gain's mantissa and shift -
+// 16 (1..16); still: nonzero sets each velocity to zero and leaves the
+// position. Returns INT_SATURATED or 0. Registers: Z state, X acc, r23:r22
+// the count, r21:r20 hi, r19:r18 lo, r17:r16 m, r14 s2, r12 still (the
+// argument registers, read only), r24 flags, r25 scratch, r15 zero, r13
+// the axis count, r2-r5 the product, r6-r9 the velocity or position,
+// r10-r11 a partial product.
+extern "C" uint8_t fx_int_axes(int32_t *state, const int16_t *acc, uint16_t hi, uint16_t lo, uint16_t m,
+                               uint8_t s2, uint8_t still)
+    __attribute__((naked, used, externally_visible, noinline));
+extern "C" uint8_t fx_int_axes(int32_t *, const int16_t *, uint16_t, uint16_t, uint16_t, uint8_t, uint8_t)
+{
+    asm volatile(
+        "push r2\n\t"
+        "push r3\n\t"
+        "push r4\n\t"
+        "push r5\n\t"
+        "push r6\n\t"
+        "push r7\n\t"
+        "push r8\n\t"
+        "push r9\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r13\n\t"
+        "push r15\n\t"
+        "movw r30, r24\n\t"
+        "movw r26, r22\n\t"
+        "clr  r15\n\t"
+        "ldi  r24, 0\n\t"
+        "ldi  r25, 3\n\t"
+        "mov  r13, r25\n"
+        "1:\n\t"
+        "ld   r22, X+\n\t"
+        "ld   r23, X+\n\t"
+        "tst  r12\n\t"
+        "breq 10f\n\t"
+        // Still: velocity zero; the position keeps its value.
+        "std  Z+0, r15\n\t"
+        "std  Z+1, r15\n\t"
+        "std  Z+2, r15\n\t"
+        "std  Z+3, r15\n\t"
+        "rjmp 40f\n"
+        "10:\n\t"
+        // r11:r10 = floor((a lo + 2^15) / 2^16), a signed, lo unsigned.
+        "mul  r22, r18\n\t"
+        "movw r2, r0\n\t"
+        "mulsu r23, r19\n\t"
+        "movw r4, r0\n\t"
+        "mul  r22, r19\n\t"
+        "add  r3, r0\n\t"
+        "adc  r4, r1\n\t"
+        "adc  r5, r15\n\t"
+        "mulsu r23, r18\n\t"
+        "sbc  r5, r15\n\t"
+        "add  r3, r0\n\t"
+        "adc  r4, r1\n\t"
+        "adc  r5, r15\n\t"
+        "ldi  r25, 0x80\n\t"
+        "add  r3, r25\n\t"
+        "adc  r4, r15\n\t"
+        "adc  r5, r15\n\t"
+        "movw r10, r4\n\t"
+        // r5..r2 = a hi + that (sign-extended): the velocity step dv.
+        "mul  r22, r20\n\t"
+        "movw r2, r0\n\t"
+        "mulsu r23, r21\n\t"
+        "movw r4, r0\n\t"
+        "mul  r22, r21\n\t"
+        "add  r3, r0\n\t"
+        "adc  r4, r1\n\t"
+        "adc  r5, r15\n\t"
+        "mulsu r23, r20\n\t"
+        "sbc  r5, r15\n\t"
+        "add  r3, r0\n\t"
+        "adc  r4, r1\n\t"
+        "adc  r5, r15\n\t"
+        "mov  r25, r11\n\t"
+        "lsl  r25\n\t"
+        "sbc  r25, r25\n\t"
+        "add  r2, r10\n\t"
+        "adc  r3, r11\n\t"
+        "adc  r4, r25\n\t"
+        "adc  r5, r25\n\t"
+        // v = vel + dv, saturating (V: the sign of the wrapped sum is the
+        // wrong one; the limit is t t t t^0x80 with t its sign byte).
+        "ldd  r6, Z+0\n\t"
+        "ldd  r7, Z+1\n\t"
+        "ldd  r8, Z+2\n\t"
+        "ldd  r9, Z+3\n\t"
+        "add  r6, r2\n\t"
+        "adc  r7, r3\n\t"
+        "adc  r8, r4\n\t"
+        "adc  r9, r5\n\t"
+        "brvc 11f\n\t"
+        "mov  r25, r9\n\t"
+        "lsl  r25\n\t"
+        "sbc  r25, r25\n\t"
+        "mov  r6, r25\n\t"
+        "mov  r7, r25\n\t"
+        "mov  r8, r25\n\t"
+        "subi r25, 0x80\n\t"
+        "mov  r9, r25\n\t"
+        "ori  r24, %[sat]\n"
+        "11:\n\t"
+        "std  Z+0, r6\n\t"
+        "std  Z+1, r7\n\t"
+        "std  Z+2, r8\n\t"
+        "std  Z+3, r9\n\t"
+        // Position, when v != 0: t = floor(v m / 2^16) from bytes 1..5 of
+        // the 48-bit product (byte 0 cannot carry into them), then the
+        // sign correction (v as unsigned is v + 2^32: take m 2^16 off t).
+        "mov  r25, r6\n\t"
+        "or   r25, r7\n\t"
+        "or   r25, r8\n\t"
+        "or   r25, r9\n\t"
+        "brne 12f\n\t"
+        "rjmp 40f\n"
+        "12:\n\t"
+        "mul  r6, r16\n\t"
+        "mov  r10, r1\n\t"
+        "mul  r7, r17\n\t"
+        "movw r2, r0\n\t"
+        "mul  r9, r17\n\t"
+        "movw r4, r0\n\t"
+        "mul  r6, r17\n\t"
+        "add  r10, r0\n\t"
+        "adc  r2, r1\n\t"
+        "adc  r3, r15\n\t"
+        "adc  r4, r15\n\t"
+        "adc  r5, r15\n\t"
+        "mul  r7, r16\n\t"
+        "add  r10, r0\n\t"
+        "adc  r2, r1\n\t"
+        "adc  r3, r15\n\t"
+        "adc  r4, r15\n\t"
+        "adc  r5, r15\n\t"
+        "mul  r8, r16\n\t"
+        "add  r2, r0\n\t"
+        "adc  r3, r1\n\t"
+        "adc  r4, r15\n\t"
+        "adc  r5, r15\n\t"
+        "mul  r8, r17\n\t"
+        "add  r3, r0\n\t"
+        "adc  r4, r1\n\t"
+        "adc  r5, r15\n\t"
+        "mul  r9, r16\n\t"
+        "add  r3, r0\n\t"
+        "adc  r4, r1\n\t"
+        "adc  r5, r15\n\t"
+        "sbrs r9, 7\n\t"
+        "rjmp 13f\n\t"
+        "sub  r4, r16\n\t"
+        "sbc  r5, r17\n"
+        "13:\n\t"
+        // round(t / 2^s2): a byte move when s2 >= 8, then bit steps; the
+        // last bit shifted out (in C) is added back.
+        "mov  r25, r14\n\t"
+        "cpi  r25, 8\n\t"
+        "brlo 15f\n\t"
+        "mov  r10, r2\n\t"
+        "mov  r2, r3\n\t"
+        "mov  r3, r4\n\t"
+        "mov  r4, r5\n\t"
+        "clr  r5\n\t"
+        "sbrc r4, 7\n\t"
+        "com  r5\n\t"
+        "subi r25, 8\n\t"
+        "brne 15f\n\t"
+        "lsl  r10\n\t"
+        "rjmp 16f\n"
+        "15:\n\t"
+        "asr  r5\n\t"
+        "ror  r4\n\t"
+        "ror  r3\n\t"
+        "ror  r2\n\t"
+        "dec  r25\n\t"
+        "brne 15b\n"
+        "16:\n\t"
+        "adc  r2, r15\n\t"
+        "adc  r3, r15\n\t"
+        "adc  r4, r15\n\t"
+        "adc  r5, r15\n\t"
+        // pos += that, saturating.
+        "ldd  r6, Z+12\n\t"
+        "ldd  r7, Z+13\n\t"
+        "ldd  r8, Z+14\n\t"
+        "ldd  r9, Z+15\n\t"
+        "add  r6, r2\n\t"
+        "adc  r7, r3\n\t"
+        "adc  r8, r4\n\t"
+        "adc  r9, r5\n\t"
+        "brvc 17f\n\t"
+        "mov  r25, r9\n\t"
+        "lsl  r25\n\t"
+        "sbc  r25, r25\n\t"
+        "mov  r6, r25\n\t"
+        "mov  r7, r25\n\t"
+        "mov  r8, r25\n\t"
+        "subi r25, 0x80\n\t"
+        "mov  r9, r25\n\t"
+        "ori  r24, %[sat]\n"
+        "17:\n\t"
+        "std  Z+12, r6\n\t"
+        "std  Z+13, r7\n\t"
+        "std  Z+14, r8\n\t"
+        "std  Z+15, r9\n"
+        "40:\n\t"
+        "adiw r30, 4\n\t"
+        "dec  r13\n\t"
+        "breq 41f\n\t"
+        "rjmp 1b\n"
+        "41:\n\t"
+        "clr  r1\n\t"
+        "pop  r15\n\t"
+        "pop  r13\n\t"
+        "pop  r11\n\t"
+        "pop  r10\n\t"
+        "pop  r9\n\t"
+        "pop  r8\n\t"
+        "pop  r7\n\t"
+        "pop  r6\n\t"
+        "pop  r5\n\t"
+        "pop  r4\n\t"
+        "pop  r3\n\t"
+        "pop  r2\n\t"
+        "ret\n\t"
+        :
+        : [sat] "n"(INT_SATURATED));
+}
+#endif
+
 uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
 {
     uint8_t flags = 0;
@@ -150,6 +395,16 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     // outside the loops, with the gain in registers: short loops that keep
     // few 32-bit values live, so nothing spills to the stack.
     for (uint8_t i = 0; i < 3; ++i) accWorld_[i] = acc[i];
+#ifdef __AVR__
+    static_assert(offsetof(MotionIntegrator, pos_) == offsetof(MotionIntegrator, vel_) + 12,
+                  "fx_int_axes takes vel_ and pos_ as one array");
+    if (velShift1_ >= 8 && velShift1_ <= 15 && posMode_ == POS_SHIFT_SMALL) {
+        if (still) flags |= INT_ZERO_VELOCITY;
+        flags |= fx_int_axes(vel_, acc, velHi_, velLo_, posGain_.mant, posShift2_, still ? 1u : 0u);
+        flags_ = flags;
+        return flags;
+    }
+#endif
     if (still) {
         for (uint8_t i = 0; i < 3; ++i) vel_[i] = 0;
         flags |= INT_ZERO_VELOCITY;

@@ -17,7 +17,7 @@
 // Units inside: micrometres per second and micrometres in int32 (+-2147 m/s,
 // +-2147 m), rounded to nearest on every step (no systematic drift from
 // truncation). Gains come from the sample period once, in begin().
-// Cost on the ATmega328P (make bench, worst case): about 1,300 cycles a
+// Cost on the ATmega328P (make bench, worst case): about 1,200 cycles a
 // sample.
 #ifndef MPU6050GRAVITY_INTEGRATOR_H
 #define MPU6050GRAVITY_INTEGRATOR_H
