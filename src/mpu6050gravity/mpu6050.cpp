@@ -2,6 +2,8 @@
 // Specification rev 3.4.
 #include "mpu6050gravity/mpu6050.h"
 
+#include <stddef.h>
+
 #include <avr/io.h>
 #include <avr/pgmspace.h>
 #include <util/delay.h>
@@ -454,6 +456,122 @@ MpuStatus MPU6050Device::correct(Mpu6050Raw &s) const
     return MpuStatus::Ok;
 }
 
+#ifdef __AVR__
+// accel[i] = subSat16(raw accel i, offset i), gyro[i] = subSat16(raw gyro i,
+// bias i): the six subtractions of correctAxes() in assembly (15 cycles
+// each where the compiled form takes about 35: it keeps the operands in
+// memory between the overflow tests). Same rule as subSat16: on overflow
+// the wrapped difference has the wrong sign, and the limit t (t ^ 0x80),
+// t its sign byte, is INT16_MAX or INT16_MIN. raw: Mpu6050Raw (ax, ay, az
+// at 0, 2, 4; gx, gy, gz at 8, 10, 12); off: accelOffset[3] then
+// gyroBias[3].
+extern "C" void fx_sub_sat6(const Mpu6050Raw *raw, const int16_t *off, int16_t *accel, int16_t *gyro)
+    __attribute__((naked, used, externally_visible, noinline));
+extern "C" void fx_sub_sat6(const Mpu6050Raw *, const int16_t *, int16_t *, int16_t *)
+{
+    asm volatile(
+        "push r28\n\t"
+        "push r29\n\t"
+        "movw r30, r24\n\t"
+        "movw r26, r22\n\t"
+        "movw r28, r20\n\t"
+        "ldd  r24, Z+0\n\t"
+        "ldd  r25, Z+1\n\t"
+        "ld   r22, X+\n\t"
+        "ld   r23, X+\n\t"
+        "sub  r24, r22\n\t"
+        "sbc  r25, r23\n\t"
+        "brvc 1f\n\t"
+        "mov  r24, r25\n\t"
+        "lsl  r24\n\t"
+        "sbc  r24, r24\n\t"
+        "mov  r25, r24\n\t"
+        "subi r25, 0x80\n"
+        "1:\n\t"
+        "std  Y+0, r24\n\t"
+        "std  Y+1, r25\n\t"
+        "ldd  r24, Z+2\n\t"
+        "ldd  r25, Z+3\n\t"
+        "ld   r22, X+\n\t"
+        "ld   r23, X+\n\t"
+        "sub  r24, r22\n\t"
+        "sbc  r25, r23\n\t"
+        "brvc 2f\n\t"
+        "mov  r24, r25\n\t"
+        "lsl  r24\n\t"
+        "sbc  r24, r24\n\t"
+        "mov  r25, r24\n\t"
+        "subi r25, 0x80\n"
+        "2:\n\t"
+        "std  Y+2, r24\n\t"
+        "std  Y+3, r25\n\t"
+        "ldd  r24, Z+4\n\t"
+        "ldd  r25, Z+5\n\t"
+        "ld   r22, X+\n\t"
+        "ld   r23, X+\n\t"
+        "sub  r24, r22\n\t"
+        "sbc  r25, r23\n\t"
+        "brvc 3f\n\t"
+        "mov  r24, r25\n\t"
+        "lsl  r24\n\t"
+        "sbc  r24, r24\n\t"
+        "mov  r25, r24\n\t"
+        "subi r25, 0x80\n"
+        "3:\n\t"
+        "std  Y+4, r24\n\t"
+        "std  Y+5, r25\n\t"
+        "movw r28, r18\n\t"
+        "ldd  r24, Z+8\n\t"
+        "ldd  r25, Z+9\n\t"
+        "ld   r22, X+\n\t"
+        "ld   r23, X+\n\t"
+        "sub  r24, r22\n\t"
+        "sbc  r25, r23\n\t"
+        "brvc 4f\n\t"
+        "mov  r24, r25\n\t"
+        "lsl  r24\n\t"
+        "sbc  r24, r24\n\t"
+        "mov  r25, r24\n\t"
+        "subi r25, 0x80\n"
+        "4:\n\t"
+        "std  Y+0, r24\n\t"
+        "std  Y+1, r25\n\t"
+        "ldd  r24, Z+10\n\t"
+        "ldd  r25, Z+11\n\t"
+        "ld   r22, X+\n\t"
+        "ld   r23, X+\n\t"
+        "sub  r24, r22\n\t"
+        "sbc  r25, r23\n\t"
+        "brvc 5f\n\t"
+        "mov  r24, r25\n\t"
+        "lsl  r24\n\t"
+        "sbc  r24, r24\n\t"
+        "mov  r25, r24\n\t"
+        "subi r25, 0x80\n"
+        "5:\n\t"
+        "std  Y+2, r24\n\t"
+        "std  Y+3, r25\n\t"
+        "ldd  r24, Z+12\n\t"
+        "ldd  r25, Z+13\n\t"
+        "ld   r22, X+\n\t"
+        "ld   r23, X+\n\t"
+        "sub  r24, r22\n\t"
+        "sbc  r25, r23\n\t"
+        "brvc 6f\n\t"
+        "mov  r24, r25\n\t"
+        "lsl  r24\n\t"
+        "sbc  r24, r24\n\t"
+        "mov  r25, r24\n\t"
+        "subi r25, 0x80\n"
+        "6:\n\t"
+        "std  Y+4, r24\n\t"
+        "std  Y+5, r25\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "ret\n\t");
+}
+#endif
+
 MpuStatus MPU6050Device::correctAxes(const Mpu6050Raw &s, int16_t accel[3], int16_t gyro[3]) const
 {
     const bool off = calibration_.samples == 0;
@@ -466,12 +584,18 @@ MpuStatus MPU6050Device::correctAxes(const Mpu6050Raw &s, int16_t accel[3], int1
         gyro[2] = s.gz;
         return off ? MpuStatus::Ok : MpuStatus::CalibrationMismatch;
     }
+#ifdef __AVR__
+    static_assert(offsetof(Mpu6050Raw, gx) == 8 && offsetof(Mpu6050Calibration, gyroBias) == 6,
+                  "fx_sub_sat6 reads these layouts");
+    fx_sub_sat6(&s, calibration_.accelOffset, accel, gyro);
+#else
     accel[0] = subSat16(s.ax, calibration_.accelOffset[0]);
     accel[1] = subSat16(s.ay, calibration_.accelOffset[1]);
     accel[2] = subSat16(s.az, calibration_.accelOffset[2]);
     gyro[0] = subSat16(s.gx, calibration_.gyroBias[0]);
     gyro[1] = subSat16(s.gy, calibration_.gyroBias[1]);
     gyro[2] = subSat16(s.gz, calibration_.gyroBias[2]);
+#endif
     return MpuStatus::Ok;
 }
 
