@@ -12,6 +12,7 @@
 #include <avr_twi.h>
 #include <i2c_eeprom.h>
 #include "scenario.h"
+#include "serial_in.h"
 #include "trace.h"
 #include "vmpu6050.h"
 
@@ -33,11 +34,13 @@ static const char usage_text[] =
 "                     (byte address; tools/profile.py sums them by function)\n"
 "  --profile-window A:B  profile only from a GPIOR0 write of A to the next\n"
 "                     write of B (marker values 0..255), any number of times\n"
+"  --serial-in FILE   bytes for UART0's receiver: 't,text' lines, each text\n"
+"                     sent from its time on (escapes \\n \\r \\t \\\\ \\xHH)\n"
 "  --help             this text\n"
 "UART0 output goes to stdout byte for byte.\n"
 "exit status: 0 time limit reached or firmware stopped (cli; sleep),\n"
 "             1 firmware crashed, 2 usage/argument error or unreadable ELF,\n"
-"             3 scenario error (reported as FILE:LINE: message)\n";
+"             3 scenario or serial-input error (reported as FILE:LINE: message)\n";
 
 static void usage_error(const char *fmt, const char *arg)
 {
@@ -80,6 +83,42 @@ static void gpior0_write(avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param)
 	trace_marker(param, avr->cycle, v);
 }
 
+/* --serial-in: one byte per timer call into UART0's receiver, at its time
+ * or one character time (10 bits at the baud rate set in UBRR0/U2X0) after
+ * the previous byte, whichever is later. A byte waits while the receiver
+ * is off (RXEN0 clear, e.g. before Serial.begin()): it is delivered once it
+ * is on, not lost (a host would lose it; a test wants it). */
+typedef struct serial_feed {
+	const serial_in_t *in;
+	size_t next;
+	avr_irq_t *irq;
+} serial_feed_t;
+
+static avr_cycle_count_t byte_cycles(avr_t *avr)
+{
+	/* ATmega328P: UCSR0A 0xC0 (U2X0 bit 1), UBRR0L 0xC4, UBRR0H 0xC5. */
+	uint32_t ubrr = avr->data[0xC4] | ((uint32_t)(avr->data[0xC5] & 0x0F) << 8);
+	uint32_t div = (avr->data[0xC0] & 0x02) ? 8u : 16u;
+	return (avr_cycle_count_t)10u * div * (ubrr + 1u);
+}
+
+static avr_cycle_count_t serial_timer(avr_t *avr, avr_cycle_count_t when, void *param)
+{
+	serial_feed_t *f = param;
+	if (f->next >= f->in->count)
+		return 0;
+	/* UCSR0B 0xC1: RXEN0 bit 4. */
+	if (!(avr->data[0xC1] & 0x10))
+		return when + (avr_cycle_count_t)(VMPU_CPU_HZ / 1000);   /* look again in 1 ms */
+	avr_raise_irq(f->irq, f->in->bytes[f->next].value);
+	f->next++;
+	if (f->next >= f->in->count)
+		return 0;
+	avr_cycle_count_t at = (avr_cycle_count_t)(f->in->bytes[f->next].t_s * (double)VMPU_CPU_HZ + 0.5);
+	avr_cycle_count_t gap = when + byte_cycles(avr);
+	return at > gap ? at : gap;
+}
+
 static avr_cycle_count_t end_timer(avr_t *avr, avr_cycle_count_t when, void *param)
 {
 	/* Nothing to do: it wakes a sleeping core at the time limit. */
@@ -100,7 +139,8 @@ static void quiet_logger(avr_t *avr, const int level, const char *fmt, va_list a
 int main(int argc, char **argv)
 {
 	const char *scenario_path = NULL, *truth = NULL, *samples = NULL,
-		   *markers = NULL, *vcd = NULL, *elf = NULL, *profile = NULL;
+		   *markers = NULL, *vcd = NULL, *elf = NULL, *profile = NULL,
+		   *serial_path = NULL;
 	double seconds = 10.0;
 	uint64_t seed = 0;
 	int have_seed = 0, load = 0;
@@ -119,7 +159,8 @@ int main(int argc, char **argv)
 		if (a[0] == '-' && a[1] == '-') {
 			static const char *const with_value[] = {
 				"--scenario", "--seconds", "--truth", "--seed", "--addr",
-				"--markers", "--samples", "--vcd", "--profile", "--profile-window", NULL
+				"--markers", "--samples", "--vcd", "--profile", "--profile-window",
+				"--serial-in", NULL
 			};
 			int known = 0;
 			for (int k = 0; with_value[k]; k++)
@@ -145,6 +186,8 @@ int main(int argc, char **argv)
 				vcd = v;
 			} else if (!strcmp(a, "--profile")) {
 				profile = v;
+			} else if (!strcmp(a, "--serial-in")) {
+				serial_path = v;
 			} else if (!strcmp(a, "--profile-window")) {
 				unsigned on, off;
 				char end;
@@ -173,6 +216,15 @@ int main(int argc, char **argv)
 	}
 	if (!elf)
 		usage_error("%s", "no firmware ELF given");
+
+	static serial_in_t serial;
+	if (serial_path) {
+		char err[512];
+		if (serial_in_load(&serial, serial_path, err, sizeof(err))) {
+			fprintf(stderr, "mpusim: %s\n", err);
+			return EXIT_SCENARIO;
+		}
+	}
 
 	scenario_t sc;
 	if (scenario_path) {
@@ -253,6 +305,15 @@ int main(int argc, char **argv)
 	uint64_t limit = (uint64_t)(seconds * (double)VMPU_CPU_HZ + 0.5);
 	avr_cycle_timer_register(avr, limit, end_timer, NULL);
 
+	static serial_feed_t feed;
+	if (serial.count) {
+		feed.in = &serial;
+		feed.next = 0;
+		feed.irq = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
+		avr_cycle_count_t at = (avr_cycle_count_t)(serial.bytes[0].t_s * (double)VMPU_CPU_HZ + 0.5);
+		avr_cycle_timer_register(avr, at > avr->cycle ? at - avr->cycle : 1, serial_timer, &feed);
+	}
+
 	/* Profile: every avr_run() step executes one instruction (or takes an
 	 * interrupt, or sleeps); its cycles, less those the sleep hook counted,
 	 * go to the address the step started at. The sum is the awake total of
@@ -320,5 +381,6 @@ int main(int argc, char **argv)
 	if (fflush(stdout) != 0 && rc == EXIT_OK)
 		rc = EXIT_USAGE;
 	scenario_free(&sc);
+	serial_in_free(&serial);
 	return rc;
 }
