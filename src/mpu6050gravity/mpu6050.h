@@ -212,6 +212,9 @@ public:
     // Completed AutoRead samples waiting for pollSample() (0..MPU6050_SAMPLE_QUEUE):
     // one volatile byte, a cheap test before the full pollSample().
     uint8_t queuedSamples() const { return queueCount_; }
+    // true when an AutoRead burst failed and pollSample() has not reported
+    // it yet (one volatile byte, for the same kind of test).
+    bool asyncErrorPending() const { return asyncError_ != TwiStatus::Ok; }
     // End an AutoRead burst in flight now (TWI abort): pollSample() then
     // reports Timeout once. Nothing happens when none is running.
     void abortRead();

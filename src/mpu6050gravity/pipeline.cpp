@@ -103,7 +103,8 @@ bool isBusError(MpuStatus st)
 MPU6050Gravity::MPU6050Gravity()
     : mode_(GcMode::Exact), muFromYaw_(false), fifo_(nullptr), fifoStatus_(MpuStatus::Ok), fifoFramesPerRead_(4),
       clock_us_(nullptr), haveFeed_(false), lsbPerG_(16384), accelShift_(14), period_us_(1000), processed_(0), t_ms_(0),
-      t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), pendingFlags_(MG_INITIALISING), lastDropped_(0),
+      t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), gap_us_(3000), polledLost_us_(10000),
+      twoPeriods_us_(2000), pendingFlags_(MG_INITIALISING), lastDropped_(0),
       state_(PipelineState::Idle),
       haveClock_(false), noiseSeen_(false), noiseCount_(0), errorRun_(0), repeatRun_(0),
       skipRun_(0), healthCount_(0), lostCalls_(0), skipCalls_(0), restartPending_(false), pendingSeen_(false),
@@ -163,6 +164,11 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo)
     period_us_ = device_.samplePeriod_us();
     periodWhole_ms_ = (uint16_t)(period_us_ / 1000u);   // the divider's period: at most 256 ms
     periodRem_us_ = (uint16_t)(period_us_ % 1000u);
+    // The fault rules' thresholds, once: a 32-bit product per update()
+    // call cost about 90 cycles (libgcc's multiply).
+    gap_us_ = (uint32_t)kGapPeriods * period_us_;
+    polledLost_us_ = (uint32_t)kPolledLostPeriods * period_us_;
+    twoPeriods_us_ = 2u * period_us_;
     EstimatorSettings es = config.estimator;
     es.samplePeriod_us = period_us_;
     es.accelLsbPerG = lsbPerG_;
@@ -326,7 +332,16 @@ bool MPU6050Gravity::update()
         ++skipCalls_;
         return false;
     }
+    // Nothing arrived and nothing can be due: no sample queued, no burst in
+    // flight, no failed burst to report, and (with a clock) neither the
+    // probe nor a held result is due yet. The loop wakes for every
+    // interrupt (timers, UART): this answers those calls in a few tests
+    // instead of the full path (which would come to the same false).
+    const bool idle = state_ == PipelineState::Running && !fifo_ && device_.queuedSamples() == 0 &&
+                      !device_.readPending() && !device_.asyncErrorPending();
+    if (idle && !haveClock_) return false;
     uint32_t now = now_us();
+    if (idle && now - lastSample_us_ < gap_us_ && now - lastSlot_us_ < twoPeriods_us_) return false;
     if (state_ == PipelineState::Lost) {
         if (haveClock_) {
             if (now - lastProbe_us_ >= kRetry_us) tryRestore(now);
@@ -342,8 +357,8 @@ bool MPU6050Gravity::update()
         if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
         if (!haveClock_) return false;
         if (state_ == PipelineState::Polled) {
-            if (now - lastSample_us_ >= (uint32_t)kPolledLostPeriods * period_us_) enterLost(now);
-        } else if (now - lastSample_us_ >= (uint32_t)kGapPeriods * period_us_ &&
+            if (now - lastSample_us_ >= polledLost_us_) enterLost(now);
+        } else if (now - lastSample_us_ >= gap_us_ &&
                    now - lastProbe_us_ >= period_us_) {
             probe(now);
         }
@@ -363,7 +378,7 @@ bool MPU6050Gravity::update()
     if (!haveClock_) return false;
     const uint32_t quiet = now - lastSample_us_;
     if (state_ == PipelineState::Polled) {
-        if (quiet >= (uint32_t)kPolledLostPeriods * period_us_) {
+        if (quiet >= polledLost_us_) {
             enterLost(now);
         } else if (!device_.readPending() && now - lastProbe_us_ >= period_us_ / 4u) {
             lastProbe_us_ = now;
@@ -374,7 +389,7 @@ bool MPU6050Gravity::update()
             }
             if (ps != MpuStatus::NoData) busError(now);
         }
-    } else if (quiet >= (uint32_t)kGapPeriods * period_us_ && now - lastProbe_us_ >= period_us_) {
+    } else if (quiet >= gap_us_ && now - lastProbe_us_ >= period_us_) {
         probe(now);
     }
     return heldResult(now, state_ == PipelineState::Lost ? MG_SENSOR_ERROR : 0);
@@ -386,7 +401,7 @@ bool MPU6050Gravity::heldResult(uint32_t now, uint16_t flags)
 {
     pendingFlags_ |= flags;
     if (!haveClock_) return false;
-    if (now - lastSlot_us_ < 2u * period_us_) return false;
+    if (now - lastSlot_us_ < twoPeriods_us_) return false;
     lastSlot_us_ += period_us_;
     ++faults_.stale;
     pendingFlags_ |= MG_STALE;

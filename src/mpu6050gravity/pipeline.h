@@ -324,6 +324,9 @@ private:
     uint16_t t_frac_us_;
     uint16_t periodWhole_ms_; // period_us_ split for advanceTime()
     uint16_t periodRem_us_;
+    uint32_t gap_us_;         // kGapPeriods, kPolledLostPeriods and 2 periods in us
+    uint32_t polledLost_us_;
+    uint32_t twoPeriods_us_;
     uint16_t pendingFlags_;
     uint16_t lastDropped_;
     MotionResult result_;

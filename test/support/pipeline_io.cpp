@@ -7,8 +7,13 @@
 #include "fw_support.h"
 
 static volatile uint32_t g_clockMs;
+static volatile uint32_t g_clockUs;   // g_clockMs * 1000, kept by the interrupt: micros() needs no multiply
 
-ISR(TIMER1_COMPA_vect) { g_clockMs = g_clockMs + 1; }
+ISR(TIMER1_COMPA_vect)
+{
+    g_clockMs = g_clockMs + 1;
+    g_clockUs = g_clockUs + 1000u;
+}
 
 void fw_clock_begin(void)
 {
@@ -36,11 +41,11 @@ extern "C" unsigned long micros(void)
 {
     const uint8_t sreg = SREG;
     cli();
-    uint32_t ms = g_clockMs;
+    uint32_t us = g_clockUs;
     const uint16_t t = TCNT1;
-    if ((TIFR1 & _BV(OCF1A)) && t < 1000u) ++ms;
+    if ((TIFR1 & _BV(OCF1A)) && t < 1000u) us += 1000u;
     SREG = sreg;
-    return ms * 1000u + (t >> 1);
+    return us + (t >> 1);
 }
 
 void fw_print_header(void)
