@@ -1,6 +1,7 @@
 // Complementary-filter angle estimator (see estimator.h).
 #include "estimator.h"
 #include "fixed_mul.h"
+#include <stddef.h>
 
 #ifdef __AVR__
 #include <avr/pgmspace.h>
@@ -10,25 +11,13 @@
 #define EST_RD16(p) (*(p))
 #endif
 
-namespace {
-
-// 90 and 180 deg in 2^32-per-turn units.
-const uint32_t kAngle90 = 0x40000000UL;
-const uint32_t kAngle180 = 0x80000000UL;
-// cos(80 deg) in Q14: above 80 deg of pitch the accelerometer's roll (from
-// two small components) is not used.
-const q14_t kCos80 = 2845;
-// 85 deg as a binary angle: past it the secant is clamped and the estimate
-// flagged (EST_GIMBAL).
-const bangle_t GIMBAL_LIMIT = 15474;
-
 // sec(theta) in Q12 for theta = k * 90/256 deg, k = 0..256, clamped at 85
 // deg, rounded (printed by tools/gen_sec_table.py; test/pipeline/
 // test_tables.py compares the two). Linear interpolation between entries
 // is within 0.13 % of the secant at 85 deg (h^2/8 sec'' with h = 0.35 deg)
 // and far closer below: the secant needs no square root or division per
 // sample.
-const uint16_t kSecQ12[257] PROGMEM = {
+extern "C" __attribute__((used, externally_visible)) const uint16_t kSecQ12[257] PROGMEM = {
     4096, 4096, 4096, 4097, 4097, 4098, 4099, 4100, 4101, 4102, 4104, 4105,
     4107, 4109, 4111, 4113, 4116, 4118, 4121, 4124, 4127, 4130, 4134, 4137,
     4141, 4145, 4149, 4153, 4157, 4162, 4166, 4171, 4176, 4181, 4187, 4192,
@@ -53,6 +42,21 @@ const uint16_t kSecQ12[257] PROGMEM = {
     46996, 46996, 46996, 46996, 46996,
 
 };
+// C linkage, `used, externally_visible`: the assembly kinematics below reads
+// the table by its symbol, which link-time optimisation cannot see.
+
+namespace {
+
+// 90 and 180 deg in 2^32-per-turn units.
+const uint32_t kAngle90 = 0x40000000UL;
+const uint32_t kAngle180 = 0x80000000UL;
+// cos(80 deg) in Q14: above 80 deg of pitch the accelerometer's roll (from
+// two small components) is not used.
+const q14_t kCos80 = 2845;
+// 85 deg as a binary angle: past it the secant is clamped and the estimate
+// flagged (EST_GIMBAL).
+const bangle_t GIMBAL_LIMIT = 15474;
+
 
 // sec(|pitch|) in Q12 from the table: |a| in [0, 16384] (binary angle).
 uint16_t secQ12(bangle_t pitch)
@@ -126,9 +130,421 @@ int32_t scaleSetting(uint32_t value, uint32_t lsb, uint32_t divisor)
 
 }  // namespace
 
+// The per-sample kinematics of update(), steps 1 to 3 below: sin and cos
+// of roll and pitch, the secant of pitch, the Euler-angle rates and their
+// integration into roll_, pitch_, yaw_. The rates w go in, the trigonometry
+// comes back for the tilt correction. Layout fixed: the assembly uses these
+// offsets (w 0, sr 6, cr 8, sp 10, cp 12, sec 14).
+struct EstKinIO {
+    int16_t w[3];              // body rates p, q, r, counts, bias removed
+    q14_t sr, cr, sp, cp;      // sin, cos of roll and pitch, Q14
+    uint16_t sec;              // sec(pitch), Q12, clamped at 85 deg
+};
+
+namespace {
+
+// The C form (the host's, and the AVR's for a rate gain whose shift is not
+// 17..32): see the comments of the assembly for the formulas.
+void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
+{
+    sinCosQ14((bangle_t)(state[0] >> 16), io.sr, io.cr);
+    const bangle_t p16 = (bangle_t)(state[1] >> 16);
+    sinCosQ14(p16, io.sp, io.cp);   // cp >= 0: |pitch| <= 90 deg
+    io.sec = secQ12(p16);           // sec(pitch) in Q12, clamped at 85 deg
+    const int16_t *w = io.w;
+    // Euler-angle kinematics of R = Rz(yaw) Ry(pitch) Rx(roll):
+    //   yaw'   = (q sin roll + r cos roll) / cos pitch
+    //   roll'  = p + sin pitch * yaw'
+    //   pitch' = q cos roll - r sin roll
+    // Rates in Q10 counts (1/1024 count): the secant reaches 11.5, so Q14
+    // would overflow an int32 near the gimbal point at full-scale rates.
+    // t = q sin roll + r cos roll, an exact 16x16-bit sum in Q14.
+    const int32_t t = fxMulSS(w[1], io.sr) + fxMulSS(w[2], io.cr);
+    // yaw' = t sec: Q14 x Q12 / 2^16 = Q10.
+    const int32_t yawRate = mulSec(t, io.sec);
+    const int32_t rollRate = (int32_t)w[0] * 1024 + mulQ14(yawRate, io.sp);   // * 1024: a left shift of a negative value is undefined
+    const int32_t pitchRate = (fxMulSS(w[1], io.cr) - fxMulSS(w[2], io.sr)) >> 4;
+    state[0] += (uint32_t)fxMulGainInline(rollRate, rateGain);
+    state[1] += (uint32_t)fxMulGainInline(pitchRate, rateGain);
+    state[2] += (uint32_t)fxMulGainInline(yawRate, rateGain);
+}
+
+}  // namespace
+
+#ifdef __AVR__
+// kinematicsC in assembly for a rate gain mant / 2^(16 + s2), s2 = 1..16
+// (every sample period and gyro range but the slowest rates: 1 kHz at
+// +-250 deg/s is s2 = 3), the same bits. state: roll_, pitch_, yaw_ (2^32
+// per turn), the gain mantissa (offset 12) and s2 (offset 14). A naked
+// function with fixed registers: the C form spilled most of its values to
+// a stack frame.
+//
+// Subroutines (all leave r1 = 0):
+//  ek_interp  Z = table, r25 = entry i, r24 = fraction f in 1/256:
+//             r25:r24 = s0 + ((s1 - s0) f + 128) >> 8 (fxMulHi8 of
+//             fixed_mul.h); clobbers r18-r23, Z.
+//  ek_qsin    r25:r24 = x in [0, 16384]: fxQuarterSin(x) (Q15): entry
+//             x >> 7 and 2 (x & 127) from one LSL/ROL.
+//  ek_sincos  r25:r24 = binary angle: r15:r14 = sin, r13:r12 = cos in Q14,
+//             as sinCosQ14 (quadrant from bits 15..14, the magnitudes
+//             halved with the rounding of q14FromMag); clobbers r10, r11.
+//  ek_mulss   r23:r22 x r21:r20 signed -> r27..r24 (fxMulSS); clobbers r19.
+//  ek_mul32   a = r25..r22 (signed) x m = r21:r20 (unsigned): bytes 1..5
+//             of the 48-bit product in r11 (byte 1), r15..r12 (bytes
+//             5..2), r10 = 0. Byte 0 is not formed: it never carries. Eight
+//             MULs of the unsigned bytes, then m 2^32 off for a negative a.
+//  ek_gain    the same, then round(bytes 5..2 / 2^s2) (s2 in r19): the
+//             shift leaves the last bit out in C, which is added back
+//             (fxMulGainShr); the result is added to the 32-bit word at X,
+//             X advances by 4.
+extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_kinematics(uint32_t *, EstKinIO *)
+{
+    __asm__ volatile(
+        "push r2\n\t" "push r3\n\t" "push r4\n\t" "push r5\n\t"
+        "push r6\n\t" "push r7\n\t" "push r8\n\t" "push r9\n\t"
+        "push r10\n\t" "push r11\n\t" "push r12\n\t" "push r13\n\t"
+        "push r14\n\t" "push r15\n\t" "push r16\n\t" "push r17\n\t"
+        "push r28\n\t" "push r29\n\t"
+        "movw r16, r24\n\t"              // state
+        "movw r28, r22\n\t"              // Y = io
+        "movw r30, r16\n\t"
+        "ldd  r24, Z+2\n\t"              // roll, 16-bit binary angle
+        "ldd  r25, Z+3\n\t"
+        "rcall .Lek_sincos\n\t"
+        "std  Y+6, r14\n\t"              // sr
+        "std  Y+7, r15\n\t"
+        "std  Y+8, r12\n\t"              // cr
+        "std  Y+9, r13\n\t"
+        "movw r30, r16\n\t"
+        "ldd  r24, Z+6\n\t"              // pitch
+        "ldd  r25, Z+7\n\t"
+        "rcall .Lek_sincos\n\t"
+        "std  Y+10, r14\n\t"             // sp
+        "std  Y+11, r15\n\t"
+        "std  Y+12, r12\n\t"             // cp
+        "std  Y+13, r13\n\t"
+        // sec |pitch|: entry |p| >> 6 and fraction 4 (|p| & 63) from two
+        // LSL/ROL pairs; |p| >= 16384 (90 deg, or -180 deg: unsigned
+        // 32768) takes the last entry, as secQ12.
+        "movw r30, r16\n\t"
+        "ldd  r24, Z+6\n\t"
+        "ldd  r25, Z+7\n\t"
+        "sbrs r25, 7\n\t"
+        "rjmp 1f\n\t"
+        "neg  r25\n\t"
+        "neg  r24\n\t"
+        "sbc  r25, r1\n"
+        "1:\n\t"
+        "cpi  r25, 0x40\n\t"
+        "brsh 2f\n\t"
+        "lsl  r24\n\t"
+        "rol  r25\n\t"
+        "lsl  r24\n\t"
+        "rol  r25\n\t"
+        "ldi  r30, lo8(kSecQ12)\n\t"
+        "ldi  r31, hi8(kSecQ12)\n\t"
+        "rcall .Lek_interp\n\t"
+        "rjmp 3f\n"
+        "2:\n\t"
+        "ldi  r30, lo8(kSecQ12+512)\n\t"
+        "ldi  r31, hi8(kSecQ12+512)\n\t"
+        "lpm  r24, Z+\n\t"
+        "lpm  r25, Z\n"
+        "3:\n\t"
+        "std  Y+14, r24\n\t"
+        "std  Y+15, r25\n\t"
+        // t = q sr + r cr -> r5..r2
+        "ldd  r22, Y+2\n\t"
+        "ldd  r23, Y+3\n\t"
+        "ldd  r20, Y+6\n\t"
+        "ldd  r21, Y+7\n\t"
+        "rcall .Lek_mulss\n\t"
+        "movw r2, r24\n\t"
+        "movw r4, r26\n\t"
+        "ldd  r22, Y+4\n\t"
+        "ldd  r23, Y+5\n\t"
+        "ldd  r20, Y+8\n\t"
+        "ldd  r21, Y+9\n\t"
+        "rcall .Lek_mulss\n\t"
+        "add  r2, r24\n\t"
+        "adc  r3, r25\n\t"
+        "adc  r4, r26\n\t"
+        "adc  r5, r27\n\t"
+        // pitch rate = (q cr - r sr) >> 4 -> r9..r6 (cr still in r21:r20)
+        "ldd  r22, Y+2\n\t"
+        "ldd  r23, Y+3\n\t"
+        "rcall .Lek_mulss\n\t"
+        "movw r6, r24\n\t"
+        "movw r8, r26\n\t"
+        "ldd  r22, Y+4\n\t"
+        "ldd  r23, Y+5\n\t"
+        "ldd  r20, Y+6\n\t"
+        "ldd  r21, Y+7\n\t"
+        "rcall .Lek_mulss\n\t"
+        "sub  r6, r24\n\t"
+        "sbc  r7, r25\n\t"
+        "sbc  r8, r26\n\t"
+        "sbc  r9, r27\n\t"
+        "ldi  r18, 4\n"
+        "4:\n\t"
+        "asr  r9\n\t"
+        "ror  r8\n\t"
+        "ror  r7\n\t"
+        "ror  r6\n\t"
+        "dec  r18\n\t"
+        "brne 4b\n\t"
+        // yaw rate = floor((t sec + 2^15) / 2^16) -> r5..r2: the carry of
+        // the half is bit 15 of the product, bit 7 of byte 1.
+        "movw r22, r2\n\t"
+        "movw r24, r4\n\t"
+        "ldd  r20, Y+14\n\t"
+        "ldd  r21, Y+15\n\t"
+        "rcall .Lek_mul32\n\t"
+        "lsl  r11\n\t"
+        "adc  r12, r10\n\t"
+        "adc  r13, r10\n\t"
+        "adc  r14, r10\n\t"
+        "adc  r15, r10\n\t"
+        "movw r2, r12\n\t"
+        "movw r4, r14\n\t"
+        // roll rate = p 1024 + floor((yaw rate sp + 2^13) / 2^14) -> r15..r12.
+        // A negative sp: the unsigned product less yaw rate 2^16.
+        "movw r22, r2\n\t"
+        "movw r24, r4\n\t"
+        "ldd  r20, Y+10\n\t"
+        "ldd  r21, Y+11\n\t"
+        "rcall .Lek_mul32\n\t"
+        "sbrs r21, 7\n\t"
+        "rjmp 5f\n\t"
+        "sub  r12, r22\n\t"
+        "sbc  r13, r23\n\t"
+        "sbc  r14, r24\n\t"
+        "sbc  r15, r25\n"
+        "5:\n\t"
+        "ldi  r18, 0x20\n\t"             // + 2^13 (byte 0 cannot carry into bit 13)
+        "add  r11, r18\n\t"
+        "adc  r12, r10\n\t"
+        "adc  r13, r10\n\t"
+        "adc  r14, r10\n\t"
+        "adc  r15, r10\n\t"
+        "lsl  r11\n\t"                   // bits 45..14: two left shifts of bytes 5..1
+        "rol  r12\n\t"
+        "rol  r13\n\t"
+        "rol  r14\n\t"
+        "rol  r15\n\t"
+        "lsl  r11\n\t"
+        "rol  r12\n\t"
+        "rol  r13\n\t"
+        "rol  r14\n\t"
+        "rol  r15\n\t"
+        "ldd  r22, Y+0\n\t"              // p 1024 = (4 p, 24 bits) << 8
+        "ldd  r23, Y+1\n\t"
+        "clr  r24\n\t"
+        "sbrc r23, 7\n\t"
+        "com  r24\n\t"
+        "lsl  r22\n\t"
+        "rol  r23\n\t"
+        "rol  r24\n\t"
+        "lsl  r22\n\t"
+        "rol  r23\n\t"
+        "rol  r24\n\t"
+        "add  r13, r22\n\t"
+        "adc  r14, r23\n\t"
+        "adc  r15, r24\n\t"
+        // roll, pitch, yaw += rate x gain, in that order (X walks them).
+        "movw r26, r16\n\t"
+        "movw r30, r16\n\t"
+        "ldd  r20, Z+12\n\t"
+        "ldd  r21, Z+13\n\t"
+        "ldd  r19, Z+14\n\t"
+        "movw r22, r12\n\t"
+        "movw r24, r14\n\t"
+        "rcall .Lek_gain\n\t"
+        "movw r22, r6\n\t"
+        "movw r24, r8\n\t"
+        "rcall .Lek_gain\n\t"
+        "movw r22, r2\n\t"
+        "movw r24, r4\n\t"
+        "rcall .Lek_gain\n\t"
+        "pop  r29\n\t" "pop  r28\n\t" "pop  r17\n\t" "pop  r16\n\t"
+        "pop  r15\n\t" "pop  r14\n\t" "pop  r13\n\t" "pop  r12\n\t"
+        "pop  r11\n\t" "pop  r10\n\t" "pop  r9\n\t" "pop  r8\n\t"
+        "pop  r7\n\t" "pop  r6\n\t" "pop  r5\n\t" "pop  r4\n\t"
+        "pop  r3\n\t" "pop  r2\n\t"
+        "ret\n"
+
+        ".Lek_interp:\n\t"
+        "add  r30, r25\n\t"
+        "adc  r31, r1\n\t"
+        "add  r30, r25\n\t"
+        "adc  r31, r1\n\t"
+        "lpm  r18, Z+\n\t"               // s0
+        "lpm  r19, Z+\n\t"
+        "lpm  r20, Z+\n\t"               // s1
+        "lpm  r21, Z\n\t"
+        "sub  r20, r18\n\t"
+        "sbc  r21, r19\n\t"
+        "mul  r20, r24\n\t"
+        "lsl  r0\n\t"                    // C: the rounding bit
+        "mov  r22, r1\n\t"
+        "clr  r23\n\t"                   // EOR leaves C
+        "adc  r22, r23\n\t"
+        "adc  r23, r23\n\t"
+        "mul  r21, r24\n\t"
+        "add  r22, r0\n\t"
+        "adc  r23, r1\n\t"
+        "clr  r1\n\t"
+        "add  r22, r18\n\t"
+        "adc  r23, r19\n\t"
+        "movw r24, r22\n\t"
+        "ret\n"
+
+        ".Lek_qsin:\n\t"
+        "lsl  r24\n\t"
+        "rol  r25\n\t"
+        "ldi  r30, lo8(fx_sin_table)\n\t"
+        "ldi  r31, hi8(fx_sin_table)\n\t"
+        "rjmp .Lek_interp\n"
+
+        ".Lek_sincos:\n\t"
+        "mov  r11, r25\n\t"              // quadrant in bits 7..6
+        "andi r25, 0x3F\n\t"
+        "ldi  r22, 0\n\t"                // 16384 - x
+        "ldi  r23, 0x40\n\t"
+        "sub  r22, r24\n\t"
+        "sbc  r23, r25\n\t"
+        "movw r12, r22\n\t"
+        "rcall .Lek_qsin\n\t"            // sin x
+        "movw r14, r24\n\t"
+        "movw r24, r12\n\t"
+        "rcall .Lek_qsin\n\t"            // cos x
+        "movw r12, r24\n\t"
+        "sbrs r11, 6\n\t"                // odd quadrant: swap
+        "rjmp 1f\n\t"
+        "movw r12, r14\n\t"
+        "movw r14, r24\n"
+        "1:\n\t"
+        "mov  r10, r11\n\t"              // bit 7: cos negative (bit 7 xor bit 6)
+        "lsl  r10\n\t"
+        "eor  r10, r11\n\t"
+        "lsr  r15\n\t"                   // sin: m >> 1, C = m & 1
+        "ror  r14\n\t"
+        "sbrs r11, 7\n\t"
+        "rjmp 2f\n\t"
+        "neg  r15\n\t"                   // -(m >> 1)
+        "neg  r14\n\t"
+        "sbc  r15, r1\n\t"
+        "rjmp 3f\n"
+        "2:\n\t"
+        "adc  r14, r1\n\t"               // (m + 1) >> 1
+        "adc  r15, r1\n"
+        "3:\n\t"
+        "lsr  r13\n\t"
+        "ror  r12\n\t"
+        "sbrs r10, 7\n\t"
+        "rjmp 4f\n\t"
+        "neg  r13\n\t"
+        "neg  r12\n\t"
+        "sbc  r13, r1\n\t"
+        "ret\n"
+        "4:\n\t"
+        "adc  r12, r1\n\t"
+        "adc  r13, r1\n\t"
+        "ret\n"
+
+        ".Lek_mulss:\n\t"
+        "clr  r19\n\t"
+        "mul  r22, r20\n\t"
+        "movw r24, r0\n\t"
+        "muls r23, r21\n\t"
+        "movw r26, r0\n\t"
+        "mulsu r23, r20\n\t"
+        "sbc  r27, r19\n\t"
+        "add  r25, r0\n\t"
+        "adc  r26, r1\n\t"
+        "adc  r27, r19\n\t"
+        "mulsu r21, r22\n\t"
+        "sbc  r27, r19\n\t"
+        "add  r25, r0\n\t"
+        "adc  r26, r1\n\t"
+        "adc  r27, r19\n\t"
+        "clr  r1\n\t"
+        "ret\n"
+
+        ".Lek_mul32:\n\t"
+        "clr  r10\n\t"
+        "mul  r22, r20\n\t"              // a0 m0: byte 1
+        "mov  r11, r1\n\t"
+        "mul  r23, r21\n\t"              // a1 m1: bytes 2-3
+        "movw r12, r0\n\t"
+        "mul  r25, r21\n\t"              // a3 m1: bytes 4-5
+        "movw r14, r0\n\t"
+        "mul  r22, r21\n\t"              // a0 m1: bytes 1-2
+        "add  r11, r0\n\t"
+        "adc  r12, r1\n\t"
+        "adc  r13, r10\n\t"
+        "adc  r14, r10\n\t"
+        "adc  r15, r10\n\t"
+        "mul  r23, r20\n\t"              // a1 m0: bytes 1-2
+        "add  r11, r0\n\t"
+        "adc  r12, r1\n\t"
+        "adc  r13, r10\n\t"
+        "adc  r14, r10\n\t"
+        "adc  r15, r10\n\t"
+        "mul  r24, r20\n\t"              // a2 m0: bytes 2-3
+        "add  r12, r0\n\t"
+        "adc  r13, r1\n\t"
+        "adc  r14, r10\n\t"
+        "adc  r15, r10\n\t"
+        "mul  r24, r21\n\t"              // a2 m1: bytes 3-4
+        "add  r13, r0\n\t"
+        "adc  r14, r1\n\t"
+        "adc  r15, r10\n\t"
+        "mul  r25, r20\n\t"              // a3 m0: bytes 3-4
+        "add  r13, r0\n\t"
+        "adc  r14, r1\n\t"
+        "adc  r15, r10\n\t"
+        "clr  r1\n\t"
+        "sbrs r25, 7\n\t"                // signed a: less m 2^32
+        "ret\n\t"
+        "sub  r14, r20\n\t"
+        "sbc  r15, r21\n\t"
+        "ret\n"
+
+        ".Lek_gain:\n\t"
+        "rcall .Lek_mul32\n\t"
+        "mov  r18, r19\n"
+        "1:\n\t"
+        "asr  r15\n\t"
+        "ror  r14\n\t"
+        "ror  r13\n\t"
+        "ror  r12\n\t"
+        "dec  r18\n\t"                   // DEC leaves C
+        "brne 1b\n\t"
+        "adc  r12, r10\n\t"
+        "adc  r13, r10\n\t"
+        "adc  r14, r10\n\t"
+        "adc  r15, r10\n\t"
+        "ld   r18, X\n\t"
+        "add  r18, r12\n\t"
+        "st   X+, r18\n\t"
+        "ld   r18, X\n\t"
+        "adc  r18, r13\n\t"
+        "st   X+, r18\n\t"
+        "ld   r18, X\n\t"
+        "adc  r18, r14\n\t"
+        "st   X+, r18\n\t"
+        "ld   r18, X\n\t"
+        "adc  r18, r15\n\t"
+        "st   X+, r18\n\t"
+        "ret\n\t");
+}
+#endif
+
+
 AngleEstimator::AngleEstimator()
     : rejectCounts_(0), rejectSamples_(0), holdSamples_(0), stillGyro_(0), stillAccel_(0), stillSamples_(0),
-      biasShift_(0), roll_(0), pitch_(0), yaw_(0), rejectCount_(0), holdCount_(0), stillCount_(0),
+      biasShift_(0), roll_(0), pitch_(0), yaw_(0), rateMant_(0), rateS2_(0), rejectCount_(0), holdCount_(0), stillCount_(0),
       phase_(0), biasAxis_(0), flags_(EST_INITIALISING)
 {
     rateGain_.mant = 0;
@@ -172,6 +588,9 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
         return EstStatus::BadArgument;
     }
     rateGain_ = rate;
+    // The assembly kinematics takes shifts 17..32 (fxMulGainShr's range).
+    rateMant_ = rate.mant;
+    rateS2_ = (rate.shift > 16 && rate.shift <= 32) ? (uint8_t)(rate.shift - 16) : 0;
     // Twice k: roll and pitch are corrected on alternate samples (update()).
     errGain_ = err;
     errGain_.shift = (uint8_t)(err.shift - 1);
@@ -265,7 +684,8 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     // 16-bit values for 16x16-bit products and their mean still has the
     // bias removed exactly (a rounded bias would leave up to half a count:
     // 0.23 deg/min of yaw drift at +-250 deg/s).
-    int16_t w[3];
+    EstKinIO io;
+    int16_t *const w = io.w;
     BiasStep *bs = biasStep_;
     for (uint8_t i = 0; i < 3; ++i, ++bs) {
         const int16_t gi = g[i];
@@ -290,30 +710,27 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
         w[i] = v;
     }
 
-    // Trigonometry of the current estimate (16-bit angles: 0.0055 deg).
-    q14_t sr, cr, sp, cp;
-    sinCosQ14(roll(), sr, cr);
-    sinCosQ14(pitch(), sp, cp);        // cp >= 0: |pitch| <= 90 deg
-    const bangle_t p16 = pitch();
+    // Steps 1-3 (kinematicsC): trigonometry of the current estimate
+    // (16-bit angles: 0.0055 deg), body rates to Euler-angle rates,
+    // integrated.
+    const bangle_t p16 = pitch();   // before the step: the secant's angle
     if (p16 > GIMBAL_LIMIT || p16 < -GIMBAL_LIMIT) flags |= EST_GIMBAL;
-    const uint16_t sec = secQ12(p16);  // sec(pitch) in Q12, clamped at 85 deg
-
-    // Euler-angle kinematics of R = Rz(yaw) Ry(pitch) Rx(roll):
-    //   yaw'   = (q sin roll + r cos roll) / cos pitch
-    //   roll'  = p + sin pitch * yaw'
-    //   pitch' = q cos roll - r sin roll
-    // Rates in Q10 counts (1/1024 count): the secant reaches 11.5, so Q14
-    // would overflow an int32 near the gimbal point at full-scale rates.
-    // t = q sin roll + r cos roll, an exact 16x16-bit sum in Q14.
-    const int32_t t = fxMulSS(w[1], sr) + fxMulSS(w[2], cr);
-    // yaw' = t sec: Q14 x Q12 / 2^16 = Q10.
-    const int32_t yawRate = mulSec(t, sec);
-    const int32_t rollRate = (int32_t)w[0] * 1024 + mulQ14(yawRate, sp);   // * 1024: a left shift of a negative value is undefined
-    const int32_t pitchRate = (fxMulSS(w[1], cr) - fxMulSS(w[2], sr)) >> 4;
-
-    roll_ += (uint32_t)fxMulGainInline(rollRate, rateGain_);
-    pitch_ += (uint32_t)fxMulGainInline(pitchRate, rateGain_);
-    yaw_ += (uint32_t)fxMulGainInline(yawRate, rateGain_);
+#ifdef __AVR__
+    static_assert(offsetof(AngleEstimator, pitch_) == offsetof(AngleEstimator, roll_) + 4 &&
+                      offsetof(AngleEstimator, yaw_) == offsetof(AngleEstimator, roll_) + 8 &&
+                      offsetof(AngleEstimator, rateMant_) == offsetof(AngleEstimator, roll_) + 12 &&
+                      offsetof(AngleEstimator, rateS2_) == offsetof(AngleEstimator, roll_) + 14,
+                  "est_kinematics offsets");
+    static_assert(offsetof(EstKinIO, sr) == 6 && offsetof(EstKinIO, sec) == 14, "EstKinIO layout");
+    if (rateS2_) {
+        est_kinematics(&roll_, &io);
+    } else
+#endif
+    {
+        kinematicsC(&roll_, io, rateGain_);
+    }
+    const q14_t sr = io.sr, cr = io.cr, sp = io.sp, cp = io.cp;
+    const uint16_t sec = io.sec;
     // Pitch past +-90 deg: the same attitude is (roll + 180, 180 - pitch,
     // yaw + 180) with |pitch| <= 90 deg.
     if ((int32_t)pitch_ > (int32_t)kAngle90 || (int32_t)pitch_ < -(int32_t)kAngle90) {

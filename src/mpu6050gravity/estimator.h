@@ -139,8 +139,12 @@ private:
     uint16_t stillSamples_;
     uint8_t biasShift_;      // EMA of the bias: 2^-biasShift per update, one axis per still sample (0: off)
 
-    // State.
+    // State. roll_, pitch_, yaw_, rateMant_, rateS2_ in this order, side by
+    // side: the assembly kinematics of estimator.cpp reads and updates them
+    // through one pointer at fixed offsets (0, 4, 8, 12, 14; checked there).
     uint32_t roll_, pitch_, yaw_;   // 2^32 per turn
+    uint16_t rateMant_;             // rateGain_.mant ...
+    uint8_t rateS2_;                // ... and its shift - 16 when that is 1..16 (the assembly's case), else 0
     int32_t bias_q16_[3];           // gyro bias, 1/65536 count
     // The bias per axis as the per-sample step uses it, side by side so that
     // one pointer walks all three axes.
