@@ -132,13 +132,14 @@ int32_t scaleSetting(uint32_t value, uint32_t lsb, uint32_t divisor)
 
 // The per-sample kinematics of update(), steps 1 to 3 below: sin and cos
 // of roll and pitch, the secant of pitch, the Euler-angle rates and their
-// integration into roll_, pitch_, yaw_. The rates w go in, the trigonometry
-// comes back for the tilt correction. Layout fixed: the assembly uses these
-// offsets (w 0, sr 6, cr 8, sp 10, cp 12, sec 14).
+// integration into roll_, pitch_, yaw_. The trigonometry, the rates and
+// the first flags come back for the tilt correction and the stillness test. Layout fixed: the assembly uses these
+// offsets (w 0, sr 6, cr 8, sp 10, cp 12, sec 14, flags 16).
 struct EstKinIO {
     int16_t w[3];              // body rates p, q, r, counts, bias removed
     q14_t sr, cr, sp, cp;      // sin, cos of roll and pitch, Q14
     uint16_t sec;              // sec(pitch), Q12, clamped at 85 deg
+    uint8_t flags;             // EST_GYRO_SATURATED, EST_GIMBAL (pitch before the step)
 };
 
 namespace {
@@ -175,11 +176,17 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 // kinematicsC in assembly for a rate gain mant / 2^(16 + s2), s2 = 1..16
 // (every sample period and gyro range but the slowest rates: 1 kHz at
 // +-250 deg/s is s2 = 3), the same bits. state: roll_, pitch_, yaw_ (2^32
-// per turn), the gain mantissa (offset 12) and s2 (offset 14). A naked
+// per turn), the gain mantissa (offset 12) and s2 (offset 14); g the raw
+// gyro counts; bias the three BiasStep records (whole, frac, acc): the
+// body rates of update() (bias removed with the sigma-delta carry, clamped
+// to +-INT16_MAX) go to io->w, the saturation and gimbal flags to
+// io->flags. A naked
 // function with fixed registers: the C form spilled most of its values to
 // a stack frame.
 //
 // Subroutines (all leave r1 = 0):
+//  ek_rate    X = g, Z = a BiasStep: r25:r24 = the body rate, both
+//             advanced; EST_GYRO_SATURATED into r2; clobbers r18-r23.
 //  ek_interp  Z = table, r25 = entry i, r24 = fraction f in 1/256:
 //             r25:r24 = s0 + ((s1 - s0) f + 128) >> 8 (fxMulHi8 of
 //             fixed_mul.h); clobbers r18-r23, Z.
@@ -197,7 +204,7 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 //             shift leaves the last bit out in C, which is added back
 //             (fxMulGainShr); the result is added to the 32-bit word at X,
 //             X advances by 4.
-extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_kinematics(uint32_t *, EstKinIO *)
+extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_kinematics(uint32_t *, EstKinIO *, const int16_t *, void *)
 {
     __asm__ volatile(
         "push r2\n\t" "push r3\n\t" "push r4\n\t" "push r5\n\t"
@@ -207,6 +214,18 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_k
         "push r28\n\t" "push r29\n\t"
         "movw r16, r24\n\t"              // state
         "movw r28, r22\n\t"              // Y = io
+        "movw r26, r20\n\t"              // X = g
+        "movw r30, r18\n\t"              // Z = the bias steps
+        "clr  r2\n\t"                    // flags
+        "rcall .Lek_rate\n\t"
+        "std  Y+0, r24\n\t"
+        "std  Y+1, r25\n\t"
+        "rcall .Lek_rate\n\t"
+        "std  Y+2, r24\n\t"
+        "std  Y+3, r25\n\t"
+        "rcall .Lek_rate\n\t"
+        "std  Y+4, r24\n\t"
+        "std  Y+5, r25\n\t"
         "movw r30, r16\n\t"
         "ldd  r24, Z+2\n\t"              // roll, 16-bit binary angle
         "ldd  r25, Z+3\n\t"
@@ -235,6 +254,14 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_k
         "neg  r24\n\t"
         "sbc  r25, r1\n"
         "1:\n\t"
+        "cpi  r24, 0x73\n\t"            // |p| > GIMBAL_LIMIT = 15474 = 0x3C72
+        "ldi  r18, 0x3C\n\t"
+        "cpc  r25, r18\n\t"
+        "brlo 6f\n\t"
+        "ldi  r18, 0x08\n\t"            // EST_GIMBAL
+        "or   r2, r18\n"
+        "6:\n\t"
+        "std  Y+16, r2\n\t"
         "cpi  r25, 0x40\n\t"
         "brsh 2f\n\t"
         "lsl  r24\n\t"
@@ -371,6 +398,52 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_k
         "pop  r11\n\t" "pop  r10\n\t" "pop  r9\n\t" "pop  r8\n\t"
         "pop  r7\n\t" "pop  r6\n\t" "pop  r5\n\t" "pop  r4\n\t"
         "pop  r3\n\t" "pop  r2\n\t"
+        "ret\n"
+
+        ".Lek_rate:\n\t"
+        "ld   r24, X+\n\t"               // g
+        "ld   r25, X+\n\t"
+        "movw r18, r24\n\t"              // g + 32767 >= 65534: saturated
+        "subi r18, 0x01\n\t"
+        "sbci r19, 0x80\n\t"
+        "subi r18, 0xFE\n\t"
+        "sbci r19, 0xFF\n\t"
+        "brcs 1f\n\t"
+        "ldi  r18, 0x20\n\t"            // EST_GYRO_SATURATED
+        "or   r2, r18\n"
+        "1:\n\t"
+        "ld   r20, Z+\n\t"               // whole
+        "ld   r21, Z+\n\t"
+        "ld   r22, Z+\n\t"               // frac
+        "ld   r23, Z\n\t"                // acc
+        "clr  r19\n\t"
+        "add  r23, r22\n\t"              // acc += frac; the carry subtracts a count
+        "rol  r19\n\t"
+        "st   Z+, r23\n\t"
+        "sub  r24, r20\n\t"              // g - whole
+        "sbc  r25, r21\n\t"
+        "brvs 3f\n\t"
+        "sbrs r19, 0\n\t"
+        "rjmp 2f\n\t"
+        "subi r24, 1\n\t"
+        "sbci r25, 0\n\t"
+        "brvs 4f\n"                      // from INT16_MIN
+        "2:\n\t"
+        "cpi  r24, 0\n\t"                // INT16_MIN -> -INT16_MAX
+        "ldi  r18, 0x80\n\t"
+        "cpc  r25, r18\n\t"
+        "brne 5f\n"
+        "4:\n\t"
+        "ldi  r24, 0x01\n\t"
+        "ldi  r25, 0x80\n\t"
+        "ret\n"
+        "3:\n\t"                        // wrapped: clamp on the side of g (N is the wrong sign)
+        "ldi  r24, 0xFF\n\t"
+        "ldi  r25, 0x7F\n\t"
+        "brmi 5f\n\t"
+        "ldi  r24, 0x01\n\t"
+        "ldi  r25, 0x80\n"
+        "5:\n\t"
         "ret\n"
 
         ".Lek_interp:\n\t"
@@ -676,59 +749,62 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
         flags_ = 0;
         return flags_;
     }
-    uint8_t flags = 0;
-
-    // Body rates p, q, r in counts. The bias is known to 1/65536 count;
-    // its fraction is carried by a first-order sigma-delta (the remainder
-    // accumulates and adds one count when it reaches one), so the rates are
-    // 16-bit values for 16x16-bit products and their mean still has the
-    // bias removed exactly (a rounded bias would leave up to half a count:
-    // 0.23 deg/min of yaw drift at +-250 deg/s).
     EstKinIO io;
-    int16_t *const w = io.w;
-    BiasStep *bs = biasStep_;
-    for (uint8_t i = 0; i < 3; ++i, ++bs) {
-        const int16_t gi = g[i];
-        // g = INT16_MAX or INT16_MIN: one unsigned compare (g + 32767
-        // wraps to 65534 or 65535 just for those two).
-        if ((uint16_t)((uint16_t)gi + 32767u) >= 65534u) flags |= EST_GYRO_SATURATED;
-        // bias = whole + frac / 256 counts (from the tracked 1/65536-count
-        // bias, split when it changes): the fraction is accumulated and
-        // subtracts one more count at each carry.
-        const uint16_t acc = (uint16_t)(bs->acc + bs->frac);
-        bs->acc = (uint8_t)acc;
-        // g - whole - carry clamped to [-INT16_MAX, INT16_MAX], in 16-bit
-        // steps: a wrapped difference lies beyond the range on its own side,
-        // so the clamp takes the side of the operands.
-        int16_t v;
-        if (__builtin_sub_overflow(gi, bs->whole, &v)) {
-            v = gi < 0 ? (int16_t)-INT16_MAX : INT16_MAX;
-        } else {
-            if (acc >> 8) v = v == INT16_MIN ? (int16_t)-INT16_MAX : (int16_t)(v - 1);
-            if (v == INT16_MIN) v = (int16_t)-INT16_MAX;
-        }
-        w[i] = v;
-    }
-
-    // Steps 1-3 (kinematicsC): trigonometry of the current estimate
-    // (16-bit angles: 0.0055 deg), body rates to Euler-angle rates,
-    // integrated.
-    const bangle_t p16 = pitch();   // before the step: the secant's angle
-    if (p16 > GIMBAL_LIMIT || p16 < -GIMBAL_LIMIT) flags |= EST_GIMBAL;
+    static_assert(offsetof(EstKinIO, sr) == 6 && offsetof(EstKinIO, sec) == 14 && offsetof(EstKinIO, flags) == 16,
+                  "EstKinIO layout");
+    static_assert(sizeof(BiasStep) == 4, "BiasStep layout");
 #ifdef __AVR__
     static_assert(offsetof(AngleEstimator, pitch_) == offsetof(AngleEstimator, roll_) + 4 &&
                       offsetof(AngleEstimator, yaw_) == offsetof(AngleEstimator, roll_) + 8 &&
                       offsetof(AngleEstimator, rateMant_) == offsetof(AngleEstimator, roll_) + 12 &&
                       offsetof(AngleEstimator, rateS2_) == offsetof(AngleEstimator, roll_) + 14,
                   "est_kinematics offsets");
-    static_assert(offsetof(EstKinIO, sr) == 6 && offsetof(EstKinIO, sec) == 14, "EstKinIO layout");
     if (rateS2_) {
-        est_kinematics(&roll_, &io);
+        est_kinematics(&roll_, &io, g, biasStep_);
     } else
 #endif
     {
+        uint8_t flags = 0;
+        // Body rates p, q, r in counts. The bias is known to 1/65536 count;
+        // its fraction is carried by a first-order sigma-delta (the remainder
+        // accumulates and adds one count when it reaches one), so the rates are
+        // 16-bit values for 16x16-bit products and their mean still has the
+        // bias removed exactly (a rounded bias would leave up to half a count:
+        // 0.23 deg/min of yaw drift at +-250 deg/s).
+        int16_t *const w = io.w;
+        BiasStep *bs = biasStep_;
+        for (uint8_t i = 0; i < 3; ++i, ++bs) {
+            const int16_t gi = g[i];
+            // g = INT16_MAX or INT16_MIN: one unsigned compare (g + 32767
+            // wraps to 65534 or 65535 just for those two).
+            if ((uint16_t)((uint16_t)gi + 32767u) >= 65534u) flags |= EST_GYRO_SATURATED;
+            // bias = whole + frac / 256 counts (from the tracked 1/65536-count
+            // bias, split when it changes): the fraction is accumulated and
+            // subtracts one more count at each carry.
+            const uint16_t acc = (uint16_t)(bs->acc + bs->frac);
+            bs->acc = (uint8_t)acc;
+            // g - whole - carry clamped to [-INT16_MAX, INT16_MAX], in 16-bit
+            // steps: a wrapped difference lies beyond the range on its own side,
+            // so the clamp takes the side of the operands.
+            int16_t v;
+            if (__builtin_sub_overflow(gi, bs->whole, &v)) {
+                v = gi < 0 ? (int16_t)-INT16_MAX : INT16_MAX;
+            } else {
+                if (acc >> 8) v = v == INT16_MIN ? (int16_t)-INT16_MAX : (int16_t)(v - 1);
+                if (v == INT16_MIN) v = (int16_t)-INT16_MAX;
+            }
+            w[i] = v;
+        }
+        // Gimbal flag from the pitch before the step (the secant's angle).
+        const bangle_t p16 = pitch();
+        if (p16 > GIMBAL_LIMIT || p16 < -GIMBAL_LIMIT) flags |= EST_GIMBAL;
+        io.flags = flags;
+        // Steps 1-3: trigonometry of the current estimate (16-bit angles:
+        // 0.0055 deg), body rates to Euler-angle rates, integrated.
         kinematicsC(&roll_, io, rateGain_);
     }
+    uint8_t flags = io.flags;
+    const int16_t *const w = io.w;
     const q14_t sr = io.sr, cr = io.cr, sp = io.sp, cp = io.cp;
     const uint16_t sec = io.sec;
     // Pitch past +-90 deg: the same attitude is (roll + 180, 180 - pitch,
