@@ -134,12 +134,14 @@ int32_t scaleSetting(uint32_t value, uint32_t lsb, uint32_t divisor)
 // of roll and pitch, the secant of pitch, the Euler-angle rates and their
 // integration into roll_, pitch_, yaw_. The trigonometry, the rates and
 // the first flags come back for the tilt correction and the stillness test. Layout fixed: the assembly uses these
-// offsets (w 0, sr 6, cr 8, sp 10, cp 12, sec 14, flags 16).
+// offsets (w 0, sr 6, cr 8, sp 10, cp 12, sec 14, flags 16, use 17, a 18).
 struct EstKinIO {
     int16_t w[3];              // body rates p, q, r, counts, bias removed
     q14_t sr, cr, sp, cp;      // sin, cos of roll and pitch, Q14
     uint16_t sec;              // sec(pitch), Q12, clamped at 85 deg
     uint8_t flags;             // EST_GYRO_SATURATED, EST_GIMBAL (pitch before the step)
+    uint8_t use;               // in: 1 = correct the tilt from the accelerometer
+    const int16_t *a;          // in: the accelerometer reading
 };
 
 namespace {
@@ -204,7 +206,7 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 //             shift leaves the last bit out in C, which is added back
 //             (fxMulGainShr); the result is added to the 32-bit word at X,
 //             X advances by 4.
-extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_kinematics(uint32_t *, EstKinIO *, const int16_t *, void *)
+extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_step(uint32_t *, EstKinIO *, const int16_t *, void *)
 {
     __asm__ volatile(
         "push r2\n\t" "push r3\n\t" "push r4\n\t" "push r5\n\t"
@@ -393,6 +395,182 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_k
         "movw r22, r2\n\t"
         "movw r24, r4\n\t"
         "rcall .Lek_gain\n\t"
+        // Pitch past +-90 deg: pitch = 2^31 - pitch, roll and yaw + 2^31.
+        "movw r30, r16\n\t"
+        "ldd  r22, Z+4\n\t"
+        "ldd  r23, Z+5\n\t"
+        "ldd  r24, Z+6\n\t"
+        "ldd  r25, Z+7\n\t"
+        "ldi  r19, 0x40\n\t"            // 2^30 - pitch < 0: above +90 deg
+        "cp   r1, r22\n\t"
+        "cpc  r1, r23\n\t"
+        "cpc  r1, r24\n\t"
+        "cpc  r19, r25\n\t"
+        "brlt 1f\n\t"
+        "ldi  r19, 0xC0\n\t"            // pitch - (-2^30) < 0: below -90 deg
+        "cp   r22, r1\n\t"
+        "cpc  r23, r1\n\t"
+        "cpc  r24, r1\n\t"
+        "cpc  r25, r19\n\t"
+        "brge 2f\n"
+        "1:\n\t"
+        "com  r25\n\t"
+        "com  r24\n\t"
+        "com  r23\n\t"
+        "neg  r22\n\t"
+        "sbci r23, 0xFF\n\t"
+        "sbci r24, 0xFF\n\t"
+        "sbci r25, 0xFF\n\t"
+        "subi r25, 0x80\n\t"
+        "std  Z+4, r22\n\t"
+        "std  Z+5, r23\n\t"
+        "std  Z+6, r24\n\t"
+        "std  Z+7, r25\n\t"
+        "ldd  r18, Z+3\n\t"
+        "subi r18, 0x80\n\t"
+        "std  Z+3, r18\n\t"
+        "ldd  r18, Z+11\n\t"
+        "subi r18, 0x80\n\t"
+        "std  Z+11, r18\n"
+        "2:\n\t"
+        // Tilt correction (io->use), pitch and roll in turn (phase).
+        "ldd  r18, Y+17\n\t"
+        "tst  r18\n\t"
+        "brne 3f\n\t"
+        "rjmp .Lek_done\n"
+        "3:\n\t"
+        "ldd  r26, Y+18\n\t"             // X = a
+        "ldd  r27, Y+19\n\t"
+        "ld   r2, X+\n\t"                // a0
+        "ld   r3, X+\n\t"
+        "ld   r4, X+\n\t"                // a1
+        "ld   r5, X+\n\t"
+        "ld   r6, X+\n\t"                // a2
+        "ld   r7, X+\n\t"
+        "ldd  r20, Z+18\n\t"             // the error gain's mantissa
+        "ldd  r21, Z+19\n\t"
+        "movw r12, r20\n\t"
+        "ldd  r18, Z+17\n\t"             // phase ^= 1
+        "ldi  r19, 1\n\t"
+        "eor  r18, r19\n\t"
+        "std  Z+17, r18\n\t"
+        "sbrs r18, 0\n\t"
+        "rjmp .Lek_roll\n\t"
+        // Pitch: den = a1 sr + a2 cr (Q14 counts); only den > 0 is used.
+        "movw r22, r4\n\t"
+        "ldd  r20, Y+6\n\t"
+        "ldd  r21, Y+7\n\t"
+        "rcall .Lek_mulss\n\t"
+        "movw r8, r24\n\t"
+        "movw r10, r26\n\t"
+        "movw r22, r6\n\t"
+        "ldd  r20, Y+8\n\t"
+        "ldd  r21, Y+9\n\t"
+        "rcall .Lek_mulss\n\t"
+        "add  r8, r24\n\t"
+        "adc  r9, r25\n\t"
+        "adc  r10, r26\n\t"
+        "adc  r11, r27\n\t"
+        "brmi 5f\n\t"                   // den < 0
+        "mov  r18, r8\n\t"
+        "or   r18, r9\n\t"
+        "or   r18, r10\n\t"
+        "or   r18, r11\n\t"
+        "brne 6f\n"                      // den = 0
+        "5:\n\t"
+        "rjmp .Lek_done\n"
+        "6:\n\t"
+        // d = floor(den / 2^14) clamped to 32767: den >= 2^29 (bit 29 or
+        // 30) clamps; else bits 29..14, two left shifts and bytes 3..2.
+        "mov  r18, r11\n\t"
+        "andi r18, 0x60\n\t"
+        "brne 7f\n\t"
+        "lsl  r8\n\t"
+        "rol  r9\n\t"
+        "rol  r10\n\t"
+        "rol  r11\n\t"
+        "lsl  r8\n\t"
+        "rol  r9\n\t"
+        "rol  r10\n\t"
+        "rol  r11\n\t"
+        "movw r22, r10\n\t"
+        "rjmp 4f\n"
+        "7:\n\t"
+        "ldi  r22, 0xFF\n\t"
+        "ldi  r23, 0x7F\n"
+        "4:\n\t"
+        "ldd  r20, Y+10\n\t"             // d sp
+        "ldd  r21, Y+11\n\t"
+        "rcall .Lek_mulss\n\t"
+        "movw r8, r24\n\t"
+        "movw r10, r26\n\t"
+        "movw r22, r2\n\t"               // a0 cp
+        "ldd  r20, Y+12\n\t"
+        "ldd  r21, Y+13\n\t"
+        "rcall .Lek_mulss\n\t"
+        "add  r24, r8\n\t"               // ep = -(a0 cp + d sp)
+        "adc  r25, r9\n\t"
+        "adc  r26, r10\n\t"
+        "adc  r27, r11\n\t"
+        "clr  r22\n\t"
+        "clr  r23\n\t"
+        "movw r20, r22\n\t"
+        "sub  r22, r24\n\t"
+        "sbc  r23, r25\n\t"
+        "sbc  r20, r26\n\t"
+        "sbc  r21, r27\n\t"
+        "movw r24, r20\n\t"
+        "movw r20, r12\n\t"
+        "movw r26, r16\n\t"              // pitch += ep x the error gain
+        "adiw r26, 4\n\t"
+        "movw r30, r16\n\t"
+        "ldd  r19, Z+15\n\t"
+        "rcall .Lek_gain\n\t"
+        "rjmp .Lek_done\n"
+        ".Lek_roll:\n\t"
+        // Roll, unless pitch is beyond 80 deg (cp < cos 80 deg = 2845):
+        // er = a1 cr - a2 sr, times sec (Q12, rounded / 2^16), times the gain.
+        "ldd  r24, Y+12\n\t"
+        "ldd  r25, Y+13\n\t"
+        "cpi  r24, 0x1D\n\t"             // 2845 = 0x0B1D
+        "ldi  r18, 0x0B\n\t"
+        "cpc  r25, r18\n\t"
+        "brge 1f\n\t"
+        "rjmp .Lek_done\n"
+        "1:\n\t"
+        "movw r22, r4\n\t"
+        "ldd  r20, Y+8\n\t"
+        "ldd  r21, Y+9\n\t"
+        "rcall .Lek_mulss\n\t"
+        "movw r8, r24\n\t"
+        "movw r10, r26\n\t"
+        "movw r22, r6\n\t"
+        "ldd  r20, Y+6\n\t"
+        "ldd  r21, Y+7\n\t"
+        "rcall .Lek_mulss\n\t"
+        "sub  r8, r24\n\t"
+        "sbc  r9, r25\n\t"
+        "sbc  r10, r26\n\t"
+        "sbc  r11, r27\n\t"
+        "movw r22, r8\n\t"
+        "movw r24, r10\n\t"
+        "ldd  r20, Y+14\n\t"
+        "ldd  r21, Y+15\n\t"
+        "rcall .Lek_mul32\n\t"
+        "lsl  r11\n\t"
+        "adc  r12, r10\n\t"
+        "adc  r13, r10\n\t"
+        "adc  r14, r10\n\t"
+        "adc  r15, r10\n\t"
+        "movw r22, r12\n\t"
+        "movw r24, r14\n\t"
+        "movw r30, r16\n\t"
+        "ldd  r20, Z+18\n\t"
+        "ldd  r21, Z+19\n\t"
+        "ldd  r19, Z+16\n\t"
+        "movw r26, r16\n\t"              // roll
+        "rcall .Lek_gain\n"
+        ".Lek_done:\n\t"
         "pop  r29\n\t" "pop  r28\n\t" "pop  r17\n\t" "pop  r16\n\t"
         "pop  r15\n\t" "pop  r14\n\t" "pop  r13\n\t" "pop  r12\n\t"
         "pop  r11\n\t" "pop  r10\n\t" "pop  r9\n\t" "pop  r8\n\t"
@@ -617,8 +795,8 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_k
 
 AngleEstimator::AngleEstimator()
     : rejectCounts_(0), rejectSamples_(0), holdSamples_(0), stillGyro_(0), stillAccel_(0), stillSamples_(0),
-      biasShift_(0), roll_(0), pitch_(0), yaw_(0), rateMant_(0), rateS2_(0), rejectCount_(0), holdCount_(0), stillCount_(0),
-      phase_(0), biasAxis_(0), flags_(EST_INITIALISING)
+      biasShift_(0), roll_(0), pitch_(0), yaw_(0), rateMant_(0), rateS2_(0), errS2_(0), rollErrS2_(0), phase_(0),
+      errMant_(0), rejectCount_(0), holdCount_(0), stillCount_(0), biasAxis_(0), flags_(EST_INITIALISING)
 {
     rateGain_.mant = 0;
     rateGain_.shift = 16;
@@ -661,14 +839,21 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
         return EstStatus::BadArgument;
     }
     rateGain_ = rate;
-    // The assembly kinematics takes shifts 17..32 (fxMulGainShr's range).
-    rateMant_ = rate.mant;
-    rateS2_ = (rate.shift > 16 && rate.shift <= 32) ? (uint8_t)(rate.shift - 16) : 0;
     // Twice k: roll and pitch are corrected on alternate samples (update()).
     errGain_ = err;
     errGain_.shift = (uint8_t)(err.shift - 1);
     rollErrGain_ = err;
     rollErrGain_.shift = (uint8_t)(err.shift - 5);   // the roll error is in Q10
+    // The assembly step takes the three products as fxMulGainShr does:
+    // shifts 17..32 (every setting but the slowest rates and the fastest
+    // blends); otherwise update() runs its C form.
+    rateMant_ = rate.mant;
+    errMant_ = err.mant;
+    errS2_ = (uint8_t)(errGain_.shift - 16);
+    rollErrS2_ = (uint8_t)(rollErrGain_.shift - 16);
+    const bool asmGains = rate.shift > 16 && rate.shift <= 32 && errGain_.shift > 16 && errGain_.shift <= 32 &&
+                          rollErrGain_.shift > 16 && rollErrGain_.shift <= 32;
+    rateS2_ = asmGains ? (uint8_t)(rate.shift - 16) : 0;
 
     const uint32_t perMs = s.samplePeriod_us;   // samples = ms * 1000 / T
     rejectCounts_ = scaleSetting(s.rejectThreshold_mg, s.accelLsbPerG, 1000);
@@ -742,71 +927,52 @@ void AngleEstimator::initFromAccel(int16_t ax, int16_t ay, int16_t az)
     flags_ = (uint8_t)(flags_ & ~EST_INITIALISING);
 }
 
-uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int32_t *lin)
+// Steps 1-3 in C (the host's form, and the AVR's for gains outside the
+// assembly's range; est_step is its assembly twin): body rates, gimbal
+// flag, kinematics, the pitch wrap, the tilt correction if io.use.
+void AngleEstimator::stepC(EstKinIO &io, const int16_t g[3])
 {
-    if (flags_ & EST_INITIALISING) {
-        initFromAccel(a[0], a[1], a[2]);
-        flags_ = 0;
-        return flags_;
-    }
-    EstKinIO io;
-    static_assert(offsetof(EstKinIO, sr) == 6 && offsetof(EstKinIO, sec) == 14 && offsetof(EstKinIO, flags) == 16,
-                  "EstKinIO layout");
-    static_assert(sizeof(BiasStep) == 4, "BiasStep layout");
-#ifdef __AVR__
-    static_assert(offsetof(AngleEstimator, pitch_) == offsetof(AngleEstimator, roll_) + 4 &&
-                      offsetof(AngleEstimator, yaw_) == offsetof(AngleEstimator, roll_) + 8 &&
-                      offsetof(AngleEstimator, rateMant_) == offsetof(AngleEstimator, roll_) + 12 &&
-                      offsetof(AngleEstimator, rateS2_) == offsetof(AngleEstimator, roll_) + 14,
-                  "est_kinematics offsets");
-    if (rateS2_) {
-        est_kinematics(&roll_, &io, g, biasStep_);
-    } else
-#endif
-    {
-        uint8_t flags = 0;
-        // Body rates p, q, r in counts. The bias is known to 1/65536 count;
-        // its fraction is carried by a first-order sigma-delta (the remainder
-        // accumulates and adds one count when it reaches one), so the rates are
-        // 16-bit values for 16x16-bit products and their mean still has the
-        // bias removed exactly (a rounded bias would leave up to half a count:
-        // 0.23 deg/min of yaw drift at +-250 deg/s).
-        int16_t *const w = io.w;
-        BiasStep *bs = biasStep_;
-        for (uint8_t i = 0; i < 3; ++i, ++bs) {
-            const int16_t gi = g[i];
-            // g = INT16_MAX or INT16_MIN: one unsigned compare (g + 32767
-            // wraps to 65534 or 65535 just for those two).
-            if ((uint16_t)((uint16_t)gi + 32767u) >= 65534u) flags |= EST_GYRO_SATURATED;
-            // bias = whole + frac / 256 counts (from the tracked 1/65536-count
-            // bias, split when it changes): the fraction is accumulated and
-            // subtracts one more count at each carry.
-            const uint16_t acc = (uint16_t)(bs->acc + bs->frac);
-            bs->acc = (uint8_t)acc;
-            // g - whole - carry clamped to [-INT16_MAX, INT16_MAX], in 16-bit
-            // steps: a wrapped difference lies beyond the range on its own side,
-            // so the clamp takes the side of the operands.
-            int16_t v;
-            if (__builtin_sub_overflow(gi, bs->whole, &v)) {
-                v = gi < 0 ? (int16_t)-INT16_MAX : INT16_MAX;
-            } else {
-                if (acc >> 8) v = v == INT16_MIN ? (int16_t)-INT16_MAX : (int16_t)(v - 1);
-                if (v == INT16_MIN) v = (int16_t)-INT16_MAX;
-            }
-            w[i] = v;
+    uint8_t flags = 0;
+    // Body rates p, q, r in counts. The bias is known to 1/65536 count;
+    // its fraction is carried by a first-order sigma-delta (the remainder
+    // accumulates and adds one count when it reaches one), so the rates are
+    // 16-bit values for 16x16-bit products and their mean still has the
+    // bias removed exactly (a rounded bias would leave up to half a count:
+    // 0.23 deg/min of yaw drift at +-250 deg/s).
+    int16_t *const w = io.w;
+    BiasStep *bs = biasStep_;
+    for (uint8_t i = 0; i < 3; ++i, ++bs) {
+        const int16_t gi = g[i];
+        // g = INT16_MAX or INT16_MIN: one unsigned compare (g + 32767
+        // wraps to 65534 or 65535 just for those two).
+        if ((uint16_t)((uint16_t)gi + 32767u) >= 65534u) flags |= EST_GYRO_SATURATED;
+        // bias = whole + frac / 256 counts (from the tracked 1/65536-count
+        // bias, split when it changes): the fraction is accumulated and
+        // subtracts one more count at each carry.
+        const uint16_t acc = (uint16_t)(bs->acc + bs->frac);
+        bs->acc = (uint8_t)acc;
+        // g - whole - carry clamped to [-INT16_MAX, INT16_MAX], in 16-bit
+        // steps: a wrapped difference lies beyond the range on its own side,
+        // so the clamp takes the side of the operands.
+        int16_t v;
+        if (__builtin_sub_overflow(gi, bs->whole, &v)) {
+            v = gi < 0 ? (int16_t)-INT16_MAX : INT16_MAX;
+        } else {
+            if (acc >> 8) v = v == INT16_MIN ? (int16_t)-INT16_MAX : (int16_t)(v - 1);
+            if (v == INT16_MIN) v = (int16_t)-INT16_MAX;
         }
-        // Gimbal flag from the pitch before the step (the secant's angle).
-        const bangle_t p16 = pitch();
-        if (p16 > GIMBAL_LIMIT || p16 < -GIMBAL_LIMIT) flags |= EST_GIMBAL;
-        io.flags = flags;
-        // Steps 1-3: trigonometry of the current estimate (16-bit angles:
-        // 0.0055 deg), body rates to Euler-angle rates, integrated.
-        kinematicsC(&roll_, io, rateGain_);
+        w[i] = v;
     }
-    uint8_t flags = io.flags;
-    const int16_t *const w = io.w;
+    // Gimbal flag from the pitch before the step (the secant's angle).
+    const bangle_t p16 = pitch();
+    if (p16 > GIMBAL_LIMIT || p16 < -GIMBAL_LIMIT) flags |= EST_GIMBAL;
+    io.flags = flags;
+    // Trigonometry of the current estimate (16-bit angles: 0.0055 deg),
+    // body rates to Euler-angle rates, integrated.
+    kinematicsC(&roll_, io, rateGain_);
     const q14_t sr = io.sr, cr = io.cr, sp = io.sp, cp = io.cp;
     const uint16_t sec = io.sec;
+    const int16_t *const a = io.a;
     // Pitch past +-90 deg: the same attitude is (roll + 180, 180 - pitch,
     // yaw + 180) with |pitch| <= 90 deg.
     if ((int32_t)pitch_ > (int32_t)kAngle90 || (int32_t)pitch_ < -(int32_t)kAngle90) {
@@ -815,37 +981,7 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
         yaw_ += kAngle180;
     }
 
-    // Is the body accelerating? The previous sample's gravity-free
-    // acceleration answers (largest axis: no squares, no overflow).
-    bool useAccel = true;
-    int32_t linMax = 0;
-    if (lin) {
-        for (uint8_t i = 0; i < 3; ++i) {
-            const int32_t m = absSat(lin[i]);
-            if (m > linMax) linMax = m;
-        }
-        // Above the threshold, and for a hold time after the last sample
-        // above it: the accelerometer would otherwise be let back in by
-        // noise dips, and each sample let in tilts the estimate toward the
-        // acceleration, which shrinks the measured linear acceleration and
-        // lets in more (a runaway measured on a 0.11 g move: 4.6 deg).
-        if (rejectCounts_ && linMax > rejectCounts_) holdCount_ = holdSamples_;
-        const bool accelerating = rejectCounts_ && (linMax > rejectCounts_ || holdCount_ > 0);
-        if (holdCount_ > 0 && linMax <= rejectCounts_) --holdCount_;
-        if (accelerating) {
-            if (rejectCount_ < rejectSamples_) {
-                ++rejectCount_;
-                useAccel = false;
-                flags |= EST_ACCEL_REJECTED;
-            } else {
-                flags |= EST_RECOVERING;
-            }
-        } else {
-            rejectCount_ = 0;
-        }
-    }
-
-    if (useAccel) {
+    if (io.use) {
         // Tilt error between the accelerometer and the estimate, from the
         // reading turned into the estimate's frame (no atan2): with f the
         // reading,
@@ -878,6 +1014,73 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
             roll_ += (uint32_t)fxMulGainInline(mulSec(er, sec), rollErrGain_);
         }
     }
+}
+
+uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int32_t *lin)
+{
+    if (flags_ & EST_INITIALISING) {
+        initFromAccel(a[0], a[1], a[2]);
+        flags_ = 0;
+        return flags_;
+    }
+    // Is the body accelerating? The previous sample's gravity-free
+    // acceleration answers (largest axis: no squares, no overflow).
+    bool useAccel = true;
+    uint8_t flags = 0;
+    int32_t linMax = 0;
+    if (lin) {
+        for (uint8_t i = 0; i < 3; ++i) {
+            const int32_t m = absSat(lin[i]);
+            if (m > linMax) linMax = m;
+        }
+        // Above the threshold, and for a hold time after the last sample
+        // above it: the accelerometer would otherwise be let back in by
+        // noise dips, and each sample let in tilts the estimate toward the
+        // acceleration, which shrinks the measured linear acceleration and
+        // lets in more (a runaway measured on a 0.11 g move: 4.6 deg).
+        if (rejectCounts_ && linMax > rejectCounts_) holdCount_ = holdSamples_;
+        const bool accelerating = rejectCounts_ && (linMax > rejectCounts_ || holdCount_ > 0);
+        if (holdCount_ > 0 && linMax <= rejectCounts_) --holdCount_;
+        if (accelerating) {
+            if (rejectCount_ < rejectSamples_) {
+                ++rejectCount_;
+                useAccel = false;
+                flags |= EST_ACCEL_REJECTED;
+            } else {
+                flags |= EST_RECOVERING;
+            }
+        } else {
+            rejectCount_ = 0;
+        }
+    }
+
+
+    EstKinIO io;
+    io.use = useAccel;
+    io.a = a;
+#ifdef __AVR__
+    static_assert(offsetof(EstKinIO, sr) == 6 && offsetof(EstKinIO, sec) == 14 && offsetof(EstKinIO, flags) == 16 &&
+                      offsetof(EstKinIO, use) == 17 && offsetof(EstKinIO, a) == 18,
+                  "EstKinIO layout");
+    static_assert(sizeof(BiasStep) == 4, "BiasStep layout");
+    static_assert(offsetof(AngleEstimator, pitch_) == offsetof(AngleEstimator, roll_) + 4 &&
+                      offsetof(AngleEstimator, yaw_) == offsetof(AngleEstimator, roll_) + 8 &&
+                      offsetof(AngleEstimator, rateMant_) == offsetof(AngleEstimator, roll_) + 12 &&
+                      offsetof(AngleEstimator, rateS2_) == offsetof(AngleEstimator, roll_) + 14 &&
+                      offsetof(AngleEstimator, errS2_) == offsetof(AngleEstimator, roll_) + 15 &&
+                      offsetof(AngleEstimator, rollErrS2_) == offsetof(AngleEstimator, roll_) + 16 &&
+                      offsetof(AngleEstimator, phase_) == offsetof(AngleEstimator, roll_) + 17 &&
+                      offsetof(AngleEstimator, errMant_) == offsetof(AngleEstimator, roll_) + 18,
+                  "est_step offsets");
+    if (rateS2_) {
+        est_step(&roll_, &io, g, biasStep_);
+    } else
+#endif
+    {
+        stepC(io, g);
+    }
+    flags = (uint8_t)(flags | io.flags);
+    const int16_t *const w = io.w;
 
     // Stillness: every body rate and the linear acceleration small for
     // stillSamples_ samples in a row. Then track the bias (EMA).

@@ -126,6 +126,7 @@ public:
 
 private:
     void splitBias();
+    void stepC(struct EstKinIO &io, const int16_t g[3]);
 
     // Settings, converted.
     FxGain rateGain_;        // Q10 counts per sample -> binary-angle-32 units
@@ -139,12 +140,16 @@ private:
     uint16_t stillSamples_;
     uint8_t biasShift_;      // EMA of the bias: 2^-biasShift per update, one axis per still sample (0: off)
 
-    // State. roll_, pitch_, yaw_, rateMant_, rateS2_ in this order, side by
-    // side: the assembly kinematics of estimator.cpp reads and updates them
-    // through one pointer at fixed offsets (0, 4, 8, 12, 14; checked there).
+    // State. roll_ .. errMant_ in this order, side by side: the assembly
+    // step of estimator.cpp reads and updates them through one pointer at
+    // fixed offsets (0, 4, 8, 12, 14, 15, 16, 17, 18; checked there).
     uint32_t roll_, pitch_, yaw_;   // 2^32 per turn
     uint16_t rateMant_;             // rateGain_.mant ...
-    uint8_t rateS2_;                // ... and its shift - 16 when that is 1..16 (the assembly's case), else 0
+    uint8_t rateS2_;                // ... and its shift - 16; 0: the gains are not all in the assembly's range
+    uint8_t errS2_;                 // errGain_.shift - 16
+    uint8_t rollErrS2_;             // rollErrGain_.shift - 16
+    uint8_t phase_;                 // 1: this sample corrects pitch, 0: roll
+    uint16_t errMant_;              // errGain_.mant = rollErrGain_.mant
     int32_t bias_q16_[3];           // gyro bias, 1/65536 count
     // The bias per axis as the per-sample step uses it, side by side so that
     // one pointer walks all three axes.
@@ -157,7 +162,6 @@ private:
     uint16_t rejectCount_;
     uint16_t holdCount_;
     uint16_t stillCount_;
-    uint8_t phase_;                 // 1: this sample corrects pitch, 0: roll
     uint8_t biasAxis_;              // the axis whose bias the next still sample updates
     uint8_t flags_;
 };
