@@ -134,20 +134,26 @@ int32_t scaleSetting(uint32_t value, uint32_t lsb, uint32_t divisor)
 // of roll and pitch, the secant of pitch, the Euler-angle rates and their
 // integration into roll_, pitch_, yaw_. The trigonometry, the rates and
 // the first flags come back for the tilt correction and the stillness test. Layout fixed: the assembly uses these
-// offsets (w 0, sr 6, cr 8, sp 10, cp 12, sec 14, flags 16, use 17, a 18).
+// offsets on the AVR (w 0, sr 6, cr 8, sp 10, cp 12, sec 14, flags 16, use 17,
+// a 18, lin 20, g 22, quietAccel 24).
 struct EstKinIO {
     int16_t w[3];              // body rates p, q, r, counts, bias removed
     q14_t sr, cr, sp, cp;      // sin, cos of roll and pitch, Q14
     uint16_t sec;              // sec(pitch), Q12, clamped at 85 deg
     uint8_t flags;             // EST_GYRO_SATURATED, EST_GIMBAL (pitch before the step)
-    uint8_t use;               // in: 1 = correct the tilt from the accelerometer
-    const int16_t *a;          // in: the accelerometer reading
+    uint8_t use;               // 1 = correct the tilt from the accelerometer
+    const int16_t *a;          // in: update()'s arguments
+    const int32_t *lin;
+    const int16_t *g;
+    uint8_t quietAccel;        // 1 = lin given and below the stillness threshold
 };
 
 namespace {
 
-// The C form (the host's, and the AVR's for a rate gain whose shift is not
-// 17..32): see the comments of the assembly for the formulas.
+// The C form (the host's, and the AVR's for a gain whose shift is not
+// 17..32): see the comments of the assembly for the formulas. The library
+// fxMulGain rather than its inline form: the same bits, and the AVR's
+// rarely used C path stays small in flash.
 void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 {
     sinCosQ14((bangle_t)(state[0] >> 16), io.sr, io.cr);
@@ -167,9 +173,9 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
     const int32_t yawRate = mulSec(t, io.sec);
     const int32_t rollRate = (int32_t)w[0] * 1024 + mulQ14(yawRate, io.sp);   // * 1024: a left shift of a negative value is undefined
     const int32_t pitchRate = (fxMulSS(w[1], io.cr) - fxMulSS(w[2], io.sr)) >> 4;
-    state[0] += (uint32_t)fxMulGainInline(rollRate, rateGain);
-    state[1] += (uint32_t)fxMulGainInline(pitchRate, rateGain);
-    state[2] += (uint32_t)fxMulGainInline(yawRate, rateGain);
+    state[0] += (uint32_t)fxMulGain(rollRate, rateGain);
+    state[1] += (uint32_t)fxMulGain(pitchRate, rateGain);
+    state[2] += (uint32_t)fxMulGain(yawRate, rateGain);
 }
 
 }  // namespace
@@ -206,7 +212,7 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 //             shift leaves the last bit out in C, which is added back
 //             (fxMulGainShr); the result is added to the 32-bit word at X,
 //             X advances by 4.
-extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_step(uint32_t *, EstKinIO *, const int16_t *, void *)
+extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t est_step(uint32_t *, EstKinIO *)
 {
     __asm__ volatile(
         "push r2\n\t" "push r3\n\t" "push r4\n\t" "push r5\n\t"
@@ -216,9 +222,129 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_s
         "push r28\n\t" "push r29\n\t"
         "movw r16, r24\n\t"              // state
         "movw r28, r22\n\t"              // Y = io
-        "movw r26, r20\n\t"              // X = g
-        "movw r30, r18\n\t"              // Z = the bias steps
         "clr  r2\n\t"                    // flags
+        "ldi  r18, 1\n\t"
+        "std  Y+17, r18\n\t"             // use = 1
+        "std  Y+24, r1\n\t"              // quiet acceleration = 0
+        "ldd  r26, Y+20\n\t"             // X = lin; nullptr: no rejection, no stillness
+        "ldd  r27, Y+21\n\t"
+        "adiw r26, 0\n\t"
+        "brne 1f\n\t"
+        "rjmp .Lek_rates\n\t"
+        "1:\n"
+        "clr  r6\n\t"                    // linMax (unsigned: |INT32_MIN| = 2^31 compares as INT32_MAX does)
+        "clr  r7\n\t"
+        "movw r8, r6\n\t"
+        "ldi  r19, 3\n\t"
+        "2:\n"
+        "ld   r22, X+\n\t"
+        "ld   r23, X+\n\t"
+        "ld   r24, X+\n\t"
+        "ld   r25, X+\n\t"
+        "sbrs r25, 7\n\t"
+        "rjmp 3f\n\t"
+        "com  r25\n\t"
+        "com  r24\n\t"
+        "com  r23\n\t"
+        "neg  r22\n\t"
+        "sbci r23, 0xFF\n\t"
+        "sbci r24, 0xFF\n\t"
+        "sbci r25, 0xFF\n\t"
+        "3:\n"
+        "cp   r6, r22\n\t"
+        "cpc  r7, r23\n\t"
+        "cpc  r8, r24\n\t"
+        "cpc  r9, r25\n\t"
+        "brsh 4f\n\t"
+        "movw r6, r22\n\t"
+        "movw r8, r24\n\t"
+        "4:\n"
+        "dec  r19\n\t"
+        "brne 2b\n\t"
+        "movw r30, r16\n\t"
+        "ldd  r22, Z+24\n\t"             // linMax < stillAccel_: quiet acceleration
+        "ldd  r23, Z+25\n\t"
+        "ldd  r24, Z+26\n\t"
+        "ldd  r25, Z+27\n\t"
+        "cp   r6, r22\n\t"
+        "cpc  r7, r23\n\t"
+        "cpc  r8, r24\n\t"
+        "cpc  r9, r25\n\t"
+        "brsh 5f\n\t"
+        "ldi  r18, 1\n\t"
+        "std  Y+24, r18\n\t"
+        "5:\n"
+        "ldd  r22, Z+20\n\t"             // rejectCounts_
+        "ldd  r23, Z+21\n\t"
+        "ldd  r24, Z+22\n\t"
+        "ldd  r25, Z+23\n\t"
+        "mov  r18, r22\n\t"              // r18 = 0: rejection off
+        "or   r18, r23\n\t"
+        "or   r18, r24\n\t"
+        "or   r18, r25\n\t"
+        "clr  r19\n\t"
+        "cp   r22, r6\n\t"               // r19 = 1: linMax above the threshold
+        "cpc  r23, r7\n\t"
+        "cpc  r24, r8\n\t"
+        "cpc  r25, r9\n\t"
+        "rol  r19\n\t"
+        "ldd  r20, Z+34\n\t"             // holdCount_
+        "ldd  r21, Z+35\n\t"
+        "tst  r18\n\t"
+        "breq 6f\n\t"
+        "sbrs r19, 0\n\t"
+        "rjmp 6f\n\t"
+        "ldd  r20, Z+30\n\t"             // above: hold again
+        "ldd  r21, Z+31\n\t"
+        "6:\n"
+        "clr  r10\n\t"                   // accelerating: on and (above or holding)
+        "tst  r18\n\t"
+        "breq 7f\n\t"
+        "mov  r10, r19\n\t"
+        "cp   r20, r1\n\t"
+        "cpc  r21, r1\n\t"
+        "breq 7f\n\t"
+        "mov  r10, r18\n\t"
+        "7:\n"
+        "cp   r20, r1\n\t"               // holding and not above: one sample less
+        "cpc  r21, r1\n\t"
+        "breq 8f\n\t"
+        "sbrc r19, 0\n\t"
+        "rjmp 8f\n\t"
+        "subi r20, 1\n\t"
+        "sbci r21, 0\n\t"
+        "8:\n"
+        "std  Z+34, r20\n\t"
+        "std  Z+35, r21\n\t"
+        "tst  r10\n\t"
+        "breq 9f\n\t"
+        "ldd  r20, Z+32\n\t"             // rejectCount_ < rejectSamples_: reject
+        "ldd  r21, Z+33\n\t"
+        "ldd  r22, Z+28\n\t"
+        "ldd  r23, Z+29\n\t"
+        "cp   r20, r22\n\t"
+        "cpc  r21, r23\n\t"
+        "brsh 10f\n\t"
+        "subi r20, 0xFF\n\t"
+        "sbci r21, 0xFF\n\t"
+        "std  Z+32, r20\n\t"
+        "std  Z+33, r21\n\t"
+        "std  Y+17, r1\n\t"              // use = 0
+        "ldi  r18, 0x02\n\t"             // EST_ACCEL_REJECTED
+        "or   r2, r18\n\t"
+        "rjmp .Lek_rates\n\t"
+        "10:\n"
+        "ldi  r18, 0x04\n\t"             // EST_RECOVERING
+        "or   r2, r18\n\t"
+        "rjmp .Lek_rates\n\t"
+        "9:\n"
+        "std  Z+32, r1\n\t"
+        "std  Z+33, r1\n\t"
+        ".Lek_rates:\n"
+        "ldd  r26, Y+22\n\t"             // X = g
+        "ldd  r27, Y+23\n\t"
+        "movw r30, r16\n\t"              // Z = biasStep_
+        "adiw r30, 57\n\t"
         "rcall .Lek_rate\n\t"
         "std  Y+0, r24\n\t"
         "std  Y+1, r25\n\t"
@@ -570,7 +696,128 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_s
         "ldd  r19, Z+16\n\t"
         "movw r26, r16\n\t"              // roll
         "rcall .Lek_gain\n"
-        ".Lek_done:\n\t"
+        ".Lek_done:\n"
+        "ldd  r2, Y+16\n\t"              // flags so far
+        "movw r30, r16\n\t"
+        "ldd  r24, Z+40\n\t"             // stillCount_
+        "ldd  r25, Z+41\n\t"
+        "ldd  r18, Y+24\n\t"
+        "tst  r18\n\t"
+        "breq 3f\n\t"
+        "ldd  r20, Z+36\n\t"             // stillGyro_
+        "ldd  r21, Z+37\n\t"
+        "movw r26, r28\n\t"              // X = w
+        "ldi  r19, 3\n\t"
+        "1:\n"
+        "ld   r22, X+\n\t"
+        "ld   r23, X+\n\t"
+        "sbrs r23, 7\n\t"
+        "rjmp 2f\n\t"
+        "neg  r23\n\t"
+        "neg  r22\n\t"
+        "sbc  r23, r1\n\t"
+        "2:\n"
+        "cp   r22, r20\n\t"              // |w| >= stillGyro_: not quiet
+        "cpc  r23, r21\n\t"
+        "brsh 3f\n\t"
+        "dec  r19\n\t"
+        "brne 1b\n\t"
+        "ldd  r22, Z+38\n\t"             // quiet: count up to stillSamples_
+        "ldd  r23, Z+39\n\t"
+        "cp   r24, r22\n\t"
+        "cpc  r25, r23\n\t"
+        "brsh 4f\n\t"
+        "adiw r24, 1\n\t"
+        "rjmp 4f\n\t"
+        "3:\n"
+        "clr  r24\n\t"
+        "clr  r25\n\t"
+        "4:\n"
+        "std  Z+40, r24\n\t"
+        "std  Z+41, r25\n\t"
+        "ldd  r22, Z+38\n\t"
+        "ldd  r23, Z+39\n\t"
+        "cp   r24, r22\n\t"
+        "cpc  r25, r23\n\t"
+        "brsh 5f\n\t"
+        "rjmp .Lek_end\n\t"
+        "5:\n"
+        "ldi  r18, 0x10\n\t"             // EST_STILL
+        "or   r2, r18\n\t"
+        "ldd  r19, Z+42\n\t"             // biasShift_; 0: off
+        "tst  r19\n\t"
+        "brne 6f\n\t"
+        "rjmp .Lek_end\n\t"
+        "6:\n"
+        "ldd  r18, Z+43\n\t"             // i = biasAxis_, then the next axis
+        "mov  r20, r18\n\t"
+        "inc  r20\n\t"
+        "cpi  r20, 3\n\t"
+        "brne 7f\n\t"
+        "clr  r20\n\t"
+        "7:\n"
+        "std  Z+43, r20\n\t"
+        "ldd  r26, Y+22\n\t"             // g[i]
+        "ldd  r27, Y+23\n\t"
+        "add  r26, r18\n\t"
+        "adc  r27, r1\n\t"
+        "add  r26, r18\n\t"
+        "adc  r27, r1\n\t"
+        "ld   r24, X+\n\t"
+        "ld   r25, X\n\t"
+        "lsl  r18\n\t"                   // Z = bias_q16_ + i
+        "lsl  r18\n\t"
+        "add  r30, r18\n\t"
+        "adc  r31, r1\n\t"
+        "adiw r30, 45\n\t"
+        "ld   r20, Z\n\t"
+        "ldd  r21, Z+1\n\t"
+        "ldd  r22, Z+2\n\t"
+        "ldd  r23, Z+3\n\t"
+        "clr  r6\n\t"                    // d = g 2^16 - b
+        "clr  r7\n\t"
+        "sub  r6, r20\n\t"
+        "sbc  r7, r21\n\t"
+        "movw r8, r24\n\t"
+        "sbc  r8, r22\n\t"
+        "sbc  r9, r23\n\t"
+        "8:\n"
+        "cpi  r19, 8\n\t"                // d >> shift (floor): bytes, then bits
+        "brlo 9f\n\t"
+        "mov  r6, r7\n\t"
+        "mov  r7, r8\n\t"
+        "mov  r8, r9\n\t"
+        "clr  r9\n\t"
+        "sbrc r8, 7\n\t"
+        "com  r9\n\t"
+        "subi r19, 8\n\t"
+        "rjmp 8b\n\t"
+        "9:\n"
+        "tst  r19\n\t"
+        "breq 11f\n\t"
+        "10:\n"
+        "asr  r9\n\t"
+        "ror  r8\n\t"
+        "ror  r7\n\t"
+        "ror  r6\n\t"
+        "dec  r19\n\t"
+        "brne 10b\n\t"
+        "11:\n"
+        "add  r20, r6\n\t"               // b += d >> shift
+        "adc  r21, r7\n\t"
+        "adc  r22, r8\n\t"
+        "adc  r23, r9\n\t"
+        "st   Z, r20\n\t"
+        "std  Z+1, r21\n\t"
+        "std  Z+2, r22\n\t"
+        "std  Z+3, r23\n\t"
+        "std  Z+12, r22\n\t"             // biasStep_[i] (12 bytes on): whole = b >> 16, frac = b >> 8
+        "std  Z+13, r23\n\t"
+        "std  Z+14, r21\n\t"
+        ".Lek_end:\n"
+        "movw r30, r16\n\t"
+        "std  Z+44, r2\n\t"              // flags_
+        "mov  r24, r2\n\t"
         "pop  r29\n\t" "pop  r28\n\t" "pop  r17\n\t" "pop  r16\n\t"
         "pop  r15\n\t" "pop  r14\n\t" "pop  r13\n\t" "pop  r12\n\t"
         "pop  r11\n\t" "pop  r10\n\t" "pop  r9\n\t" "pop  r8\n\t"
@@ -794,9 +1041,9 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void est_s
 
 
 AngleEstimator::AngleEstimator()
-    : rejectCounts_(0), rejectSamples_(0), holdSamples_(0), stillGyro_(0), stillAccel_(0), stillSamples_(0),
-      biasShift_(0), roll_(0), pitch_(0), yaw_(0), rateMant_(0), rateS2_(0), errS2_(0), rollErrS2_(0), phase_(0),
-      errMant_(0), rejectCount_(0), holdCount_(0), stillCount_(0), biasAxis_(0), flags_(EST_INITIALISING)
+    : roll_(0), pitch_(0), yaw_(0), rateMant_(0), rateS2_(0), errS2_(0), rollErrS2_(0), phase_(0), errMant_(0),
+      rejectCounts_(0), stillAccel_(0), rejectSamples_(0), holdSamples_(0), rejectCount_(0), holdCount_(0),
+      stillGyro_(0), stillSamples_(0), stillCount_(0), biasShift_(0), biasAxis_(0), flags_(EST_INITIALISING)
 {
     rateGain_.mant = 0;
     rateGain_.shift = 16;
@@ -1005,13 +1252,13 @@ void AngleEstimator::stepC(EstKinIO &io, const int16_t g[3])
             const int32_t dc = (den >> 16) * 4 + (int32_t)((uint16_t)den >> 14);
             const int16_t d16 = dc > INT16_MAX ? INT16_MAX : (int16_t)dc;
             const int32_t ep = -fxMulSS(a[0], cp) - fxMulSS(d16, sp);
-            pitch_ += (uint32_t)fxMulGainInline(ep, errGain_);
+            pitch_ += (uint32_t)fxMulGain(ep, errGain_);
         }
         if (!phase_ && cp >= kCos80) {
             // Divide by cos pitch too (|f_yz| = |f| cos pitch): er in Q14
             // counts times sec in Q12 gives Q10 counts.
             const int32_t er = fxMulSS(a[1], cr) - fxMulSS(a[2], sr);
-            roll_ += (uint32_t)fxMulGainInline(mulSec(er, sec), rollErrGain_);
+            roll_ += (uint32_t)fxMulGain(mulSec(er, sec), rollErrGain_);
         }
     }
 }
@@ -1023,6 +1270,30 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
         flags_ = 0;
         return flags_;
     }
+#ifdef __AVR__
+    static_assert(offsetof(EstKinIO, sr) == 6 && offsetof(EstKinIO, sec) == 14 && offsetof(EstKinIO, flags) == 16 &&
+                      offsetof(EstKinIO, use) == 17 && offsetof(EstKinIO, a) == 18 && offsetof(EstKinIO, lin) == 20 &&
+                      offsetof(EstKinIO, g) == 22 && offsetof(EstKinIO, quietAccel) == 24,
+                  "EstKinIO layout");
+    static_assert(sizeof(BiasStep) == 4, "BiasStep layout");
+#define EST_AT(m, off) (offsetof(AngleEstimator, m) == offsetof(AngleEstimator, roll_) + (off))
+    static_assert(EST_AT(pitch_, 4) && EST_AT(yaw_, 8) && EST_AT(rateMant_, 12) && EST_AT(rateS2_, 14) &&
+                      EST_AT(errS2_, 15) && EST_AT(rollErrS2_, 16) && EST_AT(phase_, 17) && EST_AT(errMant_, 18) &&
+                      EST_AT(rejectCounts_, 20) && EST_AT(stillAccel_, 24) && EST_AT(rejectSamples_, 28) &&
+                      EST_AT(holdSamples_, 30) && EST_AT(rejectCount_, 32) && EST_AT(holdCount_, 34) &&
+                      EST_AT(stillGyro_, 36) && EST_AT(stillSamples_, 38) && EST_AT(stillCount_, 40) &&
+                      EST_AT(biasShift_, 42) && EST_AT(biasAxis_, 43) && EST_AT(flags_, 44) &&
+                      EST_AT(bias_q16_, 45) && EST_AT(biasStep_, 57),
+                  "est_step offsets");
+#undef EST_AT
+    if (rateS2_) {
+        EstKinIO io;
+        io.a = a;
+        io.lin = lin;
+        io.g = g;
+        return est_step(&roll_, &io);
+    }
+#endif
     // Is the body accelerating? The previous sample's gravity-free
     // acceleration answers (largest axis: no squares, no overflow).
     bool useAccel = true;
@@ -1058,27 +1329,7 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     EstKinIO io;
     io.use = useAccel;
     io.a = a;
-#ifdef __AVR__
-    static_assert(offsetof(EstKinIO, sr) == 6 && offsetof(EstKinIO, sec) == 14 && offsetof(EstKinIO, flags) == 16 &&
-                      offsetof(EstKinIO, use) == 17 && offsetof(EstKinIO, a) == 18,
-                  "EstKinIO layout");
-    static_assert(sizeof(BiasStep) == 4, "BiasStep layout");
-    static_assert(offsetof(AngleEstimator, pitch_) == offsetof(AngleEstimator, roll_) + 4 &&
-                      offsetof(AngleEstimator, yaw_) == offsetof(AngleEstimator, roll_) + 8 &&
-                      offsetof(AngleEstimator, rateMant_) == offsetof(AngleEstimator, roll_) + 12 &&
-                      offsetof(AngleEstimator, rateS2_) == offsetof(AngleEstimator, roll_) + 14 &&
-                      offsetof(AngleEstimator, errS2_) == offsetof(AngleEstimator, roll_) + 15 &&
-                      offsetof(AngleEstimator, rollErrS2_) == offsetof(AngleEstimator, roll_) + 16 &&
-                      offsetof(AngleEstimator, phase_) == offsetof(AngleEstimator, roll_) + 17 &&
-                      offsetof(AngleEstimator, errMant_) == offsetof(AngleEstimator, roll_) + 18,
-                  "est_step offsets");
-    if (rateS2_) {
-        est_step(&roll_, &io, g, biasStep_);
-    } else
-#endif
-    {
-        stepC(io, g);
-    }
+    stepC(io, g);
     flags = (uint8_t)(flags | io.flags);
     const int16_t *const w = io.w;
 

@@ -128,29 +128,34 @@ private:
     void splitBias();
     void stepC(struct EstKinIO &io, const int16_t g[3]);
 
-    // Settings, converted.
+    // Settings, converted (set-up and the C form of the step).
     FxGain rateGain_;        // Q10 counts per sample -> binary-angle-32 units
     FxGain errGain_;         // 2k, k = T / (tau + T), from a Q14-count tilt error
     FxGain rollErrGain_;     // the same for a Q10-count error
-    int32_t rejectCounts_;   // linear-acceleration threshold, counts (0: off)
-    uint16_t rejectSamples_; // recovery after this many rejected samples
-    uint16_t holdSamples_;   // rejection held this many samples after the threshold
-    int16_t stillGyro_;      // stillness threshold, counts
-    int32_t stillAccel_;     // counts
-    uint16_t stillSamples_;
-    uint8_t biasShift_;      // EMA of the bias: 2^-biasShift per update, one axis per still sample (0: off)
 
-    // State. roll_ .. errMant_ in this order, side by side: the assembly
-    // step of estimator.cpp reads and updates them through one pointer at
-    // fixed offsets (0, 4, 8, 12, 14, 15, 16, 17, 18; checked there).
-    uint32_t roll_, pitch_, yaw_;   // 2^32 per turn
-    uint16_t rateMant_;             // rateGain_.mant ...
-    uint8_t rateS2_;                // ... and its shift - 16; 0: the gains are not all in the assembly's range
-    uint8_t errS2_;                 // errGain_.shift - 16
-    uint8_t rollErrS2_;             // rollErrGain_.shift - 16
-    uint8_t phase_;                 // 1: this sample corrects pitch, 0: roll
-    uint16_t errMant_;              // errGain_.mant = rollErrGain_.mant
-    int32_t bias_q16_[3];           // gyro bias, 1/65536 count
+    // Everything update() reads per sample, in this order: the assembly
+    // step of estimator.cpp reaches it through one pointer (&roll_) at
+    // fixed offsets (in brackets; checked there).
+    uint32_t roll_, pitch_, yaw_;   // [0, 4, 8] 2^32 per turn
+    uint16_t rateMant_;             // [12] rateGain_.mant ...
+    uint8_t rateS2_;                // [14] ... and its shift - 16; 0: a gain outside the assembly's range
+    uint8_t errS2_;                 // [15] errGain_.shift - 16
+    uint8_t rollErrS2_;             // [16] rollErrGain_.shift - 16
+    uint8_t phase_;                 // [17] 1: this sample corrects pitch, 0: roll
+    uint16_t errMant_;              // [18] errGain_.mant = rollErrGain_.mant
+    int32_t rejectCounts_;          // [20] linear-acceleration threshold, counts (0: off)
+    int32_t stillAccel_;            // [24] stillness threshold, counts
+    uint16_t rejectSamples_;        // [28] recovery after this many rejected samples
+    uint16_t holdSamples_;          // [30] rejection held this many samples after the threshold
+    uint16_t rejectCount_;          // [32]
+    uint16_t holdCount_;            // [34]
+    int16_t stillGyro_;             // [36] stillness threshold, counts
+    uint16_t stillSamples_;         // [38]
+    uint16_t stillCount_;           // [40]
+    uint8_t biasShift_;             // [42] EMA of the bias: 2^-biasShift per update, one axis per still sample (0: off)
+    uint8_t biasAxis_;              // [43] the axis whose bias the next still sample updates
+    uint8_t flags_;                 // [44]
+    int32_t bias_q16_[3];           // [45] gyro bias, 1/65536 count
     // The bias per axis as the per-sample step uses it, side by side so that
     // one pointer walks all three axes.
     struct BiasStep {
@@ -158,12 +163,7 @@ private:
         uint8_t frac;               // ... plus this many 1/256 count
         uint8_t acc;                // sigma-delta remainder of the bias, 1/256 count
     };
-    BiasStep biasStep_[3];
-    uint16_t rejectCount_;
-    uint16_t holdCount_;
-    uint16_t stillCount_;
-    uint8_t biasAxis_;              // the axis whose bias the next still sample updates
-    uint8_t flags_;
+    BiasStep biasStep_[3];          // [57]
 };
 
 #endif
