@@ -1,0 +1,61 @@
+#!/usr/bin/python3
+"""Guard the cycle budget of the angle estimator (one AngleEstimator::update
+call) with the exact, repeatable cycle counts of the simulator
+(test/bench/bench.py on build/firmware/bench_filter.elf: a wandering attitude
+with pushes for "estimate", the sensor at rest with bias tracking for
+"estimate_still").
+
+Two limits per stage. TARGET: the budget the project set itself, 1,200
+cycles worst case (75 us at 16 MHz) for both. GUARD: what the code must not
+get worse than; the target is not met yet, so the guard sits just above
+today's worst case (a regression fails) and the gap to the target is
+printed on every run."""
+import os
+import sys
+
+HERE = os.path.dirname(__file__)
+sys.path.insert(0, os.path.join(HERE, "..", "lib"))
+sys.path.insert(0, os.path.join(HERE, "..", "bench"))
+from testlib import check, finish, BUILD  # noqa: E402
+import bench  # noqa: E402
+
+ELF = os.path.join(BUILD, "firmware", "bench_filter.elf")
+
+TARGET = {  # stage: max cycles (worst case)
+    "estimate": 1200,
+    "estimate_still": 1200,
+}
+GUARD = {
+    "estimate": 1950,         # measured 1,922
+    "estimate_still": 2090,   # measured 2,059
+}
+
+
+def main():
+    try:
+        rows = bench.bench([ELF], tmpdir=os.path.join(BUILD, "test-tmp", "filter-budget"))
+    except bench.BenchError as e:
+        check("filter_bench_runs", False, str(e))
+        finish()
+    by = {r[0]: r for r in rows}
+    for name in ("estimate", "estimate_still", "estimate_float"):
+        check("stage_%s_measured" % name, name in by and by[name][4] >= 1000,
+              "samples: %s" % (by[name][4] if name in by else "none"))
+    for name, limit in GUARD.items():
+        if name not in by:
+            continue
+        mx = by[name][3]
+        gap = mx - TARGET[name]
+        print("# %s: worst case %d cycles, target %d (%s)"
+              % (name, mx, TARGET[name], "met" if gap <= 0 else "not met: %d cycles over" % gap))
+        check("%s_max_le_%d_cycles" % (name, limit), mx <= limit,
+              "worst case %d cycles (mean %.0f), guard %d" % (mx, by[name][2], limit))
+    # The fixed-point filter must stay well ahead of the float baseline
+    # (avr-libc float, atan2 per sample) it replaces.
+    if "estimate" in by and "estimate_float" in by:
+        check("estimate_faster_than_float", by["estimate"][3] * 3 < by["estimate_float"][1],
+              "fixed worst %d vs float best %d" % (by["estimate"][3], by["estimate_float"][1]))
+    finish()
+
+
+main()
