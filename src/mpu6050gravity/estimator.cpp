@@ -181,16 +181,18 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 }  // namespace
 
 #ifdef __AVR__
-// kinematicsC in assembly for a rate gain mant / 2^(16 + s2), s2 = 1..16
-// (every sample period and gyro range but the slowest rates: 1 kHz at
-// +-250 deg/s is s2 = 3), the same bits. state: roll_, pitch_, yaw_ (2^32
-// per turn), the gain mantissa (offset 12) and s2 (offset 14); g the raw
-// gyro counts; bias the three BiasStep records (whole, frac, acc): the
-// body rates of update() (bias removed with the sigma-delta carry, clamped
-// to +-INT16_MAX) go to io->w, the saturation and gimbal flags to
-// io->flags. A naked
-// function with fixed registers: the C form spilled most of its values to
-// a stack frame.
+// updateC after the initialisation, in assembly: est_step(&roll_, a, g,
+// lin) returns the flags (and stores them in flags_), with the same bits as
+// the C form. For gains mant / 2^(16 + s2) with s2 = 1..16 (rateS2_ != 0:
+// every setting but the slowest rates and the extremes of tau; 1 kHz at
+// +-250 deg/s is s2 = 3 for the rates). It reaches the members through
+// &roll_ at the offsets of estimator.h and keeps an EstKinIO on its own
+// stack (Y) for the values the steps share. In order: the rejection (it
+// reads no angle, so it comes first), the body rates (bias removed with the
+// sigma-delta carry, clamped to +-INT16_MAX), the trigonometry, the Euler
+// rates and their integration, the pitch wrap, the tilt correction, the
+// stillness test and the bias update. A naked function with fixed
+// registers: the C form spilled most of its values to a 48-byte frame.
 //
 // Subroutines (all leave r1 = 0):
 //  ek_rate    X = g, Z = a BiasStep: r25:r24 = the body rate, both
@@ -212,7 +214,8 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 //             shift leaves the last bit out in C, which is added back
 //             (fxMulGainShr); the result is added to the 32-bit word at X,
 //             X advances by 4.
-extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t est_step(uint32_t *, EstKinIO *)
+extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t est_step(uint32_t *, const int16_t *,
+                                                                                       const int16_t *, const int32_t *)
 {
     __asm__ volatile(
         "push r2\n\t" "push r3\n\t" "push r4\n\t" "push r5\n\t"
@@ -221,7 +224,21 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "push r14\n\t" "push r15\n\t" "push r16\n\t" "push r17\n\t"
         "push r28\n\t" "push r29\n\t"
         "movw r16, r24\n\t"              // state
-        "movw r28, r22\n\t"              // Y = io
+        "in   r28, 0x3d\n\t"             // io: 26 bytes of stack
+        "in   r29, 0x3e\n\t"
+        "sbiw r28, 26\n\t"
+        "in   r0, 0x3f\n\t"
+        "cli\n\t"
+        "out  0x3e, r29\n\t"
+        "out  0x3f, r0\n\t"
+        "out  0x3d, r28\n\t"
+        "adiw r28, 1\n\t"                // Y = io
+        "std  Y+18, r22\n\t"             // a, g, lin
+        "std  Y+19, r23\n\t"
+        "std  Y+22, r20\n\t"
+        "std  Y+23, r21\n\t"
+        "std  Y+20, r18\n\t"
+        "std  Y+21, r19\n\t"
         "clr  r2\n\t"                    // flags
         "ldi  r18, 1\n\t"
         "std  Y+17, r18\n\t"             // use = 1
@@ -818,6 +835,12 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r30, r16\n\t"
         "std  Z+44, r2\n\t"              // flags_
         "mov  r24, r2\n\t"
+        "adiw r28, 25\n\t"               // release io
+        "in   r0, 0x3f\n\t"
+        "cli\n\t"
+        "out  0x3e, r29\n\t"
+        "out  0x3f, r0\n\t"
+        "out  0x3d, r28\n\t"
         "pop  r29\n\t" "pop  r28\n\t" "pop  r17\n\t" "pop  r16\n\t"
         "pop  r15\n\t" "pop  r14\n\t" "pop  r13\n\t" "pop  r12\n\t"
         "pop  r11\n\t" "pop  r10\n\t" "pop  r9\n\t" "pop  r8\n\t"
@@ -1286,14 +1309,16 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
                       EST_AT(bias_q16_, 45) && EST_AT(biasStep_, 57),
                   "est_step offsets");
 #undef EST_AT
-    if (rateS2_) {
-        EstKinIO io;
-        io.a = a;
-        io.lin = lin;
-        io.g = g;
-        return est_step(&roll_, &io);
-    }
+    if (rateS2_) return est_step(&roll_, a, g, lin);
 #endif
+    return updateC(a, g, lin);
+}
+
+// update() in C: the host's form, and the AVR's for gains outside the
+// assembly's range (a function of its own, so that update() itself needs no
+// stack frame).
+uint8_t AngleEstimator::updateC(const int16_t a[3], const int16_t g[3], const int32_t *lin)
+{
     // Is the body accelerating? The previous sample's gravity-free
     // acceleration answers (largest axis: no squares, no overflow).
     bool useAccel = true;
