@@ -181,6 +181,57 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 }  // namespace
 
 #ifdef __AVR__
+// Pieces of est_step used more than once, inline (a call and return cost 7
+// cycles). EK_QSIN: r25:r24 = x in [0, 16384] -> r23:r22 = fxQuarterSin(x)
+// (Q15): entry x >> 7 and fraction 2 (x & 127) from one LSL/ROL, the entry
+// pair by LPM Z+, s0 + ((s1 - s0) 2f + 128) >> 8 (fxMulHi8); clobbers
+// r18-r21, Z. EK_MULSS: r23:r22 x r21:r20 signed -> r27..r24 (fxMulSS);
+// clobbers r19.
+#define EK_QSIN                                                                        \
+    "lsl  r24\n\t"                                                                     \
+    "rol  r25\n\t"                                                                     \
+    "ldi  r30, lo8(fx_sin_table)\n\t"                                                  \
+    "ldi  r31, hi8(fx_sin_table)\n\t"                                                  \
+    "add  r30, r25\n\t"                                                                \
+    "adc  r31, r1\n\t"                                                                 \
+    "add  r30, r25\n\t"                                                                \
+    "adc  r31, r1\n\t"                                                                 \
+    "lpm  r18, Z+\n\t"                                                                 \
+    "lpm  r19, Z+\n\t"                                                                 \
+    "lpm  r20, Z+\n\t"                                                                 \
+    "lpm  r21, Z\n\t"                                                                  \
+    "sub  r20, r18\n\t"                                                                \
+    "sbc  r21, r19\n\t"                                                                \
+    "mul  r20, r24\n\t"                                                                \
+    "lsl  r0\n\t"                                                                      \
+    "mov  r22, r1\n\t"                                                                 \
+    "clr  r23\n\t"                                                                     \
+    "adc  r22, r23\n\t"                                                                \
+    "adc  r23, r23\n\t"                                                                \
+    "mul  r21, r24\n\t"                                                                \
+    "add  r22, r0\n\t"                                                                 \
+    "adc  r23, r1\n\t"                                                                 \
+    "clr  r1\n\t"                                                                      \
+    "add  r22, r18\n\t"                                                                \
+    "adc  r23, r19\n\t"
+#define EK_MULSS                                                                       \
+    "clr  r19\n\t"                                                                     \
+    "mul  r22, r20\n\t"                                                                \
+    "movw r24, r0\n\t"                                                                 \
+    "muls r23, r21\n\t"                                                                \
+    "movw r26, r0\n\t"                                                                 \
+    "mulsu r23, r20\n\t"                                                               \
+    "sbc  r27, r19\n\t"                                                                \
+    "add  r25, r0\n\t"                                                                 \
+    "adc  r26, r1\n\t"                                                                 \
+    "adc  r27, r19\n\t"                                                                \
+    "mulsu r21, r22\n\t"                                                               \
+    "sbc  r27, r19\n\t"                                                                \
+    "add  r25, r0\n\t"                                                                 \
+    "adc  r26, r1\n\t"                                                                 \
+    "adc  r27, r19\n\t"                                                                \
+    "clr  r1\n\t"
+
 // updateC after the initialisation, in assembly: est_step(&roll_, a, g,
 // lin) returns the flags (and stores them in flags_), with the same bits as
 // the C form. For gains mant / 2^(16 + s2) with s2 = 1..16 (rateS2_ != 0:
@@ -200,12 +251,9 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 //  ek_interp  Z = table, r25 = entry i, r24 = fraction f in 1/256:
 //             r25:r24 = s0 + ((s1 - s0) f + 128) >> 8 (fxMulHi8 of
 //             fixed_mul.h); clobbers r18-r23, Z.
-//  ek_qsin    r25:r24 = x in [0, 16384]: fxQuarterSin(x) (Q15): entry
-//             x >> 7 and 2 (x & 127) from one LSL/ROL.
 //  ek_sincos  r25:r24 = binary angle: r15:r14 = sin, r13:r12 = cos in Q14,
 //             as sinCosQ14 (quadrant from bits 15..14, the magnitudes
 //             halved with the rounding of q14FromMag); clobbers r10, r11.
-//  ek_mulss   r23:r22 x r21:r20 signed -> r27..r24 (fxMulSS); clobbers r19.
 //  ek_mul32   a = r25..r22 (signed) x m = r21:r20 (unsigned): bytes 1..5
 //             of the 48-bit product in r11 (byte 1), r15..r12 (bytes
 //             5..2), r10 = 0. Byte 0 is not formed: it never carries. Eight
@@ -430,14 +478,14 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "ldd  r23, Y+3\n\t"
         "ldd  r20, Y+6\n\t"
         "ldd  r21, Y+7\n\t"
-        "rcall .Lek_mulss\n\t"
+        EK_MULSS
         "movw r2, r24\n\t"
         "movw r4, r26\n\t"
         "ldd  r22, Y+4\n\t"
         "ldd  r23, Y+5\n\t"
         "ldd  r20, Y+8\n\t"
         "ldd  r21, Y+9\n\t"
-        "rcall .Lek_mulss\n\t"
+        EK_MULSS
         "add  r2, r24\n\t"
         "adc  r3, r25\n\t"
         "adc  r4, r26\n\t"
@@ -445,14 +493,14 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         // pitch rate = (q cr - r sr) >> 4 -> r9..r6 (cr still in r21:r20)
         "ldd  r22, Y+2\n\t"
         "ldd  r23, Y+3\n\t"
-        "rcall .Lek_mulss\n\t"
+        EK_MULSS
         "movw r6, r24\n\t"
         "movw r8, r26\n\t"
         "ldd  r22, Y+4\n\t"
         "ldd  r23, Y+5\n\t"
         "ldd  r20, Y+6\n\t"
         "ldd  r21, Y+7\n\t"
-        "rcall .Lek_mulss\n\t"
+        EK_MULSS
         "sub  r6, r24\n\t"
         "sbc  r7, r25\n\t"
         "sbc  r8, r26\n\t"
@@ -603,13 +651,13 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r22, r4\n\t"
         "ldd  r20, Y+6\n\t"
         "ldd  r21, Y+7\n\t"
-        "rcall .Lek_mulss\n\t"
+        EK_MULSS
         "movw r8, r24\n\t"
         "movw r10, r26\n\t"
         "movw r22, r6\n\t"
         "ldd  r20, Y+8\n\t"
         "ldd  r21, Y+9\n\t"
-        "rcall .Lek_mulss\n\t"
+        EK_MULSS
         "add  r8, r24\n\t"
         "adc  r9, r25\n\t"
         "adc  r10, r26\n\t"
@@ -644,13 +692,13 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "4:\n\t"
         "ldd  r20, Y+10\n\t"             // d sp
         "ldd  r21, Y+11\n\t"
-        "rcall .Lek_mulss\n\t"
+        EK_MULSS
         "movw r8, r24\n\t"
         "movw r10, r26\n\t"
         "movw r22, r2\n\t"               // a0 cp
         "ldd  r20, Y+12\n\t"
         "ldd  r21, Y+13\n\t"
-        "rcall .Lek_mulss\n\t"
+        EK_MULSS
         "add  r24, r8\n\t"               // ep = -(a0 cp + d sp)
         "adc  r25, r9\n\t"
         "adc  r26, r10\n\t"
@@ -684,13 +732,13 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r22, r4\n\t"
         "ldd  r20, Y+8\n\t"
         "ldd  r21, Y+9\n\t"
-        "rcall .Lek_mulss\n\t"
+        EK_MULSS
         "movw r8, r24\n\t"
         "movw r10, r26\n\t"
         "movw r22, r6\n\t"
         "ldd  r20, Y+6\n\t"
         "ldd  r21, Y+7\n\t"
-        "rcall .Lek_mulss\n\t"
+        EK_MULSS
         "sub  r8, r24\n\t"
         "sbc  r9, r25\n\t"
         "sbc  r10, r26\n\t"
@@ -920,30 +968,22 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r24, r22\n\t"
         "ret\n"
 
-        ".Lek_qsin:\n\t"
-        "lsl  r24\n\t"
-        "rol  r25\n\t"
-        "ldi  r30, lo8(fx_sin_table)\n\t"
-        "ldi  r31, hi8(fx_sin_table)\n\t"
-        "rjmp .Lek_interp\n"
-
         ".Lek_sincos:\n\t"
         "mov  r11, r25\n\t"              // quadrant in bits 7..6
         "andi r25, 0x3F\n\t"
-        "ldi  r22, 0\n\t"                // 16384 - x
-        "ldi  r23, 0x40\n\t"
-        "sub  r22, r24\n\t"
-        "sbc  r23, r25\n\t"
+        "movw r12, r24\n\t"              // x
+        EK_QSIN                          // sin x
+        "movw r14, r22\n\t"
+        "ldi  r24, 0\n\t"                // 16384 - x
+        "ldi  r25, 0x40\n\t"
+        "sub  r24, r12\n\t"
+        "sbc  r25, r13\n\t"
+        EK_QSIN                          // cos x = sin(90 deg - x)
         "movw r12, r22\n\t"
-        "rcall .Lek_qsin\n\t"            // sin x
-        "movw r14, r24\n\t"
-        "movw r24, r12\n\t"
-        "rcall .Lek_qsin\n\t"            // cos x
-        "movw r12, r24\n\t"
         "sbrs r11, 6\n\t"                // odd quadrant: swap
         "rjmp 1f\n\t"
         "movw r12, r14\n\t"
-        "movw r14, r24\n"
+        "movw r14, r22\n"
         "1:\n\t"
         "mov  r10, r11\n\t"              // bit 7: cos negative (bit 7 xor bit 6)
         "lsl  r10\n\t"
@@ -971,25 +1011,6 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "4:\n\t"
         "adc  r12, r1\n\t"
         "adc  r13, r1\n\t"
-        "ret\n"
-
-        ".Lek_mulss:\n\t"
-        "clr  r19\n\t"
-        "mul  r22, r20\n\t"
-        "movw r24, r0\n\t"
-        "muls r23, r21\n\t"
-        "movw r26, r0\n\t"
-        "mulsu r23, r20\n\t"
-        "sbc  r27, r19\n\t"
-        "add  r25, r0\n\t"
-        "adc  r26, r1\n\t"
-        "adc  r27, r19\n\t"
-        "mulsu r21, r22\n\t"
-        "sbc  r27, r19\n\t"
-        "add  r25, r0\n\t"
-        "adc  r26, r1\n\t"
-        "adc  r27, r19\n\t"
-        "clr  r1\n\t"
         "ret\n"
 
         ".Lek_mul32:\n\t"
