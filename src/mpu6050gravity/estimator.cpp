@@ -261,7 +261,7 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 //  ek_gain    the same, then round(bytes 5..2 / 2^s2) (s2 in r19): the
 //             shift leaves the last bit out in C, which is added back
 //             (fxMulGainShr); the result is added to the 32-bit word at X,
-//             X advances by 4.
+//             X advances by 4 (ek_addx: that last part, from the C flag).
 extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t est_step(uint32_t *, const int16_t *,
                                                                                        const int16_t *, const int32_t *)
 {
@@ -760,7 +760,26 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "ldd  r21, Z+19\n\t"
         "ldd  r19, Z+16\n\t"
         "movw r26, r16\n\t"              // roll
-        "rcall .Lek_gain\n"
+        "cpi  r19, 1\n\t"
+        "brlt 2f\n\t"
+        "rcall .Lek_gain\n\t"
+        "rjmp .Lek_done\n"
+        // Shift 16 or 15 (s2 = 0, -1: +-16 g, or the shortest tau):
+        // round(x m / 2^16) or round(x m / 2^15), halves up, as fxMulGain;
+        // |x| < 2^28.1 here (|er| < 2^29.5, sec < 5.8 below 80 deg of
+        // pitch), so the result fits and fxMulGain's saturation never acts.
+        "2:\n\t"
+        "rcall .Lek_mul32\n\t"
+        "tst  r19\n\t"
+        "breq 3f\n\t"
+        "lsl  r11\n\t"                   // s2 = -1: bits 46..15 (one more from byte 1)
+        "rol  r12\n\t"
+        "rol  r13\n\t"
+        "rol  r14\n\t"
+        "rol  r15\n"
+        "3:\n\t"
+        "lsl  r11\n\t"                   // C = the rounding bit
+        "rcall .Lek_addx\n"
         ".Lek_done:\n"
         "ldd  r2, Y+16\n\t"              // flags so far
         "movw r30, r16\n\t"
@@ -1063,6 +1082,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "ror  r12\n\t"
         "dec  r18\n\t"                   // DEC leaves C
         "brne 1b\n\t"
+        ".Lek_addx:\n\t"
         "adc  r12, r10\n\t"
         "adc  r13, r10\n\t"
         "adc  r14, r10\n\t"
@@ -1135,15 +1155,16 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
     errGain_.shift = (uint8_t)(err.shift - 1);
     rollErrGain_ = err;
     rollErrGain_.shift = (uint8_t)(err.shift - 5);   // the roll error is in Q10
-    // The assembly step takes the three products as fxMulGainShr does:
-    // shifts 17..32 (every setting but the slowest rates and the fastest
-    // blends); otherwise update() runs its C form.
+    // The assembly step takes the products as fxMulGainShr does: shifts
+    // 17..32, and 15..16 for the roll error (+-16 g, the shortest tau);
+    // otherwise (the slowest rates at the lowest gyro sensitivity)
+    // update() runs its C form.
     rateMant_ = rate.mant;
     errMant_ = err.mant;
     errS2_ = (uint8_t)(errGain_.shift - 16);
     rollErrS2_ = (uint8_t)(rollErrGain_.shift - 16);
     const bool asmGains = rate.shift > 16 && rate.shift <= 32 && errGain_.shift > 16 && errGain_.shift <= 32 &&
-                          rollErrGain_.shift > 16 && rollErrGain_.shift <= 32;
+                          rollErrGain_.shift >= 15 && rollErrGain_.shift <= 32;
     rateS2_ = asmGains ? (uint8_t)(rate.shift - 16) : 0;
 
     const uint32_t perMs = s.samplePeriod_us;   // samples = ms * 1000 / T

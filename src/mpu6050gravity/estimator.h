@@ -141,7 +141,7 @@ private:
     uint16_t rateMant_;             // [12] rateGain_.mant ...
     uint8_t rateS2_;                // [14] ... and its shift - 16; 0: a gain outside the assembly's range
     uint8_t errS2_;                 // [15] errGain_.shift - 16
-    uint8_t rollErrS2_;             // [16] rollErrGain_.shift - 16
+    uint8_t rollErrS2_;             // [16] rollErrGain_.shift - 16 (-1 = 0xFF and 0 taken too)
     uint8_t phase_;                 // [17] 1: this sample corrects pitch, 0: roll
     uint16_t errMant_;              // [18] errGain_.mant = rollErrGain_.mant
     int32_t rejectCounts_;          // [20] linear-acceleration threshold, counts (0: off)
