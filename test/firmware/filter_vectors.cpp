@@ -132,7 +132,8 @@ int main()
     // integrator from 125 us to 256 ms (velocity shifts 9..19, position
     // shifts 17..28, inputs beyond int16), the estimator with a rate gain
     // above 1 (256 ms at 16.4 LSB per deg/s), the shortest tau (10 ms at
-    // 125 us), +-16 g, and both correction phases near the gimbal point.
+    // 125 us), +-16 g, +-8 g, and both correction phases near the gimbal
+    // point.
     static const uint32_t kPeriods[5] = {125, 1000, 4000, 65536, 256000};
     static const uint16_t kLsb[5] = {16384, 2048, 8192, 4096, 2048};
     for (uint8_t c = 0; c < 5; ++c) {
@@ -156,11 +157,14 @@ int main()
             outC('\n');
         }
     }
-    for (uint8_t c = 0; c < 3; ++c) {
+    // On the AVR the first runs the C form of the step (a rate gain shift
+    // of 8), the others the assembly one with a roll-error gain shift of 15
+    // (c = 1, 2) and 16 (c = 3: +-8 g at 1 kHz), the special cases there.
+    for (uint8_t c = 0; c < 4; ++c) {
         EstimatorSettings s2;
         s2.samplePeriod_us = c == 0 ? 256000UL : (c == 1 ? 125UL : 1000UL);
         s2.gyroLsbPerDps_x10 = c == 0 ? 164 : 1310;
-        s2.accelLsbPerG = c == 2 ? 2048 : 16384;
+        s2.accelLsbPerG = c == 2 ? 2048 : (c == 3 ? 4096 : 16384);
         s2.timeConstant_ms = c == 0 ? 60000 : (c == 1 ? 10 : 500);
         AngleEstimator e2;
         outC('s');
