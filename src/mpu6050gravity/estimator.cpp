@@ -214,6 +214,47 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
     "clr  r1\n\t"                                                                      \
     "add  r22, r18\n\t"                                                                \
     "adc  r23, r19\n\t"
+// EK_MUL32: a = r25..r22 (signed) x m = r21:r20 (unsigned): bytes 1..5 of
+// the 48-bit product in r11 (byte 1) and r15..r12 (bytes 5..2), r10 = 0.
+// Byte 0 is not formed: it never carries. Eight MULs of the unsigned bytes
+// (the first two added into bytes 1..3 cannot carry out of byte 3: at most
+// 254 + 65025 (256 + 2) < 2^24), then m 2^32 off for a negative a.
+#define EK_MUL32                                                                       \
+    "clr  r10\n\t"                                                                     \
+    "mul  r22, r20\n\t"                                                                \
+    "mov  r11, r1\n\t"                                                                 \
+    "mul  r23, r21\n\t"                                                                \
+    "movw r12, r0\n\t"                                                                 \
+    "mul  r25, r21\n\t"                                                                \
+    "movw r14, r0\n\t"                                                                 \
+    "mul  r22, r21\n\t"                                                                \
+    "add  r11, r0\n\t"                                                                 \
+    "adc  r12, r1\n\t"                                                                 \
+    "adc  r13, r10\n\t"                                                                \
+    "mul  r23, r20\n\t"                                                                \
+    "add  r11, r0\n\t"                                                                 \
+    "adc  r12, r1\n\t"                                                                 \
+    "adc  r13, r10\n\t"                                                                \
+    "mul  r24, r20\n\t"                                                                \
+    "add  r12, r0\n\t"                                                                 \
+    "adc  r13, r1\n\t"                                                                 \
+    "adc  r14, r10\n\t"                                                                \
+    "adc  r15, r10\n\t"                                                                \
+    "mul  r24, r21\n\t"                                                                \
+    "add  r13, r0\n\t"                                                                 \
+    "adc  r14, r1\n\t"                                                                 \
+    "adc  r15, r10\n\t"                                                                \
+    "mul  r25, r20\n\t"                                                                \
+    "add  r13, r0\n\t"                                                                 \
+    "adc  r14, r1\n\t"                                                                 \
+    "adc  r15, r10\n\t"                                                                \
+    "clr  r1\n\t"                                                                      \
+    "sbrs r25, 7\n\t"                                                                  \
+    "rjmp 9f\n\t"                                                                      \
+    "sub  r14, r20\n\t"                                                                \
+    "sbc  r15, r21\n"                                                                  \
+    "9:\n\t"
+
 #define EK_MULSS                                                                       \
     "clr  r19\n\t"                                                                     \
     "mul  r22, r20\n\t"                                                                \
@@ -254,10 +295,7 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 //  ek_sincos  r25:r24 = binary angle: r15:r14 = sin, r13:r12 = cos in Q14,
 //             as sinCosQ14 (quadrant from bits 15..14, the magnitudes
 //             halved with the rounding of q14FromMag); clobbers r10, r11.
-//  ek_mul32   a = r25..r22 (signed) x m = r21:r20 (unsigned): bytes 1..5
-//             of the 48-bit product in r11 (byte 1), r15..r12 (bytes
-//             5..2), r10 = 0. Byte 0 is not formed: it never carries. Eight
-//             MULs of the unsigned bytes, then m 2^32 off for a negative a.
+//  ek_mul32   EK_MUL32 as a subroutine.
 //  ek_gain    the same, then round(bytes 5..2 / 2^s2) (s2 in r19): the
 //             shift leaves the last bit out in C, which is added back
 //             (fxMulGainShr); the result is added to the 32-bit word at X,
@@ -1033,47 +1071,11 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "ret\n"
 
         ".Lek_mul32:\n\t"
-        "clr  r10\n\t"
-        "mul  r22, r20\n\t"              // a0 m0: byte 1
-        "mov  r11, r1\n\t"
-        "mul  r23, r21\n\t"              // a1 m1: bytes 2-3
-        "movw r12, r0\n\t"
-        "mul  r25, r21\n\t"              // a3 m1: bytes 4-5
-        "movw r14, r0\n\t"
-        "mul  r22, r21\n\t"              // a0 m1: bytes 1-2
-        "add  r11, r0\n\t"
-        "adc  r12, r1\n\t"
-        "adc  r13, r10\n\t"
-        "adc  r14, r10\n\t"
-        "adc  r15, r10\n\t"
-        "mul  r23, r20\n\t"              // a1 m0: bytes 1-2
-        "add  r11, r0\n\t"
-        "adc  r12, r1\n\t"
-        "adc  r13, r10\n\t"
-        "adc  r14, r10\n\t"
-        "adc  r15, r10\n\t"
-        "mul  r24, r20\n\t"              // a2 m0: bytes 2-3
-        "add  r12, r0\n\t"
-        "adc  r13, r1\n\t"
-        "adc  r14, r10\n\t"
-        "adc  r15, r10\n\t"
-        "mul  r24, r21\n\t"              // a2 m1: bytes 3-4
-        "add  r13, r0\n\t"
-        "adc  r14, r1\n\t"
-        "adc  r15, r10\n\t"
-        "mul  r25, r20\n\t"              // a3 m0: bytes 3-4
-        "add  r13, r0\n\t"
-        "adc  r14, r1\n\t"
-        "adc  r15, r10\n\t"
-        "clr  r1\n\t"
-        "sbrs r25, 7\n\t"                // signed a: less m 2^32
-        "ret\n\t"
-        "sub  r14, r20\n\t"
-        "sbc  r15, r21\n\t"
+        EK_MUL32
         "ret\n"
 
         ".Lek_gain:\n\t"
-        "rcall .Lek_mul32\n\t"
+        EK_MUL32
         "mov  r18, r19\n"
         "1:\n\t"
         "asr  r15\n\t"
