@@ -255,6 +255,58 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
     "sbc  r15, r21\n"                                                                  \
     "9:\n\t"
 
+// EK_RATE: X = g, Z = a BiasStep: r25:r24 = the body rate, both pointers
+// advanced; EST_GYRO_SATURATED into r2; clobbers r18-r23. As the C loop of
+// stepC: saturated when g + 32767 >= 65534 (g = INT16_MAX or INT16_MIN);
+// acc += frac, its carry subtracts one more count; g - whole wrapped (V)
+// clamps on the side of g (N then has the wrong sign); the carry's
+// decrement wrapping from INT16_MIN, or a result of INT16_MIN, gives
+// -INT16_MAX.
+#define EK_RATE \
+    "ld   r24, X+\n\t" \
+    "ld   r25, X+\n\t" \
+    "movw r18, r24\n\t" \
+    "subi r18, 0x01\n\t" \
+    "sbci r19, 0x80\n\t" \
+    "subi r18, 0xFE\n\t" \
+    "sbci r19, 0xFF\n\t" \
+    "brcs 1f\n\t" \
+    "ldi  r18, 0x20\n\t" \
+    "or   r2, r18\n" \
+    "1:\n\t" \
+    "ld   r20, Z+\n\t" \
+    "ld   r21, Z+\n\t" \
+    "ld   r22, Z+\n\t" \
+    "ld   r23, Z\n\t" \
+    "clr  r19\n\t" \
+    "add  r23, r22\n\t" \
+    "rol  r19\n\t" \
+    "st   Z+, r23\n\t" \
+    "sub  r24, r20\n\t" \
+    "sbc  r25, r21\n\t" \
+    "brvs 3f\n\t" \
+    "sbrs r19, 0\n\t" \
+    "rjmp 2f\n\t" \
+    "subi r24, 1\n\t" \
+    "sbci r25, 0\n\t" \
+    "brvs 4f\n" \
+    "2:\n\t" \
+    "cpi  r24, 0\n\t" \
+    "ldi  r18, 0x80\n\t" \
+    "cpc  r25, r18\n\t" \
+    "brne 5f\n" \
+    "4:\n\t" \
+    "ldi  r24, 0x01\n\t" \
+    "ldi  r25, 0x80\n\t" \
+    "rjmp 5f\n\t" \
+    "3:\n\t" \
+    "ldi  r24, 0xFF\n\t" \
+    "ldi  r25, 0x7F\n\t" \
+    "brmi 5f\n\t" \
+    "ldi  r24, 0x01\n\t" \
+    "ldi  r25, 0x80\n" \
+    "5:\n\t"
+
 #define EK_MULSS                                                                       \
     "clr  r19\n\t"                                                                     \
     "mul  r22, r20\n\t"                                                                \
@@ -287,8 +339,6 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 // registers: the C form spilled most of its values to a 48-byte frame.
 //
 // Subroutines (all leave r1 = 0):
-//  ek_rate    X = g, Z = a BiasStep: r25:r24 = the body rate, both
-//             advanced; EST_GYRO_SATURATED into r2; clobbers r18-r23.
 //  ek_interp  Z = table, r25 = entry i, r24 = fraction f in 1/256:
 //             r25:r24 = s0 + ((s1 - s0) f + 128) >> 8 (fxMulHi8 of
 //             fixed_mul.h); clobbers r18-r23, Z.
@@ -448,13 +498,13 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "ldd  r27, Y+23\n\t"
         "movw r30, r16\n\t"              // Z = biasStep_
         "adiw r30, 57\n\t"
-        "rcall .Lek_rate\n\t"
+        EK_RATE
         "std  Y+0, r24\n\t"
         "std  Y+1, r25\n\t"
-        "rcall .Lek_rate\n\t"
+        EK_RATE
         "std  Y+2, r24\n\t"
         "std  Y+3, r25\n\t"
-        "rcall .Lek_rate\n\t"
+        EK_RATE
         "std  Y+4, r24\n\t"
         "std  Y+5, r25\n\t"
         "movw r30, r16\n\t"
@@ -953,51 +1003,6 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "pop  r3\n\t" "pop  r2\n\t"
         "ret\n"
 
-        ".Lek_rate:\n\t"
-        "ld   r24, X+\n\t"               // g
-        "ld   r25, X+\n\t"
-        "movw r18, r24\n\t"              // g + 32767 >= 65534: saturated
-        "subi r18, 0x01\n\t"
-        "sbci r19, 0x80\n\t"
-        "subi r18, 0xFE\n\t"
-        "sbci r19, 0xFF\n\t"
-        "brcs 1f\n\t"
-        "ldi  r18, 0x20\n\t"            // EST_GYRO_SATURATED
-        "or   r2, r18\n"
-        "1:\n\t"
-        "ld   r20, Z+\n\t"               // whole
-        "ld   r21, Z+\n\t"
-        "ld   r22, Z+\n\t"               // frac
-        "ld   r23, Z\n\t"                // acc
-        "clr  r19\n\t"
-        "add  r23, r22\n\t"              // acc += frac; the carry subtracts a count
-        "rol  r19\n\t"
-        "st   Z+, r23\n\t"
-        "sub  r24, r20\n\t"              // g - whole
-        "sbc  r25, r21\n\t"
-        "brvs 3f\n\t"
-        "sbrs r19, 0\n\t"
-        "rjmp 2f\n\t"
-        "subi r24, 1\n\t"
-        "sbci r25, 0\n\t"
-        "brvs 4f\n"                      // from INT16_MIN
-        "2:\n\t"
-        "cpi  r24, 0\n\t"                // INT16_MIN -> -INT16_MAX
-        "ldi  r18, 0x80\n\t"
-        "cpc  r25, r18\n\t"
-        "brne 5f\n"
-        "4:\n\t"
-        "ldi  r24, 0x01\n\t"
-        "ldi  r25, 0x80\n\t"
-        "ret\n"
-        "3:\n\t"                        // wrapped: clamp on the side of g (N is the wrong sign)
-        "ldi  r24, 0xFF\n\t"
-        "ldi  r25, 0x7F\n\t"
-        "brmi 5f\n\t"
-        "ldi  r24, 0x01\n\t"
-        "ldi  r25, 0x80\n"
-        "5:\n\t"
-        "ret\n"
 
         ".Lek_interp:\n\t"
         "add  r30, r25\n\t"
