@@ -1335,13 +1335,19 @@ void AngleEstimator::stepC(EstKinIO &io, const int16_t g[3])
     }
 }
 
+// The first sample while EST_INITIALISING: the attitude from the
+// accelerometer alone. A function of its own, so that update() is three
+// tail calls and no frame.
+uint8_t AngleEstimator::initStep(const int16_t a[3])
+{
+    initFromAccel(a[0], a[1], a[2]);
+    flags_ = 0;
+    return flags_;
+}
+
 uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int32_t *lin)
 {
-    if (flags_ & EST_INITIALISING) {
-        initFromAccel(a[0], a[1], a[2]);
-        flags_ = 0;
-        return flags_;
-    }
+    if (flags_ & EST_INITIALISING) return initStep(a);
 #ifdef __AVR__
     static_assert(offsetof(EstKinIO, sr) == 6 && offsetof(EstKinIO, sec) == 14 && offsetof(EstKinIO, flags) == 16 &&
                       offsetof(EstKinIO, use) == 17 && offsetof(EstKinIO, a) == 18 && offsetof(EstKinIO, lin) == 20 &&

@@ -128,6 +128,7 @@ private:
     void splitBias();
     void stepC(struct EstKinIO &io, const int16_t g[3]);
     uint8_t updateC(const int16_t a[3], const int16_t g[3], const int32_t *lin) __attribute__((noinline));
+    uint8_t initStep(const int16_t a[3]) __attribute__((noinline));
 
     // Settings, converted (set-up and the C form of the step).
     FxGain rateGain_;        // Q10 counts per sample -> binary-angle-32 units
