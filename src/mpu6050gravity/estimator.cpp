@@ -607,7 +607,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r24, r4\n\t"
         "ldd  r20, Y+14\n\t"
         "ldd  r21, Y+15\n\t"
-        "rcall .Lek_mul32\n\t"
+        EK_MUL32
         "lsl  r11\n\t"
         "adc  r12, r10\n\t"
         "adc  r13, r10\n\t"
