@@ -58,6 +58,9 @@ const q14_t kCos80 = 2845;
 const bangle_t GIMBAL_LIMIT = 15474;
 
 
+#ifndef __AVR__
+// The C form's helpers (the AVR runs the assembly step).
+
 // sec(|pitch|) in Q12 from the table: |a| in [0, 16384] (binary angle).
 uint16_t secQ12(bangle_t pitch)
 {
@@ -119,6 +122,8 @@ inline __attribute__((always_inline)) int32_t mulQ14(int32_t a, int16_t b)
     return (fxMulSS(hi, b) + (x >> 16)) * 4 + (int32_t)((uint16_t)x >> 14);
 }
 
+#endif
+
 // A binary angle of 65536 per turn as 2^32 per turn.
 uint32_t widen(bangle_t a) { return (uint32_t)(uint16_t)a << 16; }
 
@@ -148,12 +153,11 @@ struct EstKinIO {
     uint8_t quietAccel;        // 1 = lin given and below the stillness threshold
 };
 
+#ifndef __AVR__
 namespace {
 
-// The C form (the host's, and the AVR's for a gain whose shift is not
-// 17..32): see the comments of the assembly for the formulas. The library
-// fxMulGain rather than its inline form: the same bits, and the AVR's
-// rarely used C path stays small in flash.
+// The C form (the host's; est_step is its assembly twin): see the
+// comments of the assembly for the formulas.
 void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 {
     sinCosQ14((bangle_t)(state[0] >> 16), io.sr, io.cr);
@@ -179,6 +183,7 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 }
 
 }  // namespace
+#endif
 
 #ifdef __AVR__
 // Pieces of est_step used more than once, inline (a call and return cost 7
@@ -665,6 +670,10 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "ldd  r20, Z+12\n\t"
         "ldd  r21, Z+13\n\t"
         "ldd  r19, Z+14\n\t"
+        "cpi  r19, 1\n\t"                // shift <= 16: the wide form
+        "brge 1f\n\t"
+        "rjmp .Lek_ratesw\n"
+        "1:\n\t"
         "movw r22, r12\n\t"
         "movw r24, r14\n\t"
         "rcall .Lek_gain\n\t"
@@ -673,7 +682,8 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "rcall .Lek_gain\n\t"
         "movw r22, r2\n\t"
         "movw r24, r4\n\t"
-        "rcall .Lek_gain\n\t"
+        "rcall .Lek_gain\n"
+        ".Lek_ratesw_back:\n\t"
         // Pitch past +-90 deg: pitch = 2^31 - pitch, roll and yaw + 2^31.
         "movw r30, r16\n\t"
         "ldd  r22, Z+4\n\t"
@@ -1075,6 +1085,80 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "adc  r13, r1\n\t"
         "ret\n"
 
+        // The rate gain with shift 16 - k, k = 0..15 (a gain of 2^-16 or
+        // more: the slowest sample rates at the lowest gyro sensitivity):
+        // round(a m / 2^(16 - k)), halves up, saturated at the int32 limits,
+        // as fxMulGain: the whole 48-bit product (byte 0 too) shifted left
+        // by k into 64 bits, + 2^15, bits 47..16 unless bits 63..47 differ.
+        ".Lek_ratesw:\n\t"
+        "movw r22, r12\n\t"
+        "movw r24, r14\n\t"
+        "rcall .Lek_gainw\n\t"
+        "movw r22, r6\n\t"
+        "movw r24, r8\n\t"
+        "rcall .Lek_gainw\n\t"
+        "movw r22, r2\n\t"
+        "movw r24, r4\n\t"
+        "rcall .Lek_gainw\n\t"
+        "rjmp .Lek_ratesw_back\n"
+        ".Lek_gainw:\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "mul  r22, r20\n\t"              // byte 0
+        "mov  r18, r0\n\t"
+        EK_MUL32
+        "clr  r16\n\t"                   // bytes 6, 7: the sign
+        "sbrc r15, 7\n\t"
+        "com  r16\n\t"
+        "mov  r17, r16\n\t"
+        "mov  r0, r19\n\t"               // k = -s2
+        "neg  r0\n\t"
+        "breq 2f\n"
+        "1:\n\t"
+        "lsl  r18\n\t"
+        "rol  r11\n\t"
+        "rol  r12\n\t"
+        "rol  r13\n\t"
+        "rol  r14\n\t"
+        "rol  r15\n\t"
+        "rol  r16\n\t"
+        "rol  r17\n\t"
+        "dec  r0\n\t"
+        "brne 1b\n"
+        "2:\n\t"
+        "ldi  r18, 0x80\n\t"             // + 2^15
+        "add  r11, r18\n\t"
+        "adc  r12, r10\n\t"
+        "adc  r13, r10\n\t"
+        "adc  r14, r10\n\t"
+        "adc  r15, r10\n\t"
+        "adc  r16, r10\n\t"
+        "adc  r17, r10\n\t"
+        "clr  r18\n\t"                   // fits: bytes 7, 6 = the sign of byte 5
+        "sbrc r15, 7\n\t"
+        "com  r18\n\t"
+        "cp   r16, r18\n\t"
+        "cpc  r17, r18\n\t"
+        "breq 3f\n\t"
+        "ldi  r18, 0xFF\n\t"             // else INT32_MAX or INT32_MIN by the sign
+        "mov  r12, r18\n\t"
+        "mov  r13, r18\n\t"
+        "mov  r14, r18\n\t"
+        "ldi  r18, 0x7F\n\t"
+        "mov  r15, r18\n\t"
+        "sbrs r17, 7\n\t"
+        "rjmp 3f\n\t"
+        "clr  r12\n\t"
+        "clr  r13\n\t"
+        "clr  r14\n\t"
+        "ldi  r18, 0x80\n\t"
+        "mov  r15, r18\n"
+        "3:\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "clc\n\t"
+        "rjmp .Lek_addx\n"
+
         ".Lek_mul32:\n\t"
         EK_MUL32
         "ret\n"
@@ -1112,7 +1196,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
 
 
 AngleEstimator::AngleEstimator()
-    : roll_(0), pitch_(0), yaw_(0), rateMant_(0), rateS2_(0), errS2_(0), rollErrS2_(0), phase_(0), errMant_(0),
+    : roll_(0), pitch_(0), yaw_(0), rateMant_(0), rateS2_(0), errS2_(1), rollErrS2_(0), phase_(0), errMant_(0),
       rejectCounts_(0), stillAccel_(0), rejectSamples_(0), holdSamples_(0), rejectCount_(0), holdCount_(0),
       stillGyro_(0), stillSamples_(0), stillCount_(0), biasShift_(0), biasAxis_(0), flags_(EST_INITIALISING)
 {
@@ -1162,17 +1246,13 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
     errGain_.shift = (uint8_t)(err.shift - 1);
     rollErrGain_ = err;
     rollErrGain_.shift = (uint8_t)(err.shift - 5);   // the roll error is in Q10
-    // The assembly step takes the products as fxMulGainShr does: shifts
-    // 17..32, and 15..16 for the roll error (+-16 g, the shortest tau);
-    // otherwise (the slowest rates at the lowest gyro sensitivity)
-    // update() runs its C form.
+    // The assembly step's gains (estimator.h): err.shift >= 20 makes the
+    // tilt-error shifts at least 19 and 15; the rate shift is 1..62.
     rateMant_ = rate.mant;
     errMant_ = err.mant;
     errS2_ = (uint8_t)(errGain_.shift - 16);
     rollErrS2_ = (uint8_t)(rollErrGain_.shift - 16);
-    const bool asmGains = rate.shift > 16 && rate.shift <= 32 && errGain_.shift > 16 && errGain_.shift <= 32 &&
-                          rollErrGain_.shift >= 15 && rollErrGain_.shift <= 32;
-    rateS2_ = asmGains ? (uint8_t)(rate.shift - 16) : 0;
+    rateS2_ = (uint8_t)(rate.shift - 16);   // 0 or "negative" (0xF1..0xFF): the wide form
 
     const uint32_t perMs = s.samplePeriod_us;   // samples = ms * 1000 / T
     rejectCounts_ = scaleSetting(s.rejectThreshold_mg, s.accelLsbPerG, 1000);
@@ -1246,8 +1326,8 @@ void AngleEstimator::initFromAccel(int16_t ax, int16_t ay, int16_t az)
     flags_ = (uint8_t)(flags_ & ~EST_INITIALISING);
 }
 
-// Steps 1-3 in C (the host's form, and the AVR's for gains outside the
-// assembly's range; est_step is its assembly twin): body rates, gimbal
+#ifndef __AVR__
+// Steps 1-3 in C (the host's form; est_step is its assembly twin): body rates, gimbal
 // flag, kinematics, the pitch wrap, the tilt correction if io.use.
 void AngleEstimator::stepC(EstKinIO &io, const int16_t g[3])
 {
@@ -1335,6 +1415,8 @@ void AngleEstimator::stepC(EstKinIO &io, const int16_t g[3])
     }
 }
 
+#endif
+
 // The first sample while EST_INITIALISING: the attitude from the
 // accelerometer alone. A function of its own, so that update() is three
 // tail calls and no frame.
@@ -1364,14 +1446,15 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
                       EST_AT(bias_q16_, 45) && EST_AT(biasStep_, 57),
                   "est_step offsets");
 #undef EST_AT
-    if (rateS2_) return est_step(&roll_, a, g, lin);
-#endif
+    return est_step(&roll_, a, g, lin);
+#else
     return updateC(a, g, lin);
+#endif
 }
 
-// update() in C: the host's form, and the AVR's for gains outside the
-// assembly's range (a function of its own, so that update() itself needs no
-// stack frame).
+#ifndef __AVR__
+// update() in C after the initialisation: the host's form (est_step is its
+// assembly twin on the AVR).
 uint8_t AngleEstimator::updateC(const int16_t a[3], const int16_t g[3], const int32_t *lin)
 {
     // Is the body accelerating? The previous sample's gravity-free
@@ -1445,3 +1528,4 @@ uint8_t AngleEstimator::updateC(const int16_t a[3], const int16_t g[3], const in
     flags_ = flags;
     return flags;
 }
+#endif

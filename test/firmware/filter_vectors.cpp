@@ -157,22 +157,23 @@ int main()
             outC('\n');
         }
     }
-    // On the AVR the first runs the C form of the step (a rate gain shift
-    // of 8), the others the assembly one with a roll-error gain shift of 15
-    // (c = 1, 2) and 16 (c = 3: +-8 g at 1 kHz), the special cases there.
-    for (uint8_t c = 0; c < 4; ++c) {
+    // The special cases of the AVR's assembly step: a rate gain shift of 8
+    // (c = 0, 4; c = 4 at full-scale rates, so that the increments
+    // saturate), a roll-error gain shift of 15 (c = 1, 2) and 16 (c = 3:
+    // +-8 g at 1 kHz).
+    for (uint8_t c = 0; c < 5; ++c) {
         EstimatorSettings s2;
-        s2.samplePeriod_us = c == 0 ? 256000UL : (c == 1 ? 125UL : 1000UL);
-        s2.gyroLsbPerDps_x10 = c == 0 ? 164 : 1310;
+        s2.samplePeriod_us = (c == 0 || c == 4) ? 256000UL : (c == 1 ? 125UL : 1000UL);
+        s2.gyroLsbPerDps_x10 = (c == 0 || c == 4) ? 164 : 1310;
         s2.accelLsbPerG = c == 2 ? 2048 : (c == 3 ? 4096 : 16384);
-        s2.timeConstant_ms = c == 0 ? 60000 : (c == 1 ? 10 : 500);
+        s2.timeConstant_ms = (c == 0 || c == 4) ? 60000 : (c == 1 ? 10 : 500);
         AngleEstimator e2;
         outC('s');
         sp((int32_t)e2.begin(s2));
         outC('\n');
         for (uint16_t i = 0; i < 300; ++i) {
             int16_t g2[3], a2[3];
-            for (uint8_t j = 0; j < 3; ++j) g2[j] = (int16_t)((int16_t)rnd() >> (c == 0 ? 6 : 2));
+            for (uint8_t j = 0; j < 3; ++j) g2[j] = (int16_t)((int16_t)rnd() >> (c == 0 ? 6 : (c == 4 ? 0 : 2)));
             // Near the gimbal point now and then: pitch close to +-90 deg.
             const int16_t one = (int16_t)s2.accelLsbPerG;
             if ((i / 50) & 1) {
