@@ -312,6 +312,40 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
     "ldi  r25, 0x80\n" \
     "5:\n\t"
 
+// EK_GAIN: a = r25..r22 x m = r21:r20 (EK_MUL32), round(bytes 5..2 /
+// 2^s2), halves up, s2 = r19 >= 1: the shift leaves the last bit out in C,
+// which is added back (fxMulGainShr: floor(t / 2^s2) + bit s2 - 1 of t);
+// the result is added to the 32-bit word at X, X advances by 4.
+#define EK_GAIN                                                                        \
+    EK_MUL32                                                                           \
+    "mov  r18, r19\n"                                                                  \
+    "8:\n\t"                                                                           \
+    "asr  r15\n\t"                                                                     \
+    "ror  r14\n\t"                                                                     \
+    "ror  r13\n\t"                                                                     \
+    "ror  r12\n\t"                                                                     \
+    "dec  r18\n\t"                                                                     \
+    "brne 8b\n\t"                                                                      \
+    EK_ADDX
+// EK_ADDX: r15..r12 + C added to the 32-bit word at X, X advances by 4.
+#define EK_ADDX                                                                        \
+    "adc  r12, r10\n\t"                                                                \
+    "adc  r13, r10\n\t"                                                                \
+    "adc  r14, r10\n\t"                                                                \
+    "adc  r15, r10\n\t"                                                                \
+    "ld   r18, X\n\t"                                                                  \
+    "add  r18, r12\n\t"                                                                \
+    "st   X+, r18\n\t"                                                                 \
+    "ld   r18, X\n\t"                                                                  \
+    "adc  r18, r13\n\t"                                                                \
+    "st   X+, r18\n\t"                                                                 \
+    "ld   r18, X\n\t"                                                                  \
+    "adc  r18, r14\n\t"                                                                \
+    "st   X+, r18\n\t"                                                                 \
+    "ld   r18, X\n\t"                                                                  \
+    "adc  r18, r15\n\t"                                                                \
+    "st   X+, r18\n\t"
+
 #define EK_MULSS                                                                       \
     "clr  r19\n\t"                                                                     \
     "mul  r22, r20\n\t"                                                                \
@@ -676,13 +710,13 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "1:\n\t"
         "movw r22, r12\n\t"
         "movw r24, r14\n\t"
-        "rcall .Lek_gain\n\t"
+        EK_GAIN
         "movw r22, r6\n\t"
         "movw r24, r8\n\t"
-        "rcall .Lek_gain\n\t"
+        EK_GAIN
         "movw r22, r2\n\t"
         "movw r24, r4\n\t"
-        "rcall .Lek_gain\n"
+        EK_GAIN
         ".Lek_ratesw_back:\n\t"
         // Pitch past +-90 deg: pitch = 2^31 - pitch, roll and yaw + 2^31.
         "movw r30, r16\n\t"
@@ -814,7 +848,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "adiw r26, 4\n\t"
         "movw r30, r16\n\t"
         "ldd  r19, Z+15\n\t"
-        "rcall .Lek_gain\n\t"
+        EK_GAIN
         "rjmp .Lek_done\n"
         ".Lek_roll:\n\t"
         // Roll, unless pitch is beyond 80 deg (cp < cos 80 deg = 2845):
@@ -1174,22 +1208,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "dec  r18\n\t"                   // DEC leaves C
         "brne 1b\n\t"
         ".Lek_addx:\n\t"
-        "adc  r12, r10\n\t"
-        "adc  r13, r10\n\t"
-        "adc  r14, r10\n\t"
-        "adc  r15, r10\n\t"
-        "ld   r18, X\n\t"
-        "add  r18, r12\n\t"
-        "st   X+, r18\n\t"
-        "ld   r18, X\n\t"
-        "adc  r18, r13\n\t"
-        "st   X+, r18\n\t"
-        "ld   r18, X\n\t"
-        "adc  r18, r14\n\t"
-        "st   X+, r18\n\t"
-        "ld   r18, X\n\t"
-        "adc  r18, r15\n\t"
-        "st   X+, r18\n\t"
+        EK_ADDX
         "ret\n\t");
 }
 #endif
