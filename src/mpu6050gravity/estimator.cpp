@@ -346,6 +346,57 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
     "adc  r18, r15\n\t"                                                                \
     "st   X+, r18\n\t"
 
+// EK_SINCOS: r25:r24 = binary angle -> r15:r14 = sin, r13:r12 = cos in
+// Q14, as sinCosQ14: x = the angle within its quadrant (bits 15..14), sin x
+// and cos x = sin(90 deg - x) by EK_QSIN, swapped in an odd quadrant; sin
+// is negative in quadrants 2, 3 (bit 7), cos in 1, 2 (bit 7 xor bit 6);
+// the Q15 magnitude m becomes (m + 1) >> 1, or -(m >> 1) when negative
+// (q14FromMag). Clobbers r10, r11, r18-r25, Z.
+#define EK_SINCOS \
+    "mov  r11, r25\n\t" \
+    "andi r25, 0x3F\n\t" \
+    "movw r12, r24\n\t" \
+    EK_QSIN \
+    "movw r14, r22\n\t" \
+    "ldi  r24, 0\n\t" \
+    "ldi  r25, 0x40\n\t" \
+    "sub  r24, r12\n\t" \
+    "sbc  r25, r13\n\t" \
+    EK_QSIN \
+    "movw r12, r22\n\t" \
+    "sbrs r11, 6\n\t" \
+    "rjmp 1f\n\t" \
+    "movw r12, r14\n\t" \
+    "movw r14, r22\n" \
+    "1:\n\t" \
+    "mov  r10, r11\n\t" \
+    "lsl  r10\n\t" \
+    "eor  r10, r11\n\t" \
+    "lsr  r15\n\t" \
+    "ror  r14\n\t" \
+    "sbrs r11, 7\n\t" \
+    "rjmp 2f\n\t" \
+    "neg  r15\n\t" \
+    "neg  r14\n\t" \
+    "sbc  r15, r1\n\t" \
+    "rjmp 3f\n" \
+    "2:\n\t" \
+    "adc  r14, r1\n\t" \
+    "adc  r15, r1\n" \
+    "3:\n\t" \
+    "lsr  r13\n\t" \
+    "ror  r12\n\t" \
+    "sbrs r10, 7\n\t" \
+    "rjmp 4f\n\t" \
+    "neg  r13\n\t" \
+    "neg  r12\n\t" \
+    "sbc  r13, r1\n\t" \
+    "rjmp 7f\n\t" \
+    "4:\n\t" \
+    "adc  r12, r1\n\t" \
+    "adc  r13, r1\n\t" \
+    "7:\n\t"
+
 #define EK_MULSS                                                                       \
     "clr  r19\n\t"                                                                     \
     "mul  r22, r20\n\t"                                                                \
@@ -381,9 +432,6 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 //  ek_interp  Z = table, r25 = entry i, r24 = fraction f in 1/256:
 //             r25:r24 = s0 + ((s1 - s0) f + 128) >> 8 (fxMulHi8 of
 //             fixed_mul.h); clobbers r18-r23, Z.
-//  ek_sincos  r25:r24 = binary angle: r15:r14 = sin, r13:r12 = cos in Q14,
-//             as sinCosQ14 (quadrant from bits 15..14, the magnitudes
-//             halved with the rounding of q14FromMag); clobbers r10, r11.
 //  ek_mul32   EK_MUL32 as a subroutine.
 //  ek_gain    the same, then round(bytes 5..2 / 2^s2) (s2 in r19): the
 //             shift leaves the last bit out in C, which is added back
@@ -549,7 +597,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r30, r16\n\t"
         "ldd  r24, Z+2\n\t"              // roll, 16-bit binary angle
         "ldd  r25, Z+3\n\t"
-        "rcall .Lek_sincos\n\t"
+        EK_SINCOS
         "std  Y+6, r14\n\t"              // sr
         "std  Y+7, r15\n\t"
         "std  Y+8, r12\n\t"              // cr
@@ -557,7 +605,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r30, r16\n\t"
         "ldd  r24, Z+6\n\t"              // pitch
         "ldd  r25, Z+7\n\t"
-        "rcall .Lek_sincos\n\t"
+        EK_SINCOS
         "std  Y+10, r14\n\t"             // sp
         "std  Y+11, r15\n\t"
         "std  Y+12, r12\n\t"             // cp
@@ -1074,50 +1122,6 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r24, r22\n\t"
         "ret\n"
 
-        ".Lek_sincos:\n\t"
-        "mov  r11, r25\n\t"              // quadrant in bits 7..6
-        "andi r25, 0x3F\n\t"
-        "movw r12, r24\n\t"              // x
-        EK_QSIN                          // sin x
-        "movw r14, r22\n\t"
-        "ldi  r24, 0\n\t"                // 16384 - x
-        "ldi  r25, 0x40\n\t"
-        "sub  r24, r12\n\t"
-        "sbc  r25, r13\n\t"
-        EK_QSIN                          // cos x = sin(90 deg - x)
-        "movw r12, r22\n\t"
-        "sbrs r11, 6\n\t"                // odd quadrant: swap
-        "rjmp 1f\n\t"
-        "movw r12, r14\n\t"
-        "movw r14, r22\n"
-        "1:\n\t"
-        "mov  r10, r11\n\t"              // bit 7: cos negative (bit 7 xor bit 6)
-        "lsl  r10\n\t"
-        "eor  r10, r11\n\t"
-        "lsr  r15\n\t"                   // sin: m >> 1, C = m & 1
-        "ror  r14\n\t"
-        "sbrs r11, 7\n\t"
-        "rjmp 2f\n\t"
-        "neg  r15\n\t"                   // -(m >> 1)
-        "neg  r14\n\t"
-        "sbc  r15, r1\n\t"
-        "rjmp 3f\n"
-        "2:\n\t"
-        "adc  r14, r1\n\t"               // (m + 1) >> 1
-        "adc  r15, r1\n"
-        "3:\n\t"
-        "lsr  r13\n\t"
-        "ror  r12\n\t"
-        "sbrs r10, 7\n\t"
-        "rjmp 4f\n\t"
-        "neg  r13\n\t"
-        "neg  r12\n\t"
-        "sbc  r13, r1\n\t"
-        "ret\n"
-        "4:\n\t"
-        "adc  r12, r1\n\t"
-        "adc  r13, r1\n\t"
-        "ret\n"
 
         // The rate gain with shift 16 - k, k = 0..15 (a gain of 2^-16 or
         // more: the slowest sample rates at the lowest gyro sensitivity):
