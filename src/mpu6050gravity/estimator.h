@@ -27,8 +27,11 @@
 //     while) the gyro bias is tracked, one axis per sample in turn, so yaw
 //     drift at rest stays small.
 //
-// Cost on the ATmega328P (make bench, 16 MHz, worst case): about 2,300
-// cycles a sample in motion, 2,500 at rest (bias tracking).
+// Cost on the ATmega328P (make bench, 16 MHz, worst case): about 1,650
+// cycles a sample in motion, 1,800 at rest (bias tracking). update() is
+// one assembly routine on the AVR (estimator.cpp) with a C twin that the
+// host runs; both give the same bits (test/pipeline/
+// test_filter_identity.py).
 //
 // Settings are physical units (ms, mg, centi-deg/s) converted once in
 // begin(); update() does no division. State: 32-bit binary angles (2^32 per

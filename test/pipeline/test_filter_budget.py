@@ -26,8 +26,8 @@ TARGET = {  # stage: max cycles (worst case)
     "estimate_still": 1200,
 }
 GUARD = {
-    "estimate": 1950,         # measured 1,922
-    "estimate_still": 2090,   # measured 2,059
+    "estimate": 1660,         # measured 1,633
+    "estimate_still": 1800,   # measured 1,771
 }
 
 
