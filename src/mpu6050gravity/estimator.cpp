@@ -465,7 +465,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "clr  r2\n\t"                    // flags
         "ldi  r18, 1\n\t"
         "std  Y+17, r18\n\t"             // use = 1
-        "std  Y+24, r1\n\t"              // quiet acceleration = 0
+        "std  Y+24, r1\n\t"              // quiet = 0
         "ldd  r26, Y+20\n\t"             // X = lin; nullptr: no rejection, no stillness
         "ldd  r27, Y+21\n\t"
         "adiw r26, 0\n\t"
@@ -583,17 +583,63 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         ".Lek_rates:\n"
         "ldd  r26, Y+22\n\t"             // X = g
         "ldd  r27, Y+23\n\t"
-        "movw r30, r16\n\t"              // Z = biasStep_
-        "adiw r30, 57\n\t"
+        "movw r30, r16\n\t"
+        "ldd  r4, Z+36\n\t"              // stillGyro_
+        "ldd  r5, Z+37\n\t"
+        "ldd  r3, Y+24\n\t"              // quiet so far: the acceleration
+        "adiw r30, 57\n\t"               // Z = biasStep_
         EK_RATE
         "std  Y+0, r24\n\t"
         "std  Y+1, r25\n\t"
+        "tst  r3\n\t"                    // |w| >= stillGyro_: not quiet
+        "breq 7f\n\t"
+        "movw r18, r24\n\t"
+        "sbrs r19, 7\n\t"
+        "rjmp 6f\n\t"
+        "neg  r19\n\t"
+        "neg  r18\n\t"
+        "sbc  r19, r1\n"
+        "6:\n\t"
+        "cp   r18, r4\n\t"
+        "cpc  r19, r5\n\t"
+        "brlo 7f\n\t"
+        "clr  r3\n"
+        "7:\n\t"
         EK_RATE
         "std  Y+2, r24\n\t"
         "std  Y+3, r25\n\t"
+        "tst  r3\n\t"                    // |w| >= stillGyro_: not quiet
+        "breq 7f\n\t"
+        "movw r18, r24\n\t"
+        "sbrs r19, 7\n\t"
+        "rjmp 6f\n\t"
+        "neg  r19\n\t"
+        "neg  r18\n\t"
+        "sbc  r19, r1\n"
+        "6:\n\t"
+        "cp   r18, r4\n\t"
+        "cpc  r19, r5\n\t"
+        "brlo 7f\n\t"
+        "clr  r3\n"
+        "7:\n\t"
         EK_RATE
         "std  Y+4, r24\n\t"
         "std  Y+5, r25\n\t"
+        "tst  r3\n\t"                    // |w| >= stillGyro_: not quiet
+        "breq 7f\n\t"
+        "movw r18, r24\n\t"
+        "sbrs r19, 7\n\t"
+        "rjmp 6f\n\t"
+        "neg  r19\n\t"
+        "neg  r18\n\t"
+        "sbc  r19, r1\n"
+        "6:\n\t"
+        "cp   r18, r4\n\t"
+        "cpc  r19, r5\n\t"
+        "brlo 7f\n\t"
+        "clr  r3\n"
+        "7:\n\t"
+        "std  Y+24, r3\n\t"              // quiet: acceleration and the three rates
         "movw r30, r16\n\t"
         "ldd  r24, Z+2\n\t"              // roll, 16-bit binary angle
         "ldd  r25, Z+3\n\t"
@@ -965,29 +1011,11 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r30, r16\n\t"
         "ldd  r24, Z+40\n\t"             // stillCount_
         "ldd  r25, Z+41\n\t"
-        "ldd  r18, Y+24\n\t"
+        "ldd  r22, Z+38\n\t"             // stillSamples_
+        "ldd  r23, Z+39\n\t"
+        "ldd  r18, Y+24\n\t"             // quiet: count up to stillSamples_
         "tst  r18\n\t"
         "breq 3f\n\t"
-        "ldd  r20, Z+36\n\t"             // stillGyro_
-        "ldd  r21, Z+37\n\t"
-        "movw r26, r28\n\t"              // X = w
-        "ldi  r19, 3\n\t"
-        "1:\n"
-        "ld   r22, X+\n\t"
-        "ld   r23, X+\n\t"
-        "sbrs r23, 7\n\t"
-        "rjmp 2f\n\t"
-        "neg  r23\n\t"
-        "neg  r22\n\t"
-        "sbc  r23, r1\n\t"
-        "2:\n"
-        "cp   r22, r20\n\t"              // |w| >= stillGyro_: not quiet
-        "cpc  r23, r21\n\t"
-        "brsh 3f\n\t"
-        "dec  r19\n\t"
-        "brne 1b\n\t"
-        "ldd  r22, Z+38\n\t"             // quiet: count up to stillSamples_
-        "ldd  r23, Z+39\n\t"
         "cp   r24, r22\n\t"
         "cpc  r25, r23\n\t"
         "brsh 4f\n\t"
@@ -999,8 +1027,6 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "4:\n"
         "std  Z+40, r24\n\t"
         "std  Z+41, r25\n\t"
-        "ldd  r22, Z+38\n\t"
-        "ldd  r23, Z+39\n\t"
         "cp   r24, r22\n\t"
         "cpc  r25, r23\n\t"
         "brsh 5f\n\t"
