@@ -42,8 +42,8 @@ extern "C" __attribute__((used, externally_visible)) const uint16_t kSecQ12[257]
     46996, 46996, 46996, 46996, 46996,
 
 };
-// C linkage, `used, externally_visible`: the assembly kinematics below reads
-// the table by its symbol, which link-time optimisation cannot see.
+// C linkage, `used, externally_visible`: the assembly step below reads the
+// table by its symbol, which link-time optimisation cannot see.
 
 namespace {
 
@@ -135,12 +135,11 @@ int32_t scaleSetting(uint32_t value, uint32_t lsb, uint32_t divisor)
 
 }  // namespace
 
-// The per-sample kinematics of update(), steps 1 to 3 below: sin and cos
-// of roll and pitch, the secant of pitch, the Euler-angle rates and their
-// integration into roll_, pitch_, yaw_. The trigonometry, the rates and
-// the first flags come back for the tilt correction and the stillness test. Layout fixed: the assembly uses these
-// offsets on the AVR (w 0, sr 6, cr 8, sp 10, cp 12, sec 14, flags 16, use 17,
-// a 18, lin 20, g 22, quietAccel 24).
+// The values the steps of one update() share: the body rates, the
+// trigonometry of the estimate, flags, the arguments. The C form keeps it
+// on its stack; the assembly step too, at these offsets (AVR; checked in
+// update()): w 0, sr 6, cr 8, sp 10, cp 12, sec 14, flags 16, use 17, a 18,
+// lin 20, g 22, quietAccel 24.
 struct EstKinIO {
     int16_t w[3];              // body rates p, q, r, counts, bias removed
     q14_t sr, cr, sp, cp;      // sin, cos of roll and pitch, Q14
@@ -150,7 +149,7 @@ struct EstKinIO {
     const int16_t *a;          // in: update()'s arguments
     const int32_t *lin;
     const int16_t *g;
-    uint8_t quietAccel;        // 1 = lin given and below the stillness threshold
+    uint8_t quietAccel;        // 1 = lin given and below the stillness threshold (assembly: and the rates)
 };
 
 #ifndef __AVR__
@@ -417,26 +416,28 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 
 // updateC after the initialisation, in assembly: est_step(&roll_, a, g,
 // lin) returns the flags (and stores them in flags_), with the same bits as
-// the C form. For gains mant / 2^(16 + s2) with s2 = 1..16 (rateS2_ != 0:
-// every setting but the slowest rates and the extremes of tau; 1 kHz at
-// +-250 deg/s is s2 = 3 for the rates). It reaches the members through
+// the C form, for every setting begin() accepts. The gains are
+// mant / 2^(16 + s2): s2 >= 1 by EK_GAIN (fxMulGainShr's form; 1 kHz at
+// +-250 deg/s is s2 = 3 for the rates, 5 for the pitch error), the roll
+// error's s2 = 0 or -1 (+-8 g, +-16 g, the shortest tau) and the rates'
+// s2 <= 0 (the slowest rates at the lowest gyro sensitivity, saturating as
+// fxMulGain does) by their own short forms. It reaches the members through
 // &roll_ at the offsets of estimator.h and keeps an EstKinIO on its own
 // stack (Y) for the values the steps share. In order: the rejection (it
 // reads no angle, so it comes first), the body rates (bias removed with the
-// sigma-delta carry, clamped to +-INT16_MAX), the trigonometry, the Euler
-// rates and their integration, the pitch wrap, the tilt correction, the
-// stillness test and the bias update. A naked function with fixed
-// registers: the C form spilled most of its values to a 48-byte frame.
+// sigma-delta carry, clamped to +-INT16_MAX) and their stillness test, the
+// trigonometry, the Euler rates and their integration, the pitch wrap, the
+// tilt correction, the stillness count and the bias update. A naked
+// function with fixed registers: the C form spilled most of its values to
+// a 48-byte frame.
 //
 // Subroutines (all leave r1 = 0):
 //  ek_interp  Z = table, r25 = entry i, r24 = fraction f in 1/256:
 //             r25:r24 = s0 + ((s1 - s0) f + 128) >> 8 (fxMulHi8 of
 //             fixed_mul.h); clobbers r18-r23, Z.
 //  ek_mul32   EK_MUL32 as a subroutine.
-//  ek_gain    the same, then round(bytes 5..2 / 2^s2) (s2 in r19): the
-//             shift leaves the last bit out in C, which is added back
-//             (fxMulGainShr); the result is added to the 32-bit word at X,
-//             X advances by 4 (ek_addx: that last part, from the C flag).
+//  ek_gain    EK_GAIN as a subroutine (ek_addx: its last part, EK_ADDX).
+//  ek_gainw   the rates' gain for s2 <= 0 (see there).
 extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t est_step(uint32_t *, const int16_t *,
                                                                                        const int16_t *, const int32_t *)
 {
