@@ -466,16 +466,15 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "clr  r2\n\t"                    // flags
         "ldi  r18, 1\n\t"
         "std  Y+17, r18\n\t"             // use = 1
-        "std  Y+24, r1\n\t"              // quiet = 0
+        "clr  r3\n\t"                    // quiet = 0
         "ldd  r26, Y+20\n\t"             // X = lin; nullptr: no rejection, no stillness
         "ldd  r27, Y+21\n\t"
         "adiw r26, 0\n\t"
         "brne 1f\n\t"
         "rjmp .Lek_rates\n\t"
         "1:\n"
-        "clr  r6\n\t"                    // linMax (unsigned: |INT32_MIN| = 2^31 compares as INT32_MAX does)
-        "clr  r7\n\t"
-        "movw r8, r6\n\t"
+        // linMax = max |lin[i]| (unsigned: |INT32_MIN| = 2^31 compares as
+        // INT32_MAX does), from axis 0 on.
         "ldi  r19, 3\n\t"
         "2:\n"
         "ld   r22, X+\n\t"
@@ -492,13 +491,16 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "sbci r24, 0xFF\n\t"
         "sbci r25, 0xFF\n\t"
         "3:\n"
+        "cpi  r19, 3\n\t"                // axis 0: the first maximum
+        "breq 5f\n\t"
         "cp   r6, r22\n\t"
         "cpc  r7, r23\n\t"
         "cpc  r8, r24\n\t"
         "cpc  r9, r25\n\t"
-        "brsh 4f\n\t"
+        "brsh 4f\n"
+        "5:\n\t"
         "movw r6, r22\n\t"
-        "movw r8, r24\n\t"
+        "movw r8, r24\n"
         "4:\n"
         "dec  r19\n\t"
         "brne 2b\n\t"
@@ -512,8 +514,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "cpc  r8, r24\n\t"
         "cpc  r9, r25\n\t"
         "brsh 5f\n\t"
-        "ldi  r18, 1\n\t"
-        "std  Y+24, r18\n\t"
+        "inc  r3\n"
         "5:\n"
         "ldd  r22, Z+20\n\t"             // rejectCounts_
         "ldd  r23, Z+21\n\t"
@@ -587,7 +588,6 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r30, r16\n\t"
         "ldd  r4, Z+36\n\t"              // stillGyro_
         "ldd  r5, Z+37\n\t"
-        "ldd  r3, Y+24\n\t"              // quiet so far: the acceleration
         "adiw r30, 57\n\t"               // Z = biasStep_
         EK_RATE
         "std  Y+0, r24\n\t"

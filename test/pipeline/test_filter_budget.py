@@ -26,8 +26,8 @@ TARGET = {  # stage: max cycles (worst case)
     "estimate_still": 1200,
 }
 GUARD = {
-    "estimate": 1670,         # measured 1,641
-    "estimate_still": 1790,   # measured 1,761
+    "estimate": 1660,         # measured 1,635
+    "estimate_still": 1780,   # measured 1,755
 }
 
 
