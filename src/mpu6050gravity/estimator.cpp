@@ -1,6 +1,7 @@
 // Complementary-filter angle estimator (see estimator.h).
 #include "estimator.h"
 #include "fixed_mul.h"
+#include <stddef.h>
 
 #ifdef __AVR__
 #include <avr/pgmspace.h>
@@ -10,25 +11,13 @@
 #define EST_RD16(p) (*(p))
 #endif
 
-namespace {
-
-// 90 and 180 deg in 2^32-per-turn units.
-const uint32_t kAngle90 = 0x40000000UL;
-const uint32_t kAngle180 = 0x80000000UL;
-// cos(80 deg) in Q14: above 80 deg of pitch the accelerometer's roll (from
-// two small components) is not used.
-const q14_t kCos80 = 2845;
-// 85 deg as a binary angle: past it the secant is clamped and the estimate
-// flagged (EST_GIMBAL).
-const bangle_t GIMBAL_LIMIT = 15474;
-
 // sec(theta) in Q12 for theta = k * 90/256 deg, k = 0..256, clamped at 85
 // deg, rounded (printed by tools/gen_sec_table.py; test/pipeline/
 // test_tables.py compares the two). Linear interpolation between entries
 // is within 0.13 % of the secant at 85 deg (h^2/8 sec'' with h = 0.35 deg)
 // and far closer below: the secant needs no square root or division per
 // sample.
-const uint16_t kSecQ12[257] PROGMEM = {
+extern "C" __attribute__((used, externally_visible)) const uint16_t kSecQ12[257] PROGMEM = {
     4096, 4096, 4096, 4097, 4097, 4098, 4099, 4100, 4101, 4102, 4104, 4105,
     4107, 4109, 4111, 4113, 4116, 4118, 4121, 4124, 4127, 4130, 4134, 4137,
     4141, 4145, 4149, 4153, 4157, 4162, 4166, 4171, 4176, 4181, 4187, 4192,
@@ -53,6 +42,24 @@ const uint16_t kSecQ12[257] PROGMEM = {
     46996, 46996, 46996, 46996, 46996,
 
 };
+// C linkage, `used, externally_visible`: the assembly step below reads the
+// table by its symbol, which link-time optimisation cannot see.
+
+namespace {
+
+// 90 and 180 deg in 2^32-per-turn units.
+const uint32_t kAngle90 = 0x40000000UL;
+const uint32_t kAngle180 = 0x80000000UL;
+// cos(80 deg) in Q14: above 80 deg of pitch the accelerometer's roll (from
+// two small components) is not used.
+const q14_t kCos80 = 2845;
+// 85 deg as a binary angle: past it the secant is clamped and the estimate
+// flagged (EST_GIMBAL).
+const bangle_t GIMBAL_LIMIT = 15474;
+
+
+#ifndef __AVR__
+// The C form's helpers (the AVR runs the assembly step).
 
 // sec(|pitch|) in Q12 from the table: |a| in [0, 16384] (binary angle).
 uint16_t secQ12(bangle_t pitch)
@@ -115,6 +122,8 @@ inline __attribute__((always_inline)) int32_t mulQ14(int32_t a, int16_t b)
     return (fxMulSS(hi, b) + (x >> 16)) * 4 + (int32_t)((uint16_t)x >> 14);
 }
 
+#endif
+
 // A binary angle of 65536 per turn as 2^32 per turn.
 uint32_t widen(bangle_t a) { return (uint32_t)(uint16_t)a << 16; }
 
@@ -126,10 +135,1120 @@ int32_t scaleSetting(uint32_t value, uint32_t lsb, uint32_t divisor)
 
 }  // namespace
 
+// The values the steps of one update() share: the body rates, the
+// trigonometry of the estimate, flags, the arguments. The C form keeps it
+// on its stack; the assembly step too, at these offsets (AVR; checked in
+// update()): w 0, sr 6, cr 8, sp 10, cp 12, sec 14, flags 16, use 17, a 18,
+// lin 20, g 22, quietAccel 24.
+struct EstKinIO {
+    int16_t w[3];              // body rates p, q, r, counts, bias removed
+    q14_t sr, cr, sp, cp;      // sin, cos of roll and pitch, Q14
+    uint16_t sec;              // sec(pitch), Q12, clamped at 85 deg
+    uint8_t flags;             // EST_GYRO_SATURATED, EST_GIMBAL (pitch before the step)
+    uint8_t use;               // 1 = correct the tilt from the accelerometer
+    const int16_t *a;          // in: update()'s arguments
+    const int32_t *lin;
+    const int16_t *g;
+    uint8_t quietAccel;        // 1 = lin given and below the stillness threshold (assembly: and the rates)
+};
+
+#ifndef __AVR__
+namespace {
+
+// The C form (the host's; est_step is its assembly twin): see the
+// comments of the assembly for the formulas.
+void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
+{
+    sinCosQ14((bangle_t)(state[0] >> 16), io.sr, io.cr);
+    const bangle_t p16 = (bangle_t)(state[1] >> 16);
+    sinCosQ14(p16, io.sp, io.cp);   // cp >= 0: |pitch| <= 90 deg
+    io.sec = secQ12(p16);           // sec(pitch) in Q12, clamped at 85 deg
+    const int16_t *w = io.w;
+    // Euler-angle kinematics of R = Rz(yaw) Ry(pitch) Rx(roll):
+    //   yaw'   = (q sin roll + r cos roll) / cos pitch
+    //   roll'  = p + sin pitch * yaw'
+    //   pitch' = q cos roll - r sin roll
+    // Rates in Q10 counts (1/1024 count): the secant reaches 11.5, so Q14
+    // would overflow an int32 near the gimbal point at full-scale rates.
+    // t = q sin roll + r cos roll, an exact 16x16-bit sum in Q14.
+    const int32_t t = fxMulSS(w[1], io.sr) + fxMulSS(w[2], io.cr);
+    // yaw' = t sec: Q14 x Q12 / 2^16 = Q10.
+    const int32_t yawRate = mulSec(t, io.sec);
+    const int32_t rollRate = (int32_t)w[0] * 1024 + mulQ14(yawRate, io.sp);   // * 1024: a left shift of a negative value is undefined
+    const int32_t pitchRate = (fxMulSS(w[1], io.cr) - fxMulSS(w[2], io.sr)) >> 4;
+    state[0] += (uint32_t)fxMulGain(rollRate, rateGain);
+    state[1] += (uint32_t)fxMulGain(pitchRate, rateGain);
+    state[2] += (uint32_t)fxMulGain(yawRate, rateGain);
+}
+
+}  // namespace
+#endif
+
+#ifdef __AVR__
+// Pieces of est_step used more than once, inline (a call and return cost 7
+// cycles). EK_QSIN: r25:r24 = x in [0, 16384] -> r23:r22 = fxQuarterSin(x)
+// (Q15): entry x >> 7 and fraction 2 (x & 127) from one LSL/ROL, the entry
+// pair by LPM Z+, s0 + ((s1 - s0) 2f + 128) >> 8 (fxMulHi8); clobbers
+// r18-r21, Z. EK_MULSS: r23:r22 x r21:r20 signed -> r27..r24 (fxMulSS);
+// clobbers r19.
+#define EK_QSIN                                                                        \
+    "lsl  r24\n\t"                                                                     \
+    "rol  r25\n\t"                                                                     \
+    "ldi  r30, lo8(fx_sin_table)\n\t"                                                  \
+    "ldi  r31, hi8(fx_sin_table)\n\t"                                                  \
+    "add  r30, r25\n\t"                                                                \
+    "adc  r31, r1\n\t"                                                                 \
+    "add  r30, r25\n\t"                                                                \
+    "adc  r31, r1\n\t"                                                                 \
+    "lpm  r18, Z+\n\t"                                                                 \
+    "lpm  r19, Z+\n\t"                                                                 \
+    "lpm  r20, Z+\n\t"                                                                 \
+    "lpm  r21, Z\n\t"                                                                  \
+    "sub  r20, r18\n\t"                                                                \
+    "sbc  r21, r19\n\t"                                                                \
+    "mul  r20, r24\n\t"                                                                \
+    "lsl  r0\n\t"                                                                      \
+    "mov  r22, r1\n\t"                                                                 \
+    "clr  r23\n\t"                                                                     \
+    "adc  r22, r23\n\t"                                                                \
+    "adc  r23, r23\n\t"                                                                \
+    "mul  r21, r24\n\t"                                                                \
+    "add  r22, r0\n\t"                                                                 \
+    "adc  r23, r1\n\t"                                                                 \
+    "clr  r1\n\t"                                                                      \
+    "add  r22, r18\n\t"                                                                \
+    "adc  r23, r19\n\t"
+// EK_MUL32: a = r25..r22 (signed) x m = r21:r20 (unsigned): bytes 1..5 of
+// the 48-bit product in r11 (byte 1) and r15..r12 (bytes 5..2), r10 = 0.
+// Byte 0 is not formed: it never carries. Eight MULs of the unsigned bytes
+// (the first two added into bytes 1..3 cannot carry out of byte 3: at most
+// 254 + 65025 (256 + 2) < 2^24), then m 2^32 off for a negative a.
+#define EK_MUL32                                                                       \
+    "clr  r10\n\t"                                                                     \
+    "mul  r22, r20\n\t"                                                                \
+    "mov  r11, r1\n\t"                                                                 \
+    "mul  r23, r21\n\t"                                                                \
+    "movw r12, r0\n\t"                                                                 \
+    "mul  r25, r21\n\t"                                                                \
+    "movw r14, r0\n\t"                                                                 \
+    "mul  r22, r21\n\t"                                                                \
+    "add  r11, r0\n\t"                                                                 \
+    "adc  r12, r1\n\t"                                                                 \
+    "adc  r13, r10\n\t"                                                                \
+    "mul  r23, r20\n\t"                                                                \
+    "add  r11, r0\n\t"                                                                 \
+    "adc  r12, r1\n\t"                                                                 \
+    "adc  r13, r10\n\t"                                                                \
+    "mul  r24, r20\n\t"                                                                \
+    "add  r12, r0\n\t"                                                                 \
+    "adc  r13, r1\n\t"                                                                 \
+    "adc  r14, r10\n\t"                                                                \
+    "adc  r15, r10\n\t"                                                                \
+    "mul  r24, r21\n\t"                                                                \
+    "add  r13, r0\n\t"                                                                 \
+    "adc  r14, r1\n\t"                                                                 \
+    "adc  r15, r10\n\t"                                                                \
+    "mul  r25, r20\n\t"                                                                \
+    "add  r13, r0\n\t"                                                                 \
+    "adc  r14, r1\n\t"                                                                 \
+    "adc  r15, r10\n\t"                                                                \
+    "clr  r1\n\t"                                                                      \
+    "sbrs r25, 7\n\t"                                                                  \
+    "rjmp 9f\n\t"                                                                      \
+    "sub  r14, r20\n\t"                                                                \
+    "sbc  r15, r21\n"                                                                  \
+    "9:\n\t"
+
+// EK_RATE: X = g, Z = a BiasStep: r25:r24 = the body rate, both pointers
+// advanced; EST_GYRO_SATURATED into r2; clobbers r18-r23. As the C loop of
+// stepC: saturated when g + 32767 >= 65534 (g = INT16_MAX or INT16_MIN);
+// acc += frac, its carry subtracts one more count; g - whole wrapped (V)
+// clamps on the side of g (N then has the wrong sign); the carry's
+// decrement wrapping from INT16_MIN, or a result of INT16_MIN, gives
+// -INT16_MAX.
+#define EK_RATE \
+    "ld   r24, X+\n\t" \
+    "ld   r25, X+\n\t" \
+    "movw r18, r24\n\t" \
+    "subi r18, 0x01\n\t" \
+    "sbci r19, 0x80\n\t" \
+    "subi r18, 0xFE\n\t" \
+    "sbci r19, 0xFF\n\t" \
+    "brcs 1f\n\t" \
+    "ldi  r18, 0x20\n\t" \
+    "or   r2, r18\n" \
+    "1:\n\t" \
+    "ld   r20, Z+\n\t" \
+    "ld   r21, Z+\n\t" \
+    "ld   r22, Z+\n\t" \
+    "ld   r23, Z\n\t" \
+    "clr  r19\n\t" \
+    "add  r23, r22\n\t" \
+    "rol  r19\n\t" \
+    "st   Z+, r23\n\t" \
+    "sub  r24, r20\n\t" \
+    "sbc  r25, r21\n\t" \
+    "brvs 3f\n\t" \
+    "sbrs r19, 0\n\t" \
+    "rjmp 2f\n\t" \
+    "subi r24, 1\n\t" \
+    "sbci r25, 0\n\t" \
+    "brvs 4f\n" \
+    "2:\n\t" \
+    "cpi  r24, 0\n\t" \
+    "ldi  r18, 0x80\n\t" \
+    "cpc  r25, r18\n\t" \
+    "brne 5f\n" \
+    "4:\n\t" \
+    "ldi  r24, 0x01\n\t" \
+    "ldi  r25, 0x80\n\t" \
+    "rjmp 5f\n\t" \
+    "3:\n\t" \
+    "ldi  r24, 0xFF\n\t" \
+    "ldi  r25, 0x7F\n\t" \
+    "brmi 5f\n\t" \
+    "ldi  r24, 0x01\n\t" \
+    "ldi  r25, 0x80\n" \
+    "5:\n\t"
+
+// EK_GAIN: a = r25..r22 x m = r21:r20 (EK_MUL32), round(bytes 5..2 /
+// 2^s2), halves up, s2 = r19 >= 1: the shift leaves the last bit out in C,
+// which is added back (fxMulGainShr: floor(t / 2^s2) + bit s2 - 1 of t);
+// the result is added to the 32-bit word at X, X advances by 4.
+#define EK_GAIN                                                                        \
+    EK_MUL32                                                                           \
+    "mov  r18, r19\n"                                                                  \
+    "8:\n\t"                                                                           \
+    "asr  r15\n\t"                                                                     \
+    "ror  r14\n\t"                                                                     \
+    "ror  r13\n\t"                                                                     \
+    "ror  r12\n\t"                                                                     \
+    "dec  r18\n\t"                                                                     \
+    "brne 8b\n\t"                                                                      \
+    EK_ADDX
+// EK_ADDX: r15..r12 + C added to the 32-bit word at X, X advances by 4.
+#define EK_ADDX                                                                        \
+    "adc  r12, r10\n\t"                                                                \
+    "adc  r13, r10\n\t"                                                                \
+    "adc  r14, r10\n\t"                                                                \
+    "adc  r15, r10\n\t"                                                                \
+    "ld   r18, X\n\t"                                                                  \
+    "add  r18, r12\n\t"                                                                \
+    "st   X+, r18\n\t"                                                                 \
+    "ld   r18, X\n\t"                                                                  \
+    "adc  r18, r13\n\t"                                                                \
+    "st   X+, r18\n\t"                                                                 \
+    "ld   r18, X\n\t"                                                                  \
+    "adc  r18, r14\n\t"                                                                \
+    "st   X+, r18\n\t"                                                                 \
+    "ld   r18, X\n\t"                                                                  \
+    "adc  r18, r15\n\t"                                                                \
+    "st   X+, r18\n\t"
+
+// EK_SINCOS: r25:r24 = binary angle -> r15:r14 = sin, r13:r12 = cos in
+// Q14, as sinCosQ14: x = the angle within its quadrant (bits 15..14), sin x
+// and cos x = sin(90 deg - x) by EK_QSIN, swapped in an odd quadrant; sin
+// is negative in quadrants 2, 3 (bit 7), cos in 1, 2 (bit 7 xor bit 6);
+// the Q15 magnitude m becomes (m + 1) >> 1, or -(m >> 1) when negative
+// (q14FromMag). Clobbers r10, r11, r18-r25, Z.
+#define EK_SINCOS \
+    "mov  r11, r25\n\t" \
+    "andi r25, 0x3F\n\t" \
+    "movw r12, r24\n\t" \
+    EK_QSIN \
+    "movw r14, r22\n\t" \
+    "ldi  r24, 0\n\t" \
+    "ldi  r25, 0x40\n\t" \
+    "sub  r24, r12\n\t" \
+    "sbc  r25, r13\n\t" \
+    EK_QSIN \
+    "movw r12, r22\n\t" \
+    "sbrs r11, 6\n\t" \
+    "rjmp 1f\n\t" \
+    "movw r12, r14\n\t" \
+    "movw r14, r22\n" \
+    "1:\n\t" \
+    "mov  r10, r11\n\t" \
+    "lsl  r10\n\t" \
+    "eor  r10, r11\n\t" \
+    "lsr  r15\n\t" \
+    "ror  r14\n\t" \
+    "sbrs r11, 7\n\t" \
+    "rjmp 2f\n\t" \
+    "neg  r15\n\t" \
+    "neg  r14\n\t" \
+    "sbc  r15, r1\n\t" \
+    "rjmp 3f\n" \
+    "2:\n\t" \
+    "adc  r14, r1\n\t" \
+    "adc  r15, r1\n" \
+    "3:\n\t" \
+    "lsr  r13\n\t" \
+    "ror  r12\n\t" \
+    "sbrs r10, 7\n\t" \
+    "rjmp 4f\n\t" \
+    "neg  r13\n\t" \
+    "neg  r12\n\t" \
+    "sbc  r13, r1\n\t" \
+    "rjmp 7f\n\t" \
+    "4:\n\t" \
+    "adc  r12, r1\n\t" \
+    "adc  r13, r1\n\t" \
+    "7:\n\t"
+
+#define EK_MULSS                                                                       \
+    "clr  r19\n\t"                                                                     \
+    "mul  r22, r20\n\t"                                                                \
+    "movw r24, r0\n\t"                                                                 \
+    "muls r23, r21\n\t"                                                                \
+    "movw r26, r0\n\t"                                                                 \
+    "mulsu r23, r20\n\t"                                                               \
+    "sbc  r27, r19\n\t"                                                                \
+    "add  r25, r0\n\t"                                                                 \
+    "adc  r26, r1\n\t"                                                                 \
+    "adc  r27, r19\n\t"                                                                \
+    "mulsu r21, r22\n\t"                                                               \
+    "sbc  r27, r19\n\t"                                                                \
+    "add  r25, r0\n\t"                                                                 \
+    "adc  r26, r1\n\t"                                                                 \
+    "adc  r27, r19\n\t"                                                                \
+    "clr  r1\n\t"
+
+// updateC after the initialisation, in assembly: est_step(&roll_, a, g,
+// lin) returns the flags (and stores them in flags_), with the same bits as
+// the C form, for every setting begin() accepts. The gains are
+// mant / 2^(16 + s2): s2 >= 1 by EK_GAIN (fxMulGainShr's form; 1 kHz at
+// +-250 deg/s is s2 = 3 for the rates, 5 for the pitch error), the roll
+// error's s2 = 0 or -1 (+-8 g, +-16 g, the shortest tau) and the rates'
+// s2 <= 0 (the slowest rates at the lowest gyro sensitivity, saturating as
+// fxMulGain does) by their own short forms. It reaches the members through
+// &roll_ at the offsets of estimator.h and keeps an EstKinIO on its own
+// stack (Y) for the values the steps share. In order: the rejection (it
+// reads no angle, so it comes first), the body rates (bias removed with the
+// sigma-delta carry, clamped to +-INT16_MAX) and their stillness test, the
+// trigonometry, the Euler rates and their integration, the pitch wrap, the
+// tilt correction, the stillness count and the bias update. A naked
+// function with fixed registers: the C form spilled most of its values to
+// a 48-byte frame.
+//
+// Subroutines (all leave r1 = 0):
+//  ek_interp  Z = table, r25 = entry i, r24 = fraction f in 1/256:
+//             r25:r24 = s0 + ((s1 - s0) f + 128) >> 8 (fxMulHi8 of
+//             fixed_mul.h); clobbers r18-r23, Z.
+//  ek_mul32   EK_MUL32 as a subroutine.
+//  ek_gain    EK_GAIN as a subroutine (ek_addx: its last part, EK_ADDX).
+//  ek_gainw   the rates' gain for s2 <= 0 (see there).
+extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t est_step(uint32_t *, const int16_t *,
+                                                                                       const int16_t *, const int32_t *)
+{
+    __asm__ volatile(
+        "push r2\n\t" "push r3\n\t" "push r4\n\t" "push r5\n\t"
+        "push r6\n\t" "push r7\n\t" "push r8\n\t" "push r9\n\t"
+        "push r10\n\t" "push r11\n\t" "push r12\n\t" "push r13\n\t"
+        "push r14\n\t" "push r15\n\t" "push r16\n\t" "push r17\n\t"
+        "push r28\n\t" "push r29\n\t"
+        "movw r16, r24\n\t"              // state
+        "in   r28, 0x3d\n\t"             // io: 26 bytes of stack
+        "in   r29, 0x3e\n\t"
+        "sbiw r28, 26\n\t"
+        "in   r0, 0x3f\n\t"
+        "cli\n\t"
+        "out  0x3e, r29\n\t"
+        "out  0x3f, r0\n\t"
+        "out  0x3d, r28\n\t"
+        "adiw r28, 1\n\t"                // Y = io
+        "std  Y+18, r22\n\t"             // a, g, lin
+        "std  Y+19, r23\n\t"
+        "std  Y+22, r20\n\t"
+        "std  Y+23, r21\n\t"
+        "std  Y+20, r18\n\t"
+        "std  Y+21, r19\n\t"
+        "clr  r2\n\t"                    // flags
+        "ldi  r18, 1\n\t"
+        "std  Y+17, r18\n\t"             // use = 1
+        "clr  r3\n\t"                    // quiet = 0
+        "ldd  r26, Y+20\n\t"             // X = lin; nullptr: no rejection, no stillness
+        "ldd  r27, Y+21\n\t"
+        "adiw r26, 0\n\t"
+        "brne 1f\n\t"
+        "rjmp .Lek_rates\n\t"
+        "1:\n"
+        // linMax = max |lin[i]| (unsigned: |INT32_MIN| = 2^31 compares as
+        // INT32_MAX does), from axis 0 on.
+        "ldi  r19, 3\n\t"
+        "2:\n"
+        "ld   r22, X+\n\t"
+        "ld   r23, X+\n\t"
+        "ld   r24, X+\n\t"
+        "ld   r25, X+\n\t"
+        "sbrs r25, 7\n\t"
+        "rjmp 3f\n\t"
+        "com  r25\n\t"
+        "com  r24\n\t"
+        "com  r23\n\t"
+        "neg  r22\n\t"
+        "sbci r23, 0xFF\n\t"
+        "sbci r24, 0xFF\n\t"
+        "sbci r25, 0xFF\n\t"
+        "3:\n"
+        "cpi  r19, 3\n\t"                // axis 0: the first maximum
+        "breq 5f\n\t"
+        "cp   r6, r22\n\t"
+        "cpc  r7, r23\n\t"
+        "cpc  r8, r24\n\t"
+        "cpc  r9, r25\n\t"
+        "brsh 4f\n"
+        "5:\n\t"
+        "movw r6, r22\n\t"
+        "movw r8, r24\n"
+        "4:\n"
+        "dec  r19\n\t"
+        "brne 2b\n\t"
+        "movw r30, r16\n\t"
+        "ldd  r22, Z+24\n\t"             // linMax < stillAccel_: quiet acceleration
+        "ldd  r23, Z+25\n\t"
+        "ldd  r24, Z+26\n\t"
+        "ldd  r25, Z+27\n\t"
+        "cp   r6, r22\n\t"
+        "cpc  r7, r23\n\t"
+        "cpc  r8, r24\n\t"
+        "cpc  r9, r25\n\t"
+        "brsh 5f\n\t"
+        "inc  r3\n"
+        "5:\n"
+        "ldd  r22, Z+20\n\t"             // rejectCounts_
+        "ldd  r23, Z+21\n\t"
+        "ldd  r24, Z+22\n\t"
+        "ldd  r25, Z+23\n\t"
+        "mov  r18, r22\n\t"              // r18 = 0: rejection off
+        "or   r18, r23\n\t"
+        "or   r18, r24\n\t"
+        "or   r18, r25\n\t"
+        "clr  r19\n\t"
+        "cp   r22, r6\n\t"               // r19 = 1: linMax above the threshold
+        "cpc  r23, r7\n\t"
+        "cpc  r24, r8\n\t"
+        "cpc  r25, r9\n\t"
+        "rol  r19\n\t"
+        "ldd  r20, Z+34\n\t"             // holdCount_
+        "ldd  r21, Z+35\n\t"
+        "tst  r18\n\t"
+        "breq 6f\n\t"
+        "sbrs r19, 0\n\t"
+        "rjmp 6f\n\t"
+        "ldd  r20, Z+30\n\t"             // above: hold again
+        "ldd  r21, Z+31\n\t"
+        "6:\n"
+        "clr  r10\n\t"                   // accelerating: on and (above or holding)
+        "tst  r18\n\t"
+        "breq 7f\n\t"
+        "mov  r10, r19\n\t"
+        "cp   r20, r1\n\t"
+        "cpc  r21, r1\n\t"
+        "breq 7f\n\t"
+        "mov  r10, r18\n\t"
+        "7:\n"
+        "cp   r20, r1\n\t"               // holding and not above: one sample less
+        "cpc  r21, r1\n\t"
+        "breq 8f\n\t"
+        "sbrc r19, 0\n\t"
+        "rjmp 8f\n\t"
+        "subi r20, 1\n\t"
+        "sbci r21, 0\n\t"
+        "8:\n"
+        "std  Z+34, r20\n\t"
+        "std  Z+35, r21\n\t"
+        "tst  r10\n\t"
+        "breq 9f\n\t"
+        "ldd  r20, Z+32\n\t"             // rejectCount_ < rejectSamples_: reject
+        "ldd  r21, Z+33\n\t"
+        "ldd  r22, Z+28\n\t"
+        "ldd  r23, Z+29\n\t"
+        "cp   r20, r22\n\t"
+        "cpc  r21, r23\n\t"
+        "brsh 10f\n\t"
+        "subi r20, 0xFF\n\t"
+        "sbci r21, 0xFF\n\t"
+        "std  Z+32, r20\n\t"
+        "std  Z+33, r21\n\t"
+        "std  Y+17, r1\n\t"              // use = 0
+        "ldi  r18, 0x02\n\t"             // EST_ACCEL_REJECTED
+        "or   r2, r18\n\t"
+        "rjmp .Lek_rates\n\t"
+        "10:\n"
+        "ldi  r18, 0x04\n\t"             // EST_RECOVERING
+        "or   r2, r18\n\t"
+        "rjmp .Lek_rates\n\t"
+        "9:\n"
+        "std  Z+32, r1\n\t"
+        "std  Z+33, r1\n\t"
+        ".Lek_rates:\n"
+        "ldd  r26, Y+22\n\t"             // X = g
+        "ldd  r27, Y+23\n\t"
+        "movw r30, r16\n\t"
+        "ldd  r4, Z+36\n\t"              // stillGyro_
+        "ldd  r5, Z+37\n\t"
+        "adiw r30, 57\n\t"               // Z = biasStep_
+        EK_RATE
+        "std  Y+0, r24\n\t"
+        "std  Y+1, r25\n\t"
+        "tst  r3\n\t"                    // |w| >= stillGyro_: not quiet
+        "breq 7f\n\t"
+        "movw r18, r24\n\t"
+        "sbrs r19, 7\n\t"
+        "rjmp 6f\n\t"
+        "neg  r19\n\t"
+        "neg  r18\n\t"
+        "sbc  r19, r1\n"
+        "6:\n\t"
+        "cp   r18, r4\n\t"
+        "cpc  r19, r5\n\t"
+        "brlo 7f\n\t"
+        "clr  r3\n"
+        "7:\n\t"
+        EK_RATE
+        "std  Y+2, r24\n\t"
+        "std  Y+3, r25\n\t"
+        "tst  r3\n\t"                    // |w| >= stillGyro_: not quiet
+        "breq 7f\n\t"
+        "movw r18, r24\n\t"
+        "sbrs r19, 7\n\t"
+        "rjmp 6f\n\t"
+        "neg  r19\n\t"
+        "neg  r18\n\t"
+        "sbc  r19, r1\n"
+        "6:\n\t"
+        "cp   r18, r4\n\t"
+        "cpc  r19, r5\n\t"
+        "brlo 7f\n\t"
+        "clr  r3\n"
+        "7:\n\t"
+        EK_RATE
+        "std  Y+4, r24\n\t"
+        "std  Y+5, r25\n\t"
+        "tst  r3\n\t"                    // |w| >= stillGyro_: not quiet
+        "breq 7f\n\t"
+        "movw r18, r24\n\t"
+        "sbrs r19, 7\n\t"
+        "rjmp 6f\n\t"
+        "neg  r19\n\t"
+        "neg  r18\n\t"
+        "sbc  r19, r1\n"
+        "6:\n\t"
+        "cp   r18, r4\n\t"
+        "cpc  r19, r5\n\t"
+        "brlo 7f\n\t"
+        "clr  r3\n"
+        "7:\n\t"
+        "std  Y+24, r3\n\t"              // quiet: acceleration and the three rates
+        "movw r30, r16\n\t"
+        "ldd  r24, Z+2\n\t"              // roll, 16-bit binary angle
+        "ldd  r25, Z+3\n\t"
+        EK_SINCOS
+        "std  Y+6, r14\n\t"              // sr
+        "std  Y+7, r15\n\t"
+        "std  Y+8, r12\n\t"              // cr
+        "std  Y+9, r13\n\t"
+        "movw r30, r16\n\t"
+        "ldd  r24, Z+6\n\t"              // pitch
+        "ldd  r25, Z+7\n\t"
+        EK_SINCOS
+        "std  Y+10, r14\n\t"             // sp
+        "std  Y+11, r15\n\t"
+        "std  Y+12, r12\n\t"             // cp
+        "std  Y+13, r13\n\t"
+        // sec |pitch|: entry |p| >> 6 and fraction 4 (|p| & 63) from two
+        // LSL/ROL pairs; |p| >= 16384 (90 deg, or -180 deg: unsigned
+        // 32768) takes the last entry, as secQ12.
+        "movw r30, r16\n\t"
+        "ldd  r24, Z+6\n\t"
+        "ldd  r25, Z+7\n\t"
+        "sbrs r25, 7\n\t"
+        "rjmp 1f\n\t"
+        "neg  r25\n\t"
+        "neg  r24\n\t"
+        "sbc  r25, r1\n"
+        "1:\n\t"
+        "cpi  r24, 0x73\n\t"            // |p| > GIMBAL_LIMIT = 15474 = 0x3C72
+        "ldi  r18, 0x3C\n\t"
+        "cpc  r25, r18\n\t"
+        "brlo 6f\n\t"
+        "ldi  r18, 0x08\n\t"            // EST_GIMBAL
+        "or   r2, r18\n"
+        "6:\n\t"
+        "std  Y+16, r2\n\t"
+        "cpi  r25, 0x40\n\t"
+        "brsh 2f\n\t"
+        "lsl  r24\n\t"
+        "rol  r25\n\t"
+        "lsl  r24\n\t"
+        "rol  r25\n\t"
+        "ldi  r30, lo8(kSecQ12)\n\t"
+        "ldi  r31, hi8(kSecQ12)\n\t"
+        "rcall .Lek_interp\n\t"
+        "rjmp 3f\n"
+        "2:\n\t"
+        "ldi  r30, lo8(kSecQ12+512)\n\t"
+        "ldi  r31, hi8(kSecQ12+512)\n\t"
+        "lpm  r24, Z+\n\t"
+        "lpm  r25, Z\n"
+        "3:\n\t"
+        "std  Y+14, r24\n\t"
+        "std  Y+15, r25\n\t"
+        // t = q sr + r cr -> r5..r2
+        "ldd  r22, Y+2\n\t"
+        "ldd  r23, Y+3\n\t"
+        "ldd  r20, Y+6\n\t"
+        "ldd  r21, Y+7\n\t"
+        EK_MULSS
+        "movw r2, r24\n\t"
+        "movw r4, r26\n\t"
+        "ldd  r22, Y+4\n\t"
+        "ldd  r23, Y+5\n\t"
+        "ldd  r20, Y+8\n\t"
+        "ldd  r21, Y+9\n\t"
+        EK_MULSS
+        "add  r2, r24\n\t"
+        "adc  r3, r25\n\t"
+        "adc  r4, r26\n\t"
+        "adc  r5, r27\n\t"
+        // pitch rate = (q cr - r sr) >> 4 -> r9..r6 (cr still in r21:r20)
+        "ldd  r22, Y+2\n\t"
+        "ldd  r23, Y+3\n\t"
+        EK_MULSS
+        "movw r6, r24\n\t"
+        "movw r8, r26\n\t"
+        "ldd  r22, Y+4\n\t"
+        "ldd  r23, Y+5\n\t"
+        "ldd  r20, Y+6\n\t"
+        "ldd  r21, Y+7\n\t"
+        EK_MULSS
+        "sub  r6, r24\n\t"
+        "sbc  r7, r25\n\t"
+        "sbc  r8, r26\n\t"
+        "sbc  r9, r27\n\t"
+        "ldi  r18, 4\n"
+        "4:\n\t"
+        "asr  r9\n\t"
+        "ror  r8\n\t"
+        "ror  r7\n\t"
+        "ror  r6\n\t"
+        "dec  r18\n\t"
+        "brne 4b\n\t"
+        // yaw rate = floor((t sec + 2^15) / 2^16) -> r5..r2: the carry of
+        // the half is bit 15 of the product, bit 7 of byte 1.
+        "movw r22, r2\n\t"
+        "movw r24, r4\n\t"
+        "ldd  r20, Y+14\n\t"
+        "ldd  r21, Y+15\n\t"
+        EK_MUL32
+        "lsl  r11\n\t"
+        "adc  r12, r10\n\t"
+        "adc  r13, r10\n\t"
+        "adc  r14, r10\n\t"
+        "adc  r15, r10\n\t"
+        "movw r2, r12\n\t"
+        "movw r4, r14\n\t"
+        // roll rate = p 1024 + floor((yaw rate sp + 2^13) / 2^14) -> r15..r12.
+        // A negative sp: the unsigned product less yaw rate 2^16.
+        "movw r22, r2\n\t"
+        "movw r24, r4\n\t"
+        "ldd  r20, Y+10\n\t"
+        "ldd  r21, Y+11\n\t"
+        "rcall .Lek_mul32\n\t"
+        "sbrs r21, 7\n\t"
+        "rjmp 5f\n\t"
+        "sub  r12, r22\n\t"
+        "sbc  r13, r23\n\t"
+        "sbc  r14, r24\n\t"
+        "sbc  r15, r25\n"
+        "5:\n\t"
+        "ldi  r18, 0x20\n\t"             // + 2^13 (byte 0 cannot carry into bit 13)
+        "add  r11, r18\n\t"
+        "adc  r12, r10\n\t"
+        "adc  r13, r10\n\t"
+        "adc  r14, r10\n\t"
+        "adc  r15, r10\n\t"
+        "lsl  r11\n\t"                   // bits 45..14: two left shifts of bytes 5..1
+        "rol  r12\n\t"
+        "rol  r13\n\t"
+        "rol  r14\n\t"
+        "rol  r15\n\t"
+        "lsl  r11\n\t"
+        "rol  r12\n\t"
+        "rol  r13\n\t"
+        "rol  r14\n\t"
+        "rol  r15\n\t"
+        "ldd  r22, Y+0\n\t"              // p 1024 = (4 p, 24 bits) << 8
+        "ldd  r23, Y+1\n\t"
+        "clr  r24\n\t"
+        "sbrc r23, 7\n\t"
+        "com  r24\n\t"
+        "lsl  r22\n\t"
+        "rol  r23\n\t"
+        "rol  r24\n\t"
+        "lsl  r22\n\t"
+        "rol  r23\n\t"
+        "rol  r24\n\t"
+        "add  r13, r22\n\t"
+        "adc  r14, r23\n\t"
+        "adc  r15, r24\n\t"
+        // roll, pitch, yaw += rate x gain, in that order (X walks them).
+        "movw r26, r16\n\t"
+        "movw r30, r16\n\t"
+        "ldd  r20, Z+12\n\t"
+        "ldd  r21, Z+13\n\t"
+        "ldd  r19, Z+14\n\t"
+        "cpi  r19, 1\n\t"                // shift <= 16: the wide form
+        "brge 1f\n\t"
+        "rjmp .Lek_ratesw\n"
+        "1:\n\t"
+        "movw r22, r12\n\t"
+        "movw r24, r14\n\t"
+        EK_GAIN
+        "movw r22, r6\n\t"
+        "movw r24, r8\n\t"
+        EK_GAIN
+        "movw r22, r2\n\t"
+        "movw r24, r4\n\t"
+        EK_GAIN
+        ".Lek_ratesw_back:\n\t"
+        // Pitch past +-90 deg: pitch = 2^31 - pitch, roll and yaw + 2^31.
+        "movw r30, r16\n\t"
+        "ldd  r22, Z+4\n\t"
+        "ldd  r23, Z+5\n\t"
+        "ldd  r24, Z+6\n\t"
+        "ldd  r25, Z+7\n\t"
+        "ldi  r19, 0x40\n\t"            // 2^30 - pitch < 0: above +90 deg
+        "cp   r1, r22\n\t"
+        "cpc  r1, r23\n\t"
+        "cpc  r1, r24\n\t"
+        "cpc  r19, r25\n\t"
+        "brlt 1f\n\t"
+        "ldi  r19, 0xC0\n\t"            // pitch - (-2^30) < 0: below -90 deg
+        "cp   r22, r1\n\t"
+        "cpc  r23, r1\n\t"
+        "cpc  r24, r1\n\t"
+        "cpc  r25, r19\n\t"
+        "brge 2f\n"
+        "1:\n\t"
+        "com  r25\n\t"
+        "com  r24\n\t"
+        "com  r23\n\t"
+        "neg  r22\n\t"
+        "sbci r23, 0xFF\n\t"
+        "sbci r24, 0xFF\n\t"
+        "sbci r25, 0xFF\n\t"
+        "subi r25, 0x80\n\t"
+        "std  Z+4, r22\n\t"
+        "std  Z+5, r23\n\t"
+        "std  Z+6, r24\n\t"
+        "std  Z+7, r25\n\t"
+        "ldd  r18, Z+3\n\t"
+        "subi r18, 0x80\n\t"
+        "std  Z+3, r18\n\t"
+        "ldd  r18, Z+11\n\t"
+        "subi r18, 0x80\n\t"
+        "std  Z+11, r18\n"
+        "2:\n\t"
+        // Tilt correction (io->use), pitch and roll in turn (phase).
+        "ldd  r18, Y+17\n\t"
+        "tst  r18\n\t"
+        "brne 3f\n\t"
+        "rjmp .Lek_done\n"
+        "3:\n\t"
+        "ldd  r26, Y+18\n\t"             // X = a
+        "ldd  r27, Y+19\n\t"
+        "ld   r2, X+\n\t"                // a0
+        "ld   r3, X+\n\t"
+        "ld   r4, X+\n\t"                // a1
+        "ld   r5, X+\n\t"
+        "ld   r6, X+\n\t"                // a2
+        "ld   r7, X+\n\t"
+        "ldd  r20, Z+18\n\t"             // the error gain's mantissa
+        "ldd  r21, Z+19\n\t"
+        "movw r12, r20\n\t"
+        "ldd  r18, Z+17\n\t"             // phase ^= 1
+        "ldi  r19, 1\n\t"
+        "eor  r18, r19\n\t"
+        "std  Z+17, r18\n\t"
+        "sbrs r18, 0\n\t"
+        "rjmp .Lek_roll\n\t"
+        // Pitch: den = a1 sr + a2 cr (Q14 counts); only den > 0 is used.
+        "movw r22, r4\n\t"
+        "ldd  r20, Y+6\n\t"
+        "ldd  r21, Y+7\n\t"
+        EK_MULSS
+        "movw r8, r24\n\t"
+        "movw r10, r26\n\t"
+        "movw r22, r6\n\t"
+        "ldd  r20, Y+8\n\t"
+        "ldd  r21, Y+9\n\t"
+        EK_MULSS
+        "add  r8, r24\n\t"
+        "adc  r9, r25\n\t"
+        "adc  r10, r26\n\t"
+        "adc  r11, r27\n\t"
+        "brmi 5f\n\t"                   // den < 0
+        "mov  r18, r8\n\t"
+        "or   r18, r9\n\t"
+        "or   r18, r10\n\t"
+        "or   r18, r11\n\t"
+        "brne 6f\n"                      // den = 0
+        "5:\n\t"
+        "rjmp .Lek_done\n"
+        "6:\n\t"
+        // d = floor(den / 2^14) clamped to 32767: den >= 2^29 (bit 29 or
+        // 30) clamps; else bits 29..14, two left shifts and bytes 3..2.
+        "mov  r18, r11\n\t"
+        "andi r18, 0x60\n\t"
+        "brne 7f\n\t"
+        "lsl  r8\n\t"
+        "rol  r9\n\t"
+        "rol  r10\n\t"
+        "rol  r11\n\t"
+        "lsl  r8\n\t"
+        "rol  r9\n\t"
+        "rol  r10\n\t"
+        "rol  r11\n\t"
+        "movw r22, r10\n\t"
+        "rjmp 4f\n"
+        "7:\n\t"
+        "ldi  r22, 0xFF\n\t"
+        "ldi  r23, 0x7F\n"
+        "4:\n\t"
+        "ldd  r20, Y+10\n\t"             // d sp
+        "ldd  r21, Y+11\n\t"
+        EK_MULSS
+        "movw r8, r24\n\t"
+        "movw r10, r26\n\t"
+        "movw r22, r2\n\t"               // a0 cp
+        "ldd  r20, Y+12\n\t"
+        "ldd  r21, Y+13\n\t"
+        EK_MULSS
+        "add  r24, r8\n\t"               // ep = -(a0 cp + d sp)
+        "adc  r25, r9\n\t"
+        "adc  r26, r10\n\t"
+        "adc  r27, r11\n\t"
+        "clr  r22\n\t"
+        "clr  r23\n\t"
+        "movw r20, r22\n\t"
+        "sub  r22, r24\n\t"
+        "sbc  r23, r25\n\t"
+        "sbc  r20, r26\n\t"
+        "sbc  r21, r27\n\t"
+        "movw r24, r20\n\t"
+        "movw r20, r12\n\t"
+        "movw r26, r16\n\t"              // pitch += ep x the error gain
+        "adiw r26, 4\n\t"
+        "movw r30, r16\n\t"
+        "ldd  r19, Z+15\n\t"
+        EK_GAIN
+        "rjmp .Lek_done\n"
+        ".Lek_roll:\n\t"
+        // Roll, unless pitch is beyond 80 deg (cp < cos 80 deg = 2845):
+        // er = a1 cr - a2 sr, times sec (Q12, rounded / 2^16), times the gain.
+        "ldd  r24, Y+12\n\t"
+        "ldd  r25, Y+13\n\t"
+        "cpi  r24, 0x1D\n\t"             // 2845 = 0x0B1D
+        "ldi  r18, 0x0B\n\t"
+        "cpc  r25, r18\n\t"
+        "brge 1f\n\t"
+        "rjmp .Lek_done\n"
+        "1:\n\t"
+        "movw r22, r4\n\t"
+        "ldd  r20, Y+8\n\t"
+        "ldd  r21, Y+9\n\t"
+        EK_MULSS
+        "movw r8, r24\n\t"
+        "movw r10, r26\n\t"
+        "movw r22, r6\n\t"
+        "ldd  r20, Y+6\n\t"
+        "ldd  r21, Y+7\n\t"
+        EK_MULSS
+        "sub  r8, r24\n\t"
+        "sbc  r9, r25\n\t"
+        "sbc  r10, r26\n\t"
+        "sbc  r11, r27\n\t"
+        "movw r22, r8\n\t"
+        "movw r24, r10\n\t"
+        "ldd  r20, Y+14\n\t"
+        "ldd  r21, Y+15\n\t"
+        "rcall .Lek_mul32\n\t"
+        "lsl  r11\n\t"
+        "adc  r12, r10\n\t"
+        "adc  r13, r10\n\t"
+        "adc  r14, r10\n\t"
+        "adc  r15, r10\n\t"
+        "movw r22, r12\n\t"
+        "movw r24, r14\n\t"
+        "movw r30, r16\n\t"
+        "ldd  r20, Z+18\n\t"
+        "ldd  r21, Z+19\n\t"
+        "ldd  r19, Z+16\n\t"
+        "movw r26, r16\n\t"              // roll
+        "cpi  r19, 1\n\t"
+        "brlt 2f\n\t"
+        "rcall .Lek_gain\n\t"
+        "rjmp .Lek_done\n"
+        // Shift 16 or 15 (s2 = 0, -1: +-16 g, or the shortest tau):
+        // round(x m / 2^16) or round(x m / 2^15), halves up, as fxMulGain;
+        // |x| < 2^28.1 here (|er| < 2^29.5, sec < 5.8 below 80 deg of
+        // pitch), so the result fits and fxMulGain's saturation never acts.
+        "2:\n\t"
+        "rcall .Lek_mul32\n\t"
+        "tst  r19\n\t"
+        "breq 3f\n\t"
+        "lsl  r11\n\t"                   // s2 = -1: bits 46..15 (one more from byte 1)
+        "rol  r12\n\t"
+        "rol  r13\n\t"
+        "rol  r14\n\t"
+        "rol  r15\n"
+        "3:\n\t"
+        "lsl  r11\n\t"                   // C = the rounding bit
+        "rcall .Lek_addx\n"
+        ".Lek_done:\n"
+        "ldd  r2, Y+16\n\t"              // flags so far
+        "movw r30, r16\n\t"
+        "ldd  r24, Z+40\n\t"             // stillCount_
+        "ldd  r25, Z+41\n\t"
+        "ldd  r22, Z+38\n\t"             // stillSamples_
+        "ldd  r23, Z+39\n\t"
+        "ldd  r18, Y+24\n\t"             // quiet: count up to stillSamples_
+        "tst  r18\n\t"
+        "breq 3f\n\t"
+        "cp   r24, r22\n\t"
+        "cpc  r25, r23\n\t"
+        "brsh 4f\n\t"
+        "adiw r24, 1\n\t"
+        "rjmp 4f\n\t"
+        "3:\n"
+        "clr  r24\n\t"
+        "clr  r25\n\t"
+        "4:\n"
+        "std  Z+40, r24\n\t"
+        "std  Z+41, r25\n\t"
+        "cp   r24, r22\n\t"
+        "cpc  r25, r23\n\t"
+        "brsh 5f\n\t"
+        "rjmp .Lek_end\n\t"
+        "5:\n"
+        "ldi  r18, 0x10\n\t"             // EST_STILL
+        "or   r2, r18\n\t"
+        "ldd  r19, Z+42\n\t"             // biasShift_; 0: off
+        "tst  r19\n\t"
+        "brne 6f\n\t"
+        "rjmp .Lek_end\n\t"
+        "6:\n"
+        "ldd  r18, Z+43\n\t"             // i = biasAxis_, then the next axis
+        "mov  r20, r18\n\t"
+        "inc  r20\n\t"
+        "cpi  r20, 3\n\t"
+        "brne 7f\n\t"
+        "clr  r20\n\t"
+        "7:\n"
+        "std  Z+43, r20\n\t"
+        "ldd  r26, Y+22\n\t"             // g[i]
+        "ldd  r27, Y+23\n\t"
+        "add  r26, r18\n\t"
+        "adc  r27, r1\n\t"
+        "add  r26, r18\n\t"
+        "adc  r27, r1\n\t"
+        "ld   r24, X+\n\t"
+        "ld   r25, X\n\t"
+        "lsl  r18\n\t"                   // Z = bias_q16_ + i
+        "lsl  r18\n\t"
+        "add  r30, r18\n\t"
+        "adc  r31, r1\n\t"
+        "adiw r30, 45\n\t"
+        "ld   r20, Z\n\t"
+        "ldd  r21, Z+1\n\t"
+        "ldd  r22, Z+2\n\t"
+        "ldd  r23, Z+3\n\t"
+        "clr  r6\n\t"                    // d = g 2^16 - b
+        "clr  r7\n\t"
+        "sub  r6, r20\n\t"
+        "sbc  r7, r21\n\t"
+        "movw r8, r24\n\t"
+        "sbc  r8, r22\n\t"
+        "sbc  r9, r23\n\t"
+        "8:\n"
+        "cpi  r19, 8\n\t"                // d >> shift (floor): bytes, then bits
+        "brlo 9f\n\t"
+        "mov  r6, r7\n\t"
+        "mov  r7, r8\n\t"
+        "mov  r8, r9\n\t"
+        "clr  r9\n\t"
+        "sbrc r8, 7\n\t"
+        "com  r9\n\t"
+        "subi r19, 8\n\t"
+        "rjmp 8b\n\t"
+        "9:\n"
+        "tst  r19\n\t"
+        "breq 11f\n\t"
+        "10:\n"
+        "asr  r9\n\t"
+        "ror  r8\n\t"
+        "ror  r7\n\t"
+        "ror  r6\n\t"
+        "dec  r19\n\t"
+        "brne 10b\n\t"
+        "11:\n"
+        "add  r20, r6\n\t"               // b += d >> shift
+        "adc  r21, r7\n\t"
+        "adc  r22, r8\n\t"
+        "adc  r23, r9\n\t"
+        "st   Z, r20\n\t"
+        "std  Z+1, r21\n\t"
+        "std  Z+2, r22\n\t"
+        "std  Z+3, r23\n\t"
+        "std  Z+12, r22\n\t"             // biasStep_[i] (12 bytes on): whole = b >> 16, frac = b >> 8
+        "std  Z+13, r23\n\t"
+        "std  Z+14, r21\n\t"
+        ".Lek_end:\n"
+        "movw r30, r16\n\t"
+        "std  Z+44, r2\n\t"              // flags_
+        "mov  r24, r2\n\t"
+        "adiw r28, 25\n\t"               // release io
+        "in   r0, 0x3f\n\t"
+        "cli\n\t"
+        "out  0x3e, r29\n\t"
+        "out  0x3f, r0\n\t"
+        "out  0x3d, r28\n\t"
+        "pop  r29\n\t" "pop  r28\n\t" "pop  r17\n\t" "pop  r16\n\t"
+        "pop  r15\n\t" "pop  r14\n\t" "pop  r13\n\t" "pop  r12\n\t"
+        "pop  r11\n\t" "pop  r10\n\t" "pop  r9\n\t" "pop  r8\n\t"
+        "pop  r7\n\t" "pop  r6\n\t" "pop  r5\n\t" "pop  r4\n\t"
+        "pop  r3\n\t" "pop  r2\n\t"
+        "ret\n"
+
+
+        ".Lek_interp:\n\t"
+        "add  r30, r25\n\t"
+        "adc  r31, r1\n\t"
+        "add  r30, r25\n\t"
+        "adc  r31, r1\n\t"
+        "lpm  r18, Z+\n\t"               // s0
+        "lpm  r19, Z+\n\t"
+        "lpm  r20, Z+\n\t"               // s1
+        "lpm  r21, Z\n\t"
+        "sub  r20, r18\n\t"
+        "sbc  r21, r19\n\t"
+        "mul  r20, r24\n\t"
+        "lsl  r0\n\t"                    // C: the rounding bit
+        "mov  r22, r1\n\t"
+        "clr  r23\n\t"                   // EOR leaves C
+        "adc  r22, r23\n\t"
+        "adc  r23, r23\n\t"
+        "mul  r21, r24\n\t"
+        "add  r22, r0\n\t"
+        "adc  r23, r1\n\t"
+        "clr  r1\n\t"
+        "add  r22, r18\n\t"
+        "adc  r23, r19\n\t"
+        "movw r24, r22\n\t"
+        "ret\n"
+
+
+        // The rate gain with shift 16 - k, k = 0..15 (a gain of 2^-16 or
+        // more: the slowest sample rates at the lowest gyro sensitivity):
+        // round(a m / 2^(16 - k)), halves up, saturated at the int32 limits,
+        // as fxMulGain: the whole 48-bit product (byte 0 too) shifted left
+        // by k into 64 bits, + 2^15, bits 47..16 unless bits 63..47 differ.
+        ".Lek_ratesw:\n\t"
+        "movw r22, r12\n\t"
+        "movw r24, r14\n\t"
+        "rcall .Lek_gainw\n\t"
+        "movw r22, r6\n\t"
+        "movw r24, r8\n\t"
+        "rcall .Lek_gainw\n\t"
+        "movw r22, r2\n\t"
+        "movw r24, r4\n\t"
+        "rcall .Lek_gainw\n\t"
+        "rjmp .Lek_ratesw_back\n"
+        ".Lek_gainw:\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "mul  r22, r20\n\t"              // byte 0
+        "mov  r18, r0\n\t"
+        EK_MUL32
+        "clr  r16\n\t"                   // bytes 6, 7: the sign
+        "sbrc r15, 7\n\t"
+        "com  r16\n\t"
+        "mov  r17, r16\n\t"
+        "mov  r0, r19\n\t"               // k = -s2
+        "neg  r0\n\t"
+        "breq 2f\n"
+        "1:\n\t"
+        "lsl  r18\n\t"
+        "rol  r11\n\t"
+        "rol  r12\n\t"
+        "rol  r13\n\t"
+        "rol  r14\n\t"
+        "rol  r15\n\t"
+        "rol  r16\n\t"
+        "rol  r17\n\t"
+        "dec  r0\n\t"
+        "brne 1b\n"
+        "2:\n\t"
+        "ldi  r18, 0x80\n\t"             // + 2^15
+        "add  r11, r18\n\t"
+        "adc  r12, r10\n\t"
+        "adc  r13, r10\n\t"
+        "adc  r14, r10\n\t"
+        "adc  r15, r10\n\t"
+        "adc  r16, r10\n\t"
+        "adc  r17, r10\n\t"
+        "clr  r18\n\t"                   // fits: bytes 7, 6 = the sign of byte 5
+        "sbrc r15, 7\n\t"
+        "com  r18\n\t"
+        "cp   r16, r18\n\t"
+        "cpc  r17, r18\n\t"
+        "breq 3f\n\t"
+        "ldi  r18, 0xFF\n\t"             // else INT32_MAX or INT32_MIN by the sign
+        "mov  r12, r18\n\t"
+        "mov  r13, r18\n\t"
+        "mov  r14, r18\n\t"
+        "ldi  r18, 0x7F\n\t"
+        "mov  r15, r18\n\t"
+        "sbrs r17, 7\n\t"
+        "rjmp 3f\n\t"
+        "clr  r12\n\t"
+        "clr  r13\n\t"
+        "clr  r14\n\t"
+        "ldi  r18, 0x80\n\t"
+        "mov  r15, r18\n"
+        "3:\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "clc\n\t"
+        "rjmp .Lek_addx\n"
+
+        ".Lek_mul32:\n\t"
+        EK_MUL32
+        "ret\n"
+
+        ".Lek_gain:\n\t"
+        EK_MUL32
+        "mov  r18, r19\n"
+        "1:\n\t"
+        "asr  r15\n\t"
+        "ror  r14\n\t"
+        "ror  r13\n\t"
+        "ror  r12\n\t"
+        "dec  r18\n\t"                   // DEC leaves C
+        "brne 1b\n\t"
+        ".Lek_addx:\n\t"
+        EK_ADDX
+        "ret\n\t");
+}
+#endif
+
+
 AngleEstimator::AngleEstimator()
-    : rejectCounts_(0), rejectSamples_(0), holdSamples_(0), stillGyro_(0), stillAccel_(0), stillSamples_(0),
-      biasShift_(0), roll_(0), pitch_(0), yaw_(0), rejectCount_(0), holdCount_(0), stillCount_(0),
-      phase_(0), biasAxis_(0), flags_(EST_INITIALISING)
+    : roll_(0), pitch_(0), yaw_(0), rateMant_(0), rateS2_(0), errS2_(1), rollErrS2_(0), phase_(0), errMant_(0),
+      rejectCounts_(0), stillAccel_(0), rejectSamples_(0), holdSamples_(0), rejectCount_(0), holdCount_(0),
+      stillGyro_(0), stillSamples_(0), stillCount_(0), biasShift_(0), biasAxis_(0), flags_(EST_INITIALISING)
 {
     rateGain_.mant = 0;
     rateGain_.shift = 16;
@@ -177,6 +1296,13 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
     errGain_.shift = (uint8_t)(err.shift - 1);
     rollErrGain_ = err;
     rollErrGain_.shift = (uint8_t)(err.shift - 5);   // the roll error is in Q10
+    // The assembly step's gains (estimator.h): err.shift >= 20 makes the
+    // tilt-error shifts at least 19 and 15; the rate shift is 1..62.
+    rateMant_ = rate.mant;
+    errMant_ = err.mant;
+    errS2_ = (uint8_t)(errGain_.shift - 16);
+    rollErrS2_ = (uint8_t)(rollErrGain_.shift - 16);
+    rateS2_ = (uint8_t)(rate.shift - 16);   // 0 or "negative" (0xF1..0xFF): the wide form
 
     const uint32_t perMs = s.samplePeriod_us;   // samples = ms * 1000 / T
     rejectCounts_ = scaleSetting(s.rejectThreshold_mg, s.accelLsbPerG, 1000);
@@ -250,22 +1376,19 @@ void AngleEstimator::initFromAccel(int16_t ax, int16_t ay, int16_t az)
     flags_ = (uint8_t)(flags_ & ~EST_INITIALISING);
 }
 
-uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int32_t *lin)
+#ifndef __AVR__
+// Steps 1-3 in C (the host's form; est_step is its assembly twin): body rates, gimbal
+// flag, kinematics, the pitch wrap, the tilt correction if io.use.
+void AngleEstimator::stepC(EstKinIO &io, const int16_t g[3])
 {
-    if (flags_ & EST_INITIALISING) {
-        initFromAccel(a[0], a[1], a[2]);
-        flags_ = 0;
-        return flags_;
-    }
     uint8_t flags = 0;
-
     // Body rates p, q, r in counts. The bias is known to 1/65536 count;
     // its fraction is carried by a first-order sigma-delta (the remainder
     // accumulates and adds one count when it reaches one), so the rates are
     // 16-bit values for 16x16-bit products and their mean still has the
     // bias removed exactly (a rounded bias would leave up to half a count:
     // 0.23 deg/min of yaw drift at +-250 deg/s).
-    int16_t w[3];
+    int16_t *const w = io.w;
     BiasStep *bs = biasStep_;
     for (uint8_t i = 0; i < 3; ++i, ++bs) {
         const int16_t gi = g[i];
@@ -289,31 +1412,16 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
         }
         w[i] = v;
     }
-
-    // Trigonometry of the current estimate (16-bit angles: 0.0055 deg).
-    q14_t sr, cr, sp, cp;
-    sinCosQ14(roll(), sr, cr);
-    sinCosQ14(pitch(), sp, cp);        // cp >= 0: |pitch| <= 90 deg
+    // Gimbal flag from the pitch before the step (the secant's angle).
     const bangle_t p16 = pitch();
     if (p16 > GIMBAL_LIMIT || p16 < -GIMBAL_LIMIT) flags |= EST_GIMBAL;
-    const uint16_t sec = secQ12(p16);  // sec(pitch) in Q12, clamped at 85 deg
-
-    // Euler-angle kinematics of R = Rz(yaw) Ry(pitch) Rx(roll):
-    //   yaw'   = (q sin roll + r cos roll) / cos pitch
-    //   roll'  = p + sin pitch * yaw'
-    //   pitch' = q cos roll - r sin roll
-    // Rates in Q10 counts (1/1024 count): the secant reaches 11.5, so Q14
-    // would overflow an int32 near the gimbal point at full-scale rates.
-    // t = q sin roll + r cos roll, an exact 16x16-bit sum in Q14.
-    const int32_t t = fxMulSS(w[1], sr) + fxMulSS(w[2], cr);
-    // yaw' = t sec: Q14 x Q12 / 2^16 = Q10.
-    const int32_t yawRate = mulSec(t, sec);
-    const int32_t rollRate = (int32_t)w[0] * 1024 + mulQ14(yawRate, sp);   // * 1024: a left shift of a negative value is undefined
-    const int32_t pitchRate = (fxMulSS(w[1], cr) - fxMulSS(w[2], sr)) >> 4;
-
-    roll_ += (uint32_t)fxMulGainInline(rollRate, rateGain_);
-    pitch_ += (uint32_t)fxMulGainInline(pitchRate, rateGain_);
-    yaw_ += (uint32_t)fxMulGainInline(yawRate, rateGain_);
+    io.flags = flags;
+    // Trigonometry of the current estimate (16-bit angles: 0.0055 deg),
+    // body rates to Euler-angle rates, integrated.
+    kinematicsC(&roll_, io, rateGain_);
+    const q14_t sr = io.sr, cr = io.cr, sp = io.sp, cp = io.cp;
+    const uint16_t sec = io.sec;
+    const int16_t *const a = io.a;
     // Pitch past +-90 deg: the same attitude is (roll + 180, 180 - pitch,
     // yaw + 180) with |pitch| <= 90 deg.
     if ((int32_t)pitch_ > (int32_t)kAngle90 || (int32_t)pitch_ < -(int32_t)kAngle90) {
@@ -322,9 +1430,87 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
         yaw_ += kAngle180;
     }
 
+    if (io.use) {
+        // Tilt error between the accelerometer and the estimate, from the
+        // reading turned into the estimate's frame (no atan2): with f the
+        // reading,
+        //   |f_yz| sin(roll_acc - roll)   = f_y cos roll - f_z sin roll
+        //   |f|    sin(pitch_acc - pitch) = -f_x cos pitch - (f_y sin roll + f_z cos roll) sin pitch
+        // and |f_yz| = |f| cos pitch. The accelerometer is only used while
+        // the body is not accelerating, so |f| is 1 g to within the
+        // rejection threshold; dividing by the constant 1 g instead of |f|
+        // changes the blend gain by at most that much and leaves the
+        // equilibrium (error zero) exact. sin(e) ~ e pulls the right way for
+        // any error below 180 deg.
+        // One correction per sample, roll and pitch in turn, each with twice
+        // the gain k: the same time constant (2k every second sample is k
+        // per sample to first order in k, 4e-3 at the defaults) and half the
+        // worst-case cycles of running both every sample.
+        phase_ = (uint8_t)(phase_ ^ 1u);
+        const int32_t den = phase_ ? fxMulSS(a[1], sr) + fxMulSS(a[2], cr) : 0;   // Q14 counts
+        if (den > 0) {
+            // den / 2^14 in counts, clamped to int16 (only a reading above
+            // 2 g reaches the clamp); floor by a byte move and two shifts.
+            const int32_t dc = (den >> 16) * 4 + (int32_t)((uint16_t)den >> 14);
+            const int16_t d16 = dc > INT16_MAX ? INT16_MAX : (int16_t)dc;
+            const int32_t ep = -fxMulSS(a[0], cp) - fxMulSS(d16, sp);
+            pitch_ += (uint32_t)fxMulGain(ep, errGain_);
+        }
+        if (!phase_ && cp >= kCos80) {
+            // Divide by cos pitch too (|f_yz| = |f| cos pitch): er in Q14
+            // counts times sec in Q12 gives Q10 counts.
+            const int32_t er = fxMulSS(a[1], cr) - fxMulSS(a[2], sr);
+            roll_ += (uint32_t)fxMulGain(mulSec(er, sec), rollErrGain_);
+        }
+    }
+}
+
+#endif
+
+// The first sample while EST_INITIALISING: the attitude from the
+// accelerometer alone. A function of its own, so that update() is three
+// tail calls and no frame.
+uint8_t AngleEstimator::initStep(const int16_t a[3])
+{
+    initFromAccel(a[0], a[1], a[2]);
+    flags_ = 0;
+    return flags_;
+}
+
+uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int32_t *lin)
+{
+    if (flags_ & EST_INITIALISING) return initStep(a);
+#ifdef __AVR__
+    static_assert(offsetof(EstKinIO, sr) == 6 && offsetof(EstKinIO, sec) == 14 && offsetof(EstKinIO, flags) == 16 &&
+                      offsetof(EstKinIO, use) == 17 && offsetof(EstKinIO, a) == 18 && offsetof(EstKinIO, lin) == 20 &&
+                      offsetof(EstKinIO, g) == 22 && offsetof(EstKinIO, quietAccel) == 24,
+                  "EstKinIO layout");
+    static_assert(sizeof(BiasStep) == 4, "BiasStep layout");
+#define EST_AT(m, off) (offsetof(AngleEstimator, m) == offsetof(AngleEstimator, roll_) + (off))
+    static_assert(EST_AT(pitch_, 4) && EST_AT(yaw_, 8) && EST_AT(rateMant_, 12) && EST_AT(rateS2_, 14) &&
+                      EST_AT(errS2_, 15) && EST_AT(rollErrS2_, 16) && EST_AT(phase_, 17) && EST_AT(errMant_, 18) &&
+                      EST_AT(rejectCounts_, 20) && EST_AT(stillAccel_, 24) && EST_AT(rejectSamples_, 28) &&
+                      EST_AT(holdSamples_, 30) && EST_AT(rejectCount_, 32) && EST_AT(holdCount_, 34) &&
+                      EST_AT(stillGyro_, 36) && EST_AT(stillSamples_, 38) && EST_AT(stillCount_, 40) &&
+                      EST_AT(biasShift_, 42) && EST_AT(biasAxis_, 43) && EST_AT(flags_, 44) &&
+                      EST_AT(bias_q16_, 45) && EST_AT(biasStep_, 57),
+                  "est_step offsets");
+#undef EST_AT
+    return est_step(&roll_, a, g, lin);
+#else
+    return updateC(a, g, lin);
+#endif
+}
+
+#ifndef __AVR__
+// update() in C after the initialisation: the host's form (est_step is its
+// assembly twin on the AVR).
+uint8_t AngleEstimator::updateC(const int16_t a[3], const int16_t g[3], const int32_t *lin)
+{
     // Is the body accelerating? The previous sample's gravity-free
     // acceleration answers (largest axis: no squares, no overflow).
     bool useAccel = true;
+    uint8_t flags = 0;
     int32_t linMax = 0;
     if (lin) {
         for (uint8_t i = 0; i < 3; ++i) {
@@ -352,39 +1538,13 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
         }
     }
 
-    if (useAccel) {
-        // Tilt error between the accelerometer and the estimate, from the
-        // reading turned into the estimate's frame (no atan2): with f the
-        // reading,
-        //   |f_yz| sin(roll_acc - roll)   = f_y cos roll - f_z sin roll
-        //   |f|    sin(pitch_acc - pitch) = -f_x cos pitch - (f_y sin roll + f_z cos roll) sin pitch
-        // and |f_yz| = |f| cos pitch. The accelerometer is only used while
-        // the body is not accelerating, so |f| is 1 g to within the
-        // rejection threshold; dividing by the constant 1 g instead of |f|
-        // changes the blend gain by at most that much and leaves the
-        // equilibrium (error zero) exact. sin(e) ~ e pulls the right way for
-        // any error below 180 deg.
-        // One correction per sample, roll and pitch in turn, each with twice
-        // the gain k: the same time constant (2k every second sample is k
-        // per sample to first order in k, 4e-3 at the defaults) and half the
-        // worst-case cycles of running both every sample.
-        phase_ = (uint8_t)(phase_ ^ 1u);
-        const int32_t den = phase_ ? fxMulSS(a[1], sr) + fxMulSS(a[2], cr) : 0;   // Q14 counts
-        if (den > 0) {
-            // den / 2^14 in counts, clamped to int16 (only a reading above
-            // 2 g reaches the clamp); floor by a byte move and two shifts.
-            const int32_t dc = (den >> 16) * 4 + (int32_t)((uint16_t)den >> 14);
-            const int16_t d16 = dc > INT16_MAX ? INT16_MAX : (int16_t)dc;
-            const int32_t ep = -fxMulSS(a[0], cp) - fxMulSS(d16, sp);
-            pitch_ += (uint32_t)fxMulGainInline(ep, errGain_);
-        }
-        if (!phase_ && cp >= kCos80) {
-            // Divide by cos pitch too (|f_yz| = |f| cos pitch): er in Q14
-            // counts times sec in Q12 gives Q10 counts.
-            const int32_t er = fxMulSS(a[1], cr) - fxMulSS(a[2], sr);
-            roll_ += (uint32_t)fxMulGainInline(mulSec(er, sec), rollErrGain_);
-        }
-    }
+
+    EstKinIO io;
+    io.use = useAccel;
+    io.a = a;
+    stepC(io, g);
+    flags = (uint8_t)(flags | io.flags);
+    const int16_t *const w = io.w;
 
     // Stillness: every body rate and the linear acceleration small for
     // stillSamples_ samples in a row. Then track the bias (EMA).
@@ -418,3 +1578,4 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
     flags_ = flags;
     return flags;
 }
+#endif

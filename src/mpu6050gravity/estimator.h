@@ -27,8 +27,11 @@
 //     while) the gyro bias is tracked, one axis per sample in turn, so yaw
 //     drift at rest stays small.
 //
-// Cost on the ATmega328P (make bench, 16 MHz, worst case): about 2,300
-// cycles a sample in motion, 2,500 at rest (bias tracking).
+// Cost on the ATmega328P (make bench, 16 MHz, worst case): about 1,650
+// cycles a sample in motion, 1,800 at rest (bias tracking). update() is
+// one assembly routine on the AVR (estimator.cpp) with a C twin that the
+// host runs; both give the same bits (test/pipeline/
+// test_filter_identity.py).
 //
 // Settings are physical units (ms, mg, centi-deg/s) converted once in
 // begin(); update() does no division. State: 32-bit binary angles (2^32 per
@@ -126,22 +129,38 @@ public:
 
 private:
     void splitBias();
+    void stepC(struct EstKinIO &io, const int16_t g[3]);
+    uint8_t updateC(const int16_t a[3], const int16_t g[3], const int32_t *lin) __attribute__((noinline));
+    uint8_t initStep(const int16_t a[3]) __attribute__((noinline));
 
-    // Settings, converted.
+    // Settings, converted (set-up and the C form of the step).
     FxGain rateGain_;        // Q10 counts per sample -> binary-angle-32 units
     FxGain errGain_;         // 2k, k = T / (tau + T), from a Q14-count tilt error
     FxGain rollErrGain_;     // the same for a Q10-count error
-    int32_t rejectCounts_;   // linear-acceleration threshold, counts (0: off)
-    uint16_t rejectSamples_; // recovery after this many rejected samples
-    uint16_t holdSamples_;   // rejection held this many samples after the threshold
-    int16_t stillGyro_;      // stillness threshold, counts
-    int32_t stillAccel_;     // counts
-    uint16_t stillSamples_;
-    uint8_t biasShift_;      // EMA of the bias: 2^-biasShift per update, one axis per still sample (0: off)
 
-    // State.
-    uint32_t roll_, pitch_, yaw_;   // 2^32 per turn
-    int32_t bias_q16_[3];           // gyro bias, 1/65536 count
+    // Everything update() reads per sample, in this order: the assembly
+    // step of estimator.cpp reaches it through one pointer (&roll_) at
+    // fixed offsets (in brackets; checked there).
+    uint32_t roll_, pitch_, yaw_;   // [0, 4, 8] 2^32 per turn
+    uint16_t rateMant_;             // [12] rateGain_.mant ...
+    uint8_t rateS2_;                // [14] ... and its shift - 16; 0: a gain outside the assembly's range
+    uint8_t errS2_;                 // [15] errGain_.shift - 16
+    uint8_t rollErrS2_;             // [16] rollErrGain_.shift - 16 (-1 = 0xFF and 0 taken too)
+    uint8_t phase_;                 // [17] 1: this sample corrects pitch, 0: roll
+    uint16_t errMant_;              // [18] errGain_.mant = rollErrGain_.mant
+    int32_t rejectCounts_;          // [20] linear-acceleration threshold, counts (0: off)
+    int32_t stillAccel_;            // [24] stillness threshold, counts
+    uint16_t rejectSamples_;        // [28] recovery after this many rejected samples
+    uint16_t holdSamples_;          // [30] rejection held this many samples after the threshold
+    uint16_t rejectCount_;          // [32]
+    uint16_t holdCount_;            // [34]
+    int16_t stillGyro_;             // [36] stillness threshold, counts
+    uint16_t stillSamples_;         // [38]
+    uint16_t stillCount_;           // [40]
+    uint8_t biasShift_;             // [42] EMA of the bias: 2^-biasShift per update, one axis per still sample (0: off)
+    uint8_t biasAxis_;              // [43] the axis whose bias the next still sample updates
+    uint8_t flags_;                 // [44]
+    int32_t bias_q16_[3];           // [45] gyro bias, 1/65536 count
     // The bias per axis as the per-sample step uses it, side by side so that
     // one pointer walks all three axes.
     struct BiasStep {
@@ -149,13 +168,7 @@ private:
         uint8_t frac;               // ... plus this many 1/256 count
         uint8_t acc;                // sigma-delta remainder of the bias, 1/256 count
     };
-    BiasStep biasStep_[3];
-    uint16_t rejectCount_;
-    uint16_t holdCount_;
-    uint16_t stillCount_;
-    uint8_t phase_;                 // 1: this sample corrects pitch, 0: roll
-    uint8_t biasAxis_;              // the axis whose bias the next still sample updates
-    uint8_t flags_;
+    BiasStep biasStep_[3];          // [57]
 };
 
 #endif
