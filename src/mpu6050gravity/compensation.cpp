@@ -17,12 +17,28 @@ static_assert(offsetof(GcResult, linear) == 12 && offsetof(GcResult, flags) == 2
               "fx_gc_exact writes linear at offset 12 and flags at 24");
 #endif
 
+// 1/sqrt for the column normalisation, quadratic interpolation (Newton's
+// forward form through entries j, j + 1, j + 2): round(32768 / sqrt(x)) -
+// 32768 at x = 1/2 + j/64, j = 0..32 (entries 0..32), then at x = 1/4 +
+// j/128, j = 0..33 (entries 33..66). Two steps so that the error, which
+// grows as h^3 x^-3.5, stays below 1e-5 (relative) on both octaves; entries
+// 33, 34 also serve as the (zero-weighted) neighbours of x = 1.
+extern "C" __attribute__((used, externally_visible)) const uint16_t gc_rsqrt_quad[67] FX_FLASH = {
+    13573, 12865, 12189, 11542, 10923, 10328, 9757, 9209, 8681, 8172, 7682, 7209,
+    6752, 6310, 5883, 5470, 5069, 4681, 4305, 3940, 3585, 3240, 2905, 2579,
+    2262, 1954, 1653, 1360, 1075, 796, 524, 259, 0,
+    32768, 31767, 30811, 29896, 29020, 28179, 27372, 26596, 25849, 25130, 24437, 23767,
+    23121, 22497, 21893, 21308, 20742, 20193, 19661, 19144, 18643, 18155, 17682, 17221,
+    16773, 16336, 15911, 15497, 15093, 14699, 14314, 13939, 13573, 13215,
+};
+
 // Products of the compensation go through fixed_mul.h: 16x16-bit products
 // only (the libgcc widening helpers, or inline MUL in gcApply), never a
 // 32x32-bit __mulsi3. The diagnostic projections (gcProjectionsX/Y/Z,
 // gcElementQ15) are in compensation_proj.cpp: the compensation itself does
 // not link them.
 
+#ifndef __AVR__
 // Clamp an angle of the paper model to +-85 deg (GC_ANGLE_LIMIT), flagging it.
 static bangle_t clampAngle(bangle_t a, uint8_t bit, uint8_t &flags)
 {
@@ -30,6 +46,7 @@ static bangle_t clampAngle(bangle_t a, uint8_t bit, uint8_t &flags)
     if (a < -GC_ANGLE_LIMIT) { flags |= bit; return (bangle_t)-GC_ANGLE_LIMIT; }
     return a;
 }
+#endif
 
 // Store element idx = 3 r + c (row-major) from its Q15 magnitude (0..32768)
 // and sign; bit is 1 << idx, passed in by the caller (a constant there: a
@@ -78,404 +95,67 @@ static uint16_t mulQ15(uint16_t a, uint16_t b)
 // Precondition: the largest product is at least 2^26 (true for |angles| <=
 // 85 deg: the length is at least sqrt(1 - sin^4 85deg) = 0.123, the largest
 // component at least 0.123 / sqrt 3 = 0.071 > 2^-4).
-#ifdef __AVR__
-// In assembly (the C form below took about 1,000 cycles on the AVR).
-// Bit-identical to the C form: it keeps only bytes 1..3 of each product,
-// which is all that reaches bit 15 after the shifts (no carry runs out of
-// byte 0: nothing else is added there), and its 1/sqrt is fxRsqrt's
-// rsqrtNormalised step for step (fixed_point.cpp, same table).
-// Stores the signed elements (sign bits 0..2 of neg) at col[0], col[3],
-// col[6] as setEl does, and returns which of them are +1.0 (bits 0..2).
-extern "C" uint8_t fx_gc_normalise(const uint16_t *f, int16_t *col, uint8_t neg);
-
-// Bytes 1..3 of the product of the next two uint16 at Z+ (loaded into
-// r18..r21): B1, and B2:B3 (an even register pair). r17 is zero.
-#define GC_PROD(B1, B2, B3)                                                     \
-    "ld   r18, Z+\n\t"                                                        \
-    "ld   r19, Z+\n\t"                                                        \
-    "ld   r20, Z+\n\t"                                                        \
-    "ld   r21, Z+\n\t"                                                        \
-    "mul  r18, r20\n\t"                                                       \
-    "mov  " B1 ", r1\n\t"                                                     \
-    "mul  r19, r21\n\t"                                                       \
-    "movw " B2 ", r0\n\t"                                                     \
-    "mul  r18, r21\n\t"                                                       \
-    "add  " B1 ", r0\n\t"                                                     \
-    "adc  " B2 ", r1\n\t"                                                     \
-    "adc  " B3 ", r17\n\t"                                                    \
-    "mul  r19, r20\n\t"                                                       \
-    "add  " B1 ", r0\n\t"                                                     \
-    "adc  " B2 ", r1\n\t"                                                     \
-    "adc  " B3 ", r17\n\t"
-
-// L (r21:r20:r19:r18) += RL:RH squared, with T0..T3 as scratch.
-#define GC_SQUARE_ADD(RL, RH, T0, T1, T2, T3)                                   \
-    "mul  " RL ", " RL "\n\t"                                                 \
-    "movw " T0 ", r0\n\t"                                                     \
-    "mul  " RH ", " RH "\n\t"                                                 \
-    "movw " T2 ", r0\n\t"                                                     \
-    "mul  " RL ", " RH "\n\t"                                                 \
-    "add  " T1 ", r0\n\t"                                                     \
-    "adc  " T2 ", r1\n\t"                                                     \
-    "adc  " T3 ", r17\n\t"                                                    \
-    "add  " T1 ", r0\n\t"                                                     \
-    "adc  " T2 ", r1\n\t"                                                     \
-    "adc  " T3 ", r17\n\t"                                                    \
-    "add  r18, " T0 "\n\t"                                                    \
-    "adc  r19, " T1 "\n\t"                                                    \
-    "adc  r20, " T2 "\n\t"                                                    \
-    "adc  r21, " T3 "\n\t"
-
-// One output: m = round(((RL:RH * y) << up) / 2^16), y = r31:r30, up = r16;
-// bytes 1..3 of the product in r18, r20:r21, r19 counts. Then stored at
-// Y+OFF as setEl does: m >= 32768 is +1.0 (bit K of r11, element 0) or, with
-// sign bit K of r10, -1.0 (INT16_MIN); otherwise +-m.
-#define GC_SCALE_OUT(RL, RH, OFF, K)                                            \
-    "mul  " RL ", r30\n\t"                                                    \
-    "mov  r18, r1\n\t"                                                        \
-    "mul  " RH ", r31\n\t"                                                    \
-    "movw r20, r0\n\t"                                                        \
-    "mul  " RL ", r31\n\t"                                                    \
-    "add  r18, r0\n\t"                                                        \
-    "adc  r20, r1\n\t"                                                        \
-    "adc  r21, r17\n\t"                                                       \
-    "mul  " RH ", r30\n\t"                                                    \
-    "add  r18, r0\n\t"                                                        \
-    "adc  r20, r1\n\t"                                                        \
-    "adc  r21, r17\n\t"                                                       \
-    "mov  r19, r16\n\t"                                                       \
-    "tst  r19\n\t"                                                            \
-    "breq 2f\n"                                                               \
-    "1:\n\t"                                                                  \
-    "lsl  r18\n\t"                                                            \
-    "rol  r20\n\t"                                                            \
-    "rol  r21\n\t"                                                            \
-    "dec  r19\n\t"                                                            \
-    "brne 1b\n"                                                               \
-    "2:\n\t"                                                                  \
-    "lsl  r18\n\t"                                                            \
-    "adc  r20, r17\n\t"                                                       \
-    "adc  r21, r17\n\t"                                                       \
-    "sbrs r21, 7\n\t"                                                         \
-    "rjmp 3f\n\t"                                                             \
-    "ldi  r20, 0\n\t"                                                         \
-    "ldi  r21, 0x80\n\t"                                                      \
-    "sbrc r10, " K "\n\t"                                                     \
-    "rjmp 4f\n\t"                                                             \
-    "ldi  r21, 1 << " K "\n\t"                                                \
-    "or   r11, r21\n\t"                                                       \
-    "clr  r21\n\t"                                                            \
-    "rjmp 4f\n"                                                               \
-    "3:\n\t"                                                                  \
-    "sbrs r10, " K "\n\t"                                                     \
-    "rjmp 4f\n\t"                                                             \
-    "com  r21\n\t"                                                            \
-    "neg  r20\n\t"                                                            \
-    "sbci r21, 0xFF\n"                                                        \
-    "4:\n\t"                                                                  \
-    "std  Y+" OFF ", r20\n\t"                                                 \
-    "std  Y+" OFF "+1, r21\n\t"
-
-// Naked: the body below is the whole function (its own prologue,
-// epilogue and ret); a real C++ definition, so that the symbol is
-// visible to the linker under LTO too (symbols defined in top-level
-// assembly are not).
-extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx_gc_normalise(const uint16_t *, int16_t *, uint8_t)
+#ifndef __AVR__
+// 1/sqrt(x / 2^30) in Q15 for x in [2^28, 2^30], by quadratic interpolation
+// in gc_rsqrt_quad (no Newton step): see the table.
+static uint16_t rsqrtQuad(uint32_t x)
 {
-    __asm__ volatile(
-        "push r10\n\t"
-        "push r11\n\t"
-        "push r12\n\t"
-        "push r13\n\t"
-        "push r14\n\t"
-        "push r15\n\t"
-        "push r16\n\t"
-        "push r17\n\t"
-        "push r28\n\t"
-        "push r29\n\t"
-        "push r20\n\t"                 // the sign bits, until the stores
-        "movw r28, r22\n\t"            // Y = col
-        "movw r30, r24\n\t"            // Z = f
-        "clr  r17\n\t"                 // zero (r1 holds MUL results)
-        // n0, n1, n2: bytes 1..3 in r22/r25:r24, r23/r27:r26, r16/r15:r14.
-        GC_PROD("r22", "r24", "r25")
-        GC_PROD("r23", "r26", "r27")
-        GC_PROD("r16", "r14", "r15")
-        // k from the top byte of the largest (= of the OR): 1 if it is at
-        // least 0x20 (n >= 2^29), 2 if 0x10, 3 if 0x08, else 4.
-        "mov  r18, r25\n\t"
-        "or   r18, r27\n\t"
-        "or   r18, r15\n\t"
-        "ldi  r19, 1\n\t"
-        "cpi  r18, 0x20\n\t"
-        "brsh 3f\n\t"
-        "inc  r19\n\t"
-        "cpi  r18, 0x10\n\t"
-        "brsh 3f\n\t"
-        "inc  r19\n\t"
-        "cpi  r18, 0x08\n\t"
-        "brsh 3f\n\t"
-        "inc  r19\n"
-        "3:\n\t"
-        "lsl  r22\n\t"
-        "rol  r24\n\t"
-        "rol  r25\n\t"
-        "lsl  r23\n\t"
-        "rol  r26\n\t"
-        "rol  r27\n\t"
-        "lsl  r16\n\t"
-        "rol  r14\n\t"
-        "rol  r15\n\t"
-        "dec  r19\n\t"
-        "brne 3b\n\t"
-        // r = high word + bit 15: r0 = r25:r24, r1 = r27:r26, r2 = r15:r14.
-        "lsl  r22\n\t"
-        "adc  r24, r17\n\t"
-        "adc  r25, r17\n\t"
-        "lsl  r23\n\t"
-        "adc  r26, r17\n\t"
-        "adc  r27, r17\n\t"
-        "lsl  r16\n\t"
-        "adc  r14, r17\n\t"
-        "adc  r15, r17\n\t"
-        // len2 = r0^2 + r1^2 + r2^2 in r21..r18.
-        "clr  r18\n\t"
-        "clr  r19\n\t"
-        "movw r20, r18\n\t"
-        GC_SQUARE_ADD("r24", "r25", "r22", "r23", "r12", "r13")
-        GC_SQUARE_ADD("r26", "r27", "r22", "r23", "r12", "r13")
-        GC_SQUARE_ADD("r14", "r15", "r22", "r23", "r12", "r13")
-        // Normalise len2 into (2^28, 2^30] as fxRsqrt does; up = sh + 1 in
-        // r16: len2 > 2^30: / 4 (sh = -1); then while <= 2^28: * 4, sh + 1
-        // (at most once here: len2 >= 2^28).
-        "ldi  r16, 1\n\t"
-        "cpi  r18, 1\n\t"
-        "cpc  r19, r17\n\t"
-        "cpc  r20, r17\n\t"
-        "ldi  r30, 0x40\n\t"
-        "cpc  r21, r30\n\t"
-        "brlo 4f\n\t"
-        "lsr  r21\n\t"
-        "ror  r20\n\t"
-        "ror  r19\n\t"
-        "ror  r18\n\t"
-        "lsr  r21\n\t"
-        "ror  r20\n\t"
-        "ror  r19\n\t"
-        "ror  r18\n\t"
-        "clr  r16\n"
-        "4:\n\t"
-        "cpi  r18, 1\n\t"
-        "cpc  r19, r17\n\t"
-        "cpc  r20, r17\n\t"
-        "ldi  r30, 0x10\n\t"
-        "cpc  r21, r30\n\t"
-        "brsh 5f\n\t"
-        "lsl  r18\n\t"
-        "rol  r19\n\t"
-        "rol  r20\n\t"
-        "rol  r21\n\t"
-        "lsl  r18\n\t"
-        "rol  r19\n\t"
-        "rol  r20\n\t"
-        "rol  r21\n\t"
-        "inc  r16\n"
-        "5:\n\t"
-        // 1/sqrt: w = (x - 1) >> 16 in r13:r12; i = w >> 9 (8..31) in r13,
-        // frac = bits 1..8 of w in r22.
-        "movw r12, r20\n\t"
-        "movw r22, r18\n\t"
-        "subi r22, 1\n\t"
-        "sbci r23, 0\n\t"
-        "sbc  r12, r17\n\t"
-        "sbc  r13, r17\n\t"
-        "mov  r22, r12\n\t"
-        "lsr  r13\n\t"
-        "ror  r22\n\t"
-        "ldi  r30, lo8(fx_rsqrt_table - 16)\n\t"
-        "ldi  r31, hi8(fx_rsqrt_table - 16)\n\t"
-        "add  r30, r13\n\t"
-        "adc  r31, r17\n\t"
-        "add  r30, r13\n\t"
-        "adc  r31, r17\n\t"
-        "lpm  r12, Z+\n\t"             // t0
-        "lpm  r13, Z+\n\t"
-        "lpm  r10, Z+\n\t"             // t1
-        "lpm  r11, Z\n\t"
-        "movw r30, r12\n\t"
-        "sub  r12, r10\n\t"            // t0 - t1
-        "sbc  r13, r11\n\t"
-        "mul  r12, r22\n\t"            // ((t0 - t1) frac + 128) >> 8
-        "lsl  r0\n\t"
-        "mov  r10, r1\n\t"
-        "clr  r11\n\t"
-        "adc  r10, r11\n\t"
-        "adc  r11, r11\n\t"
-        "mul  r13, r22\n\t"
-        "add  r10, r0\n\t"
-        "adc  r11, r1\n\t"
-        "sub  r30, r10\n\t"            // y0 = 32768 + t0 - that, r31:r30
-        "sbc  r31, r11\n\t"
-        "subi r31, 0x80\n\t"
-        // p1 = (x >> 16) y0 + byte1(x) * (y0 >> 8), r13..r10.
-        "mul  r20, r30\n\t"
-        "movw r10, r0\n\t"
-        "mul  r21, r31\n\t"
-        "movw r12, r0\n\t"
-        "mul  r20, r31\n\t"
-        "add  r11, r0\n\t"
-        "adc  r12, r1\n\t"
-        "adc  r13, r17\n\t"
-        "mul  r21, r30\n\t"
-        "add  r11, r0\n\t"
-        "adc  r12, r1\n\t"
-        "adc  r13, r17\n\t"
-        "mul  r19, r31\n\t"
-        "add  r10, r0\n\t"
-        "adc  r11, r1\n\t"
-        "adc  r12, r17\n\t"
-        "adc  r13, r17\n\t"
-        // p2 = (p1 >> 16) y0 + byte1(p1) * (y0 >> 8), r21..r18.
-        "mul  r12, r30\n\t"
-        "movw r18, r0\n\t"
-        "mul  r13, r31\n\t"
-        "movw r20, r0\n\t"
-        "mul  r12, r31\n\t"
-        "add  r19, r0\n\t"
-        "adc  r20, r1\n\t"
-        "adc  r21, r17\n\t"
-        "mul  r13, r30\n\t"
-        "add  r19, r0\n\t"
-        "adc  r20, r1\n\t"
-        "adc  r21, r17\n\t"
-        "mul  r11, r31\n\t"
-        "add  r18, r0\n\t"
-        "adc  r19, r1\n\t"
-        "adc  r20, r17\n\t"
-        "adc  r21, r17\n\t"
-        // e = 2^28 - p2: bytes 1, 2 (= e >> 8, |e| < 2^20), times 8, into
-        // r19:r18 (signed).
-        "clr  r10\n\t"
-        "clr  r11\n\t"
-        "clr  r12\n\t"
-        "sub  r10, r18\n\t"
-        "sbc  r11, r19\n\t"
-        "sbc  r12, r20\n\t"
-        "lsl  r11\n\t"
-        "rol  r12\n\t"
-        "lsl  r11\n\t"
-        "rol  r12\n\t"
-        "lsl  r11\n\t"
-        "rol  r12\n\t"
-        "mov  r18, r11\n\t"
-        "mov  r19, r12\n\t"
-        "movw r20, r30\n\t"            // y0 (MULSU takes r16..r23)
-        // corr = (e5 y0 + 2^23) >> 24: byte 3 of the signed product.
-        "mul  r18, r20\n\t"
-        "movw r10, r0\n\t"
-        "mulsu r19, r21\n\t"
-        "movw r12, r0\n\t"
-        "mul  r18, r21\n\t"
-        "add  r11, r0\n\t"
-        "adc  r12, r1\n\t"
-        "adc  r13, r17\n\t"
-        "mulsu r19, r20\n\t"
-        "sbc  r13, r17\n\t"
-        "add  r11, r0\n\t"
-        "adc  r12, r1\n\t"
-        "adc  r13, r17\n\t"
-        "clr  r1\n\t"
-        "ldi  r18, 0x80\n\t"
-        "add  r12, r18\n\t"
-        "adc  r13, r17\n\t"
-        // y = y0 + corr, clamped to [32768, 65535].
-        "mov  r18, r13\n\t"
-        "tst  r18\n\t"
-        "brmi 6f\n\t"
-        "add  r30, r18\n\t"
-        "adc  r31, r17\n\t"
-        "brcc 7f\n\t"
-        "ldi  r30, 0xFF\n\t"
-        "ldi  r31, 0xFF\n\t"
-        "rjmp 7f\n"
-        "6:\n\t"
-        "add  r30, r18\n\t"
-        "ldi  r19, 0xFF\n\t"
-        "adc  r31, r19\n\t"
-        "sbrc r31, 7\n\t"
-        "rjmp 7f\n\t"
-        "ldi  r30, 0\n\t"
-        "ldi  r31, 0x80\n"
-        "7:\n\t"
-        "pop  r10\n\t"
-        "clr  r11\n\t"
-        GC_SCALE_OUT("r24", "r25", "0", "0")
-        GC_SCALE_OUT("r26", "r27", "6", "1")
-        GC_SCALE_OUT("r14", "r15", "12", "2")
-        "clr  r1\n\t"
-        "mov  r24, r11\n\t"
-        "pop  r29\n\t"
-        "pop  r28\n\t"
-        "pop  r17\n\t"
-        "pop  r16\n\t"
-        "pop  r15\n\t"
-        "pop  r14\n\t"
-        "pop  r13\n\t"
-        "pop  r12\n\t"
-        "pop  r11\n\t"
-        "pop  r10\n\t"
-        "ret\n\t");
+    uint8_t base = 0;                       // [1/2, 1]: step 1/64
+    if (x < (1UL << 29)) {                  // [1/4, 1/2): step 1/128
+        x <<= 1;
+        base = 33;
+    }
+    const uint8_t j = (uint8_t)((uint8_t)(x >> 24) - 0x20);
+    const uint16_t f = (uint16_t)(x >> 8);  // position in the interval, 2^-16
+    const uint16_t *t = &gc_rsqrt_quad[base + j];
+    const uint16_t t0 = t[0], t1 = t[1];
+    const uint8_t t2 = (uint8_t)t[2];
+    const uint16_t d1 = (uint16_t)(t0 - t1);                       // falls: d1 >= 0
+    const uint8_t d2 = (uint8_t)((uint8_t)t0 + t2 - (uint8_t)(2 * t1));  // second difference
+    const uint8_t fh = (uint8_t)(f >> 8);
+    const uint8_t g2 = (uint8_t)((uint16_t)(fh * (uint8_t)(0u - fh)) >> 9);   // s (1 - s) / 2, Q8
+    const uint16_t corr =
+        (uint16_t)((fxMulUU(f, d1) + ((uint32_t)(uint16_t)(g2 * d2) << 8) + 0x8000UL) >> 16);
+    const uint32_t y = 32768UL + t0 - corr;
+    return y > 65535UL ? (uint16_t)65535 : (uint16_t)y;
 }
 
-#else
 static void normalise(const uint16_t f[6], uint16_t out[3])
 {
     uint32_t n[3];
-    uint32_t mx = 0;
+    uint8_t top = 0;
     for (uint8_t i = 0; i < 3; ++i) {
         n[i] = fxMulUU(f[2 * i], f[2 * i + 1]);   // Q30
-        if (n[i] > mx) mx = n[i];
+        top |= (uint8_t)(n[i] >> 24);
     }
-    uint8_t k = 4;
-    do {
-        for (uint8_t i = 0; i < 3; ++i) n[i] <<= 1;
-        mx <<= 1;
-    } while (--k && mx < 0x40000000UL);
+    const uint8_t k = top >= 0x20 ? 1 : top >= 0x10 ? 2 : top >= 0x08 ? 3 : 4;
     uint16_t r[3];
     uint32_t len2 = 0;
     for (uint8_t i = 0; i < 3; ++i) {
-        r[i] = (uint16_t)((n[i] + 0x8000UL) >> 16);
+        r[i] = (uint16_t)(((n[i] << k) + 0x8000UL) >> 16);
         len2 += fxMulUU(r[i], r[i]);
     }
-    int8_t sh;
-    const uint16_t y = fxRsqrt(len2, sh);   // 1/sqrt(len2 / 2^30) = y / 2^15 * 2^sh
-    // r / sqrt(len2) in Q15 = r * y * 2^sh / 2^15 = (r * y) << (sh + 1) >> 16.
-    // len2 >= 2^28, so sh <= 1 (sh = 1 only for len2 = 2^28: r <= 2^14);
-    // every element is at most 1, so the shifted product stays below
-    // 2^31 + 2^15.
-    const uint8_t up = (uint8_t)(sh + 1);
+    uint8_t up = 1;
+    if (len2 > (1UL << 30)) {
+        len2 >>= 2;
+        up = 0;
+    }
+    const uint16_t y = rsqrtQuad(len2);
     for (uint8_t i = 0; i < 3; ++i)
         out[i] = (uint16_t)(((fxMulUU(r[i], y) << up) + 0x8000UL) >> 16);
 }
-#endif
 
 // One normalised column c (elements c, c + 3, c + 6) from three factor
 // pairs; bit = 1 << c; signs in bits 0..2 of neg.
 static void normColumn(GcMatrix &mat, uint8_t c, uint16_t bit, const uint16_t f[6], uint8_t neg)
 {
-#ifdef __AVR__
-    const uint8_t one = fx_gc_normalise(f, &mat.m[0][c], neg);
-    if (one & 1) mat.ones |= bit;
-    if (one & 2) mat.ones |= (uint16_t)(bit << 3);
-    if (one & 4) mat.ones |= (uint16_t)(bit << 6);
-#else
     uint16_t m[3];
     normalise(f, m);
     setEl(mat, c, bit, m[0], neg & 1);
     setEl(mat, (uint8_t)(c + 3), (uint16_t)(bit << 3), m[1], neg & 2);
     setEl(mat, (uint8_t)(c + 6), (uint16_t)(bit << 6), m[2], neg & 4);
-#endif
 }
+#endif
 
 static bool sinNeg(uint8_t s) { return (s & FX_SIN_NEGATIVE) != 0; }
 static bool cosNeg(uint8_t s) { return (s & FX_COS_NEGATIVE) != 0; }
@@ -501,177 +181,7 @@ static inline void putSin(GcMatrix &mat, uint8_t idx, uint16_t s, bool negative)
 }
 
 // Paper mode, mu = 0: columns x and y need no normalisation.
-#ifdef __AVR__
-// In assembly (the C form below spent about 500 cycles on register saves,
-// the frame and moves around its three calls); same steps, bit-identical.
-// ABI (avr-gcc): &mat r25:r24, alpha r23:r22, beta r21:r20; flags in r24.
-// The factor pairs of column z live in a 12-byte frame (Y+1..12):
-// (sb, ca, sa, cb, ca, cb). GcMatrix offsets: m 0..17, ones 18, mode 20,
-// flags 21 (asserted at the top of this file).
-// Clamp RL:RH to +-GC_ANGLE_LIMIT (15474), OR-ing BIT into r13 if it was
-// beyond (clampAngle).
-#define GC_CLAMP(RL, RH, BIT)                                                   \
-    "ldi  r18, lo8(15474)\n\t"                                                \
-    "ldi  r19, hi8(15474)\n\t"                                                \
-    "cp   r18, " RL "\n\t"                                                    \
-    "cpc  r19, " RH "\n\t"                                                    \
-    "brge 1f\n\t"                                                             \
-    "movw " RL ", r18\n\t"                                                    \
-    "ldi  r18, " BIT "\n\t"                                                   \
-    "or   r13, r18\n\t"                                                       \
-    "rjmp 2f\n"                                                               \
-    "1:\n\t"                                                                  \
-    "ldi  r18, lo8(-15474)\n\t"                                               \
-    "ldi  r19, hi8(-15474)\n\t"                                               \
-    "cp   " RL ", r18\n\t"                                                    \
-    "cpc  " RH ", r19\n\t"                                                    \
-    "brge 2f\n\t"                                                             \
-    "movw " RL ", r18\n\t"                                                    \
-    "ldi  r18, " BIT "\n\t"                                                   \
-    "or   r13, r18\n"                                                         \
-    "2:\n\t"
-
-// r19:r18 = +-(Y+OFF) with the sign bit 0 of REG (a sine: never +-1.0).
-#define GC_SIGNED_SIN(OFF, REG)                                                 \
-    "ldd  r18, Y+" OFF "\n\t"                                                 \
-    "ldd  r19, Y+" OFF "+1\n\t"                                               \
-    "sbrs " REG ", 0\n\t"                                                     \
-    "rjmp 1f\n\t"                                                             \
-    "com  r19\n\t"                                                            \
-    "neg  r18\n\t"                                                            \
-    "sbci r19, 0xFF\n"                                                        \
-    "1:\n\t"
-
-__attribute__((naked, used, externally_visible, noinline)) uint8_t gcComputeMatrixMu0(GcMatrix &,
-                                                                                     bangle_t,
-                                                                                     bangle_t)
-{
-    __asm__ volatile(
-        "push r12\n\t"
-        "push r13\n\t"
-        "push r14\n\t"
-        "push r15\n\t"
-        "push r16\n\t"
-        "push r17\n\t"
-        "push r28\n\t"
-        "push r29\n\t"
-        "movw r14, r24\n\t"            // mat
-        "clr  r13\n\t"                 // flags
-        "movw r16, r20\n\t"            // beta
-        GC_CLAMP("r22", "r23", "1")    // GC_ALPHA_CLAMPED
-        GC_CLAMP("r16", "r17", "2")    // GC_BETA_CLAMPED
-        "in   r28, 0x3d\n\t"           // 12-byte frame
-        "in   r29, 0x3e\n\t"
-        "sbiw r28, 12\n\t"
-        "in   r0, 0x3f\n\t"
-        "cli\n\t"
-        "out  0x3e, r29\n\t"
-        "out  0x3f, r0\n\t"
-        "out  0x3d, r28\n\t"
-        // fxSinCosMag(alpha, sa -> Y+5, ca -> Y+3); (beta, sb -> Y+1,
-        // cb -> Y+7). It keeps r2..r17 and Y.
-        "movw r24, r22\n\t"
-        "movw r22, r28\n\t"
-        "subi r22, -5\n\t"
-        "sbci r23, -1\n\t"
-        "movw r20, r28\n\t"
-        "subi r20, -3\n\t"
-        "sbci r21, -1\n\t"
-        "call _Z11fxSinCosMagiRjS_\n\t"
-        "mov  r12, r24\n\t"            // alpha's sign bits
-        "movw r24, r16\n\t"
-        "movw r22, r28\n\t"
-        "subi r22, -1\n\t"
-        "sbci r23, -1\n\t"
-        "movw r20, r28\n\t"
-        "subi r20, -7\n\t"
-        "sbci r21, -1\n\t"
-        "call _Z11fxSinCosMagiRjS_\n\t"   // r24: beta's sign bits
-        "ldd  r18, Y+3\n\t"            // ca, copied to Y+9
-        "ldd  r19, Y+4\n\t"
-        "std  Y+9, r18\n\t"
-        "std  Y+10, r19\n\t"
-        "ldd  r20, Y+7\n\t"            // cb, copied to Y+11
-        "ldd  r21, Y+8\n\t"
-        "std  Y+11, r20\n\t"
-        "std  Y+12, r21\n\t"
-        "movw r30, r14\n\t"            // Z = mat
-        "clr  r26\n\t"                 // ones
-        "clr  r27\n\t"
-        // Column x (cb, 0, sb), column y (0, ca, sa): (0,0) = cb, +1.0 at
-        // 0 deg (bit 0); (1,1) = ca (bit 4); (1,0) = (0,1) = 0.
-        "sbrs r21, 7\n\t"
-        "rjmp 1f\n\t"
-        "ori  r26, 0x01\n\t"
-        "clr  r20\n\t"
-        "clr  r21\n"
-        "1:\n\t"
-        "std  Z+0, r20\n\t"
-        "std  Z+1, r21\n\t"
-        "sbrs r19, 7\n\t"
-        "rjmp 1f\n\t"
-        "ori  r26, 0x10\n\t"
-        "clr  r18\n\t"
-        "clr  r19\n"
-        "1:\n\t"
-        "std  Z+8, r18\n\t"
-        "std  Z+9, r19\n\t"
-        "std  Z+2, r1\n\t"
-        "std  Z+3, r1\n\t"
-        "std  Z+6, r1\n\t"
-        "std  Z+7, r1\n\t"
-        GC_SIGNED_SIN("1", "r24")      // (2,0) = +-sb
-        "std  Z+12, r18\n\t"
-        "std  Z+13, r19\n\t"
-        GC_SIGNED_SIN("5", "r12")      // (2,1) = +-sa
-        "std  Z+14, r18\n\t"
-        "std  Z+15, r19\n\t"
-        "std  Z+18, r26\n\t"
-        "std  Z+19, r27\n\t"
-        // Column z, (6)-(8): (-sb ca, -sa cb, ca cb) / Sab: element 0
-        // negative unless sin beta is, element 1 unless sin alpha is.
-        "ldi  r20, 0x03\n\t"
-        "sbrc r24, 0\n\t"
-        "andi r20, 0xFE\n\t"
-        "sbrc r12, 0\n\t"
-        "andi r20, 0xFD\n\t"
-        "movw r24, r28\n\t"
-        "adiw r24, 1\n\t"
-        "movw r22, r14\n\t"
-        "subi r22, -4\n\t"
-        "sbci r23, -1\n\t"
-        "call fx_gc_normalise\n\t"     // r24: which elements are +1.0
-        "movw r30, r14\n\t"
-        "ldd  r26, Z+18\n\t"
-        "ldd  r27, Z+19\n\t"
-        "sbrc r24, 0\n\t"
-        "ori  r26, 0x04\n\t"
-        "sbrc r24, 1\n\t"
-        "ori  r26, 0x20\n\t"
-        "sbrc r24, 2\n\t"
-        "ori  r27, 0x01\n\t"
-        "std  Z+18, r26\n\t"
-        "std  Z+19, r27\n\t"
-        "std  Z+20, r1\n\t"            // mode = GcMode::Paper
-        "std  Z+21, r13\n\t"           // flags
-        "mov  r24, r13\n\t"
-        "adiw r28, 12\n\t"
-        "in   r0, 0x3f\n\t"
-        "cli\n\t"
-        "out  0x3e, r29\n\t"
-        "out  0x3f, r0\n\t"
-        "out  0x3d, r28\n\t"
-        "pop  r29\n\t"
-        "pop  r28\n\t"
-        "pop  r17\n\t"
-        "pop  r16\n\t"
-        "pop  r15\n\t"
-        "pop  r14\n\t"
-        "pop  r13\n\t"
-        "pop  r12\n\t"
-        "ret\n\t");
-}
-#else
+#ifndef __AVR__
 uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
 {
     uint8_t flags = 0;
@@ -700,18 +210,9 @@ uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
     mat.flags = flags;
     return flags;
 }
-#endif
 
-// Paper mode, mu != 0: three normalised columns. On the AVR under a fixed
-// assembler name, public and externally_visible: fx_gc_paper calls it from
-// assembly (which link-time optimisation cannot see).
-#ifdef __AVR__
-uint8_t computePaperGeneral(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu)
-    __asm__("fx_gc_paper_general") __attribute__((used, externally_visible, noinline));
-#else
-static
-#endif
-uint8_t computePaperGeneral(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu)
+// Paper mode, mu != 0: three normalised columns.
+static uint8_t computePaperGeneral(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu)
 {
     uint8_t flags = 0;
     alpha = clampAngle(alpha, GC_ALPHA_CLAMPED, flags);
@@ -747,6 +248,503 @@ static inline uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta,
     if (mu == 0) return gcComputeMatrixMu0(mat, alpha, beta);
     return computePaperGeneral(mat, alpha, beta, mu);
 }
+
+#else
+// Paper mode on the AVR: one assembly routine for both cases (mu = 0: only
+// column z is normalised; otherwise all three), so that gcComputeMatrixMu0
+// and gcComputeMatrix(..., 0) agree bit for bit by construction. Same steps
+// as computePaperGeneral / gcComputeMatrixMu0 and normalise() above (host),
+// bit-identical (test/math/test_avr_identity.py).
+// ABI (avr-gcc): &mat r25:r24, alpha r23:r22, beta r21:r20, mu r19:r18;
+// flags in r24. Registers while the columns are formed: sa r3:r2, ca r5:r4,
+// sb r7:r6, cb r9:r8, sm r11:r10, cm r13:r12 (Q15 magnitudes, kept across the
+// columns), flags r16, zero r17, Y = mat. fxSinCosMag writes into mat.m (its
+// first 12 bytes, overwritten by the columns afterwards); the sign bytes of
+// columns x and y wait in mat.mode / mat.flags until the end.
+extern "C" uint8_t fx_gc_pm(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu);
+
+// Clamp RL:RH to +-GC_ANGLE_LIMIT (15474), OR-ing BIT into r16 if it was
+// beyond (clampAngle). r26:r27 scratch.
+#define GC_CLAMP(RL, RH, BIT)                                                   \
+    "ldi  r26, lo8(15474)\n\t"                                                \
+    "ldi  r27, hi8(15474)\n\t"                                                \
+    "cp   r26, " RL "\n\t"                                                    \
+    "cpc  r27, " RH "\n\t"                                                    \
+    "brge 1f\n\t"                                                             \
+    "movw " RL ", r26\n\t"                                                    \
+    "ori  r16, " BIT "\n"                                                     \
+    "1:\n\t"                                                                  \
+    "ldi  r26, lo8(-15474)\n\t"                                               \
+    "ldi  r27, hi8(-15474)\n\t"                                               \
+    "cp   " RL ", r26\n\t"                                                    \
+    "cpc  " RH ", r27\n\t"                                                    \
+    "brge 2f\n\t"                                                             \
+    "movw " RL ", r26\n\t"                                                    \
+    "ori  r16, " BIT "\n"                                                     \
+    "2:\n\t"
+
+// Bytes 1..3 of the product of two Q15 magnitudes AL:AH, BL:BH: B1, and
+// B2:B3 (an even register pair). r17 is zero. Byte 0 is not needed: only
+// bits 11 and up reach the rounded result (block scaling shifts by 4 at most)
+// and nothing else is added at byte 0, so no carry is lost.
+#define GC_PROD(AL, AH, BL, BH, B1, B2, B3)                                     \
+    "mul  " AL ", " BL "\n\t"                                                 \
+    "mov  " B1 ", r1\n\t"                                                     \
+    "mul  " AH ", " BH "\n\t"                                                 \
+    "movw " B2 ", r0\n\t"                                                     \
+    "mul  " AL ", " BH "\n\t"                                                 \
+    "add  " B1 ", r0\n\t"                                                     \
+    "adc  " B2 ", r1\n\t"                                                     \
+    "adc  " B3 ", r17\n\t"                                                    \
+    "mul  " AH ", " BL "\n\t"                                                 \
+    "add  " B1 ", r0\n\t"                                                     \
+    "adc  " B2 ", r1\n\t"                                                     \
+    "adc  " B3 ", r17\n\t"
+
+// len2 (r14, r15, r18, r19) += RL:RH squared.
+#define GC_SQACC(RL, RH)                                                        \
+    "mul  " RL ", " RL "\n\t"                                                 \
+    "add  r14, r0\n\t"                                                        \
+    "adc  r15, r1\n\t"                                                        \
+    "adc  r18, r17\n\t"                                                       \
+    "adc  r19, r17\n\t"                                                       \
+    "mul  " RH ", " RH "\n\t"                                                 \
+    "add  r18, r0\n\t"                                                        \
+    "adc  r19, r1\n\t"                                                        \
+    "mul  " RL ", " RH "\n\t"                                                 \
+    "add  r15, r0\n\t"                                                        \
+    "adc  r18, r1\n\t"                                                        \
+    "adc  r19, r17\n\t"                                                       \
+    "add  r15, r0\n\t"                                                        \
+    "adc  r18, r1\n\t"                                                        \
+    "adc  r19, r17\n\t"
+
+// One output of the column: m = round(((RL:RH * y) << up) / 2^16), y =
+// r19:r14, up = T; bytes 1..3 of the product in r15, r18, r24. Stored at
+// Z+OFF as setEl does: m >= 32768 is -1.0 (INT16_MIN) with sign bit K of
+// r25, else +1.0 (bit IDX of the column in mat.ones, element 0); otherwise
+// +-m.
+#define GC_OUT(RL, RH, OFF, K, IDX)                                             \
+    "mul  " RL ", r14\n\t"                                                    \
+    "mov  r15, r1\n\t"                                                        \
+    "mul  " RH ", r19\n\t"                                                    \
+    "mov  r18, r0\n\t"                                                        \
+    "mov  r24, r1\n\t"                                                        \
+    "mul  " RL ", r19\n\t"                                                    \
+    "add  r15, r0\n\t"                                                        \
+    "adc  r18, r1\n\t"                                                        \
+    "adc  r24, r17\n\t"                                                       \
+    "mul  " RH ", r14\n\t"                                                    \
+    "add  r15, r0\n\t"                                                        \
+    "adc  r18, r1\n\t"                                                        \
+    "adc  r24, r17\n\t"                                                       \
+    "brtc 1f\n\t"                                                             \
+    "lsl  r15\n\t"                                                            \
+    "rol  r18\n\t"                                                            \
+    "rol  r24\n"                                                              \
+    "1:\n\t"                                                                  \
+    "lsl  r15\n\t"                                                            \
+    "adc  r18, r17\n\t"                                                       \
+    "adc  r24, r17\n\t"                                                       \
+    "sbrs r24, 7\n\t"                                                         \
+    "rjmp 3f\n\t"                                                             \
+    "ldi  r18, 0\n\t"                                                         \
+    "ldi  r24, 0x80\n\t"                                                      \
+    "sbrc r25, " K "\n\t"                                                     \
+    "rjmp 4f\n\t"                                                             \
+    "ldi  r24, " IDX "\n\t"                                                   \
+    "rcall gc_one\n\t"                                                        \
+    "rjmp 4f\n"                                                               \
+    "3:\n\t"                                                                  \
+    "sbrs r25, " K "\n\t"                                                     \
+    "rjmp 4f\n\t"                                                             \
+    "com  r24\n\t"                                                            \
+    "neg  r18\n\t"                                                            \
+    "sbci r24, 0xFF\n"                                                        \
+    "4:\n\t"                                                                  \
+    "std  Z+" OFF ", r18\n\t"                                                 \
+    "std  Z+" OFF "+1, r24\n\t"
+
+extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx_gc_pm(GcMatrix &, bangle_t, bangle_t, bangle_t)
+{
+    __asm__ volatile(
+        "push r2\n\t"
+        "push r3\n\t"
+        "push r4\n\t"
+        "push r5\n\t"
+        "push r6\n\t"
+        "push r7\n\t"
+        "push r8\n\t"
+        "push r9\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "movw r28, r24\n\t"            // Y = mat
+        "clr  r16\n\t"                 // flags
+        "clr  r17\n\t"                 // zero
+        GC_CLAMP("r22", "r23", "1")    // GC_ALPHA_CLAMPED
+        GC_CLAMP("r20", "r21", "2")    // GC_BETA_CLAMPED
+        GC_CLAMP("r18", "r19", "4")    // GC_MU_CLAMPED (0 stays 0)
+        "movw r6, r20\n\t"             // beta, mu: kept over the calls
+        "movw r10, r18\n\t"
+        // fxSinCosMag(alpha, sa -> m+0, ca -> m+2), (beta, sb -> m+4,
+        // cb -> m+6), (mu, sm -> m+8, cm -> m+10); it keeps r2..r17 and Y.
+        "movw r24, r22\n\t"
+        "movw r22, r28\n\t"
+        "movw r20, r28\n\t"
+        "subi r20, -2\n\t"
+        "sbci r21, -1\n\t"
+        "call _Z11fxSinCosMagiRjS_\n\t"
+        "mov  r12, r24\n\t"            // alpha's sign bits
+        "movw r24, r6\n\t"
+        "movw r22, r28\n\t"
+        "subi r22, -4\n\t"
+        "sbci r23, -1\n\t"
+        "movw r20, r28\n\t"
+        "subi r20, -6\n\t"
+        "sbci r21, -1\n\t"
+        "call _Z11fxSinCosMagiRjS_\n\t"
+        "mov  r13, r24\n\t"            // beta's
+        // Signs (bit i: element i negative). Column z (-sb ca, -sa cb,
+        // ca cb): bit 0 unless sin beta < 0, bit 1 unless sin alpha < 0.
+        // Column x (cb cm, -sm cb, sb cm): bit 1 unless sin mu < 0, bit 2 if
+        // sin beta < 0. Column y (-sm ca, ca cm, sa cm): bit 0 unless sin mu
+        // < 0, bit 2 if sin alpha < 0. x and y wait in mat.mode, mat.flags.
+        "ldi  r25, 0x03\n\t"
+        "sbrc r13, 0\n\t"
+        "andi r25, 0xFE\n\t"
+        "sbrc r12, 0\n\t"
+        "andi r25, 0xFD\n\t"
+        "push r25\n\t"
+        "cp   r10, r17\n\t"
+        "cpc  r11, r17\n\t"
+        "breq 1f\n\t"
+        "movw r24, r10\n\t"
+        "movw r22, r28\n\t"
+        "subi r22, -8\n\t"
+        "sbci r23, -1\n\t"
+        "movw r20, r28\n\t"
+        "subi r20, -10\n\t"
+        "sbci r21, -1\n\t"
+        "call _Z11fxSinCosMagiRjS_\n\t"
+        "ldi  r25, 0x02\n\t"           // column x
+        "sbrc r24, 0\n\t"
+        "clr  r25\n\t"
+        "sbrc r13, 0\n\t"
+        "ori  r25, 0x04\n\t"
+        "std  Y+20, r25\n\t"
+        "ldi  r25, 0x01\n\t"           // column y
+        "sbrc r24, 0\n\t"
+        "clr  r25\n\t"
+        "sbrc r12, 0\n\t"
+        "ori  r25, 0x04\n\t"
+        "std  Y+21, r25\n\t"
+        "ldd  r10, Y+8\n\t"
+        "ldd  r11, Y+9\n\t"
+        "ldd  r12, Y+10\n\t"
+        "ldd  r13, Y+11\n"
+        "1:\n\t"
+        "ldd  r2, Y+0\n\t"
+        "ldd  r3, Y+1\n\t"
+        "ldd  r4, Y+2\n\t"
+        "ldd  r5, Y+3\n\t"
+        "ldd  r6, Y+4\n\t"
+        "ldd  r7, Y+5\n\t"
+        "ldd  r8, Y+6\n\t"
+        "ldd  r9, Y+7\n\t"
+        "std  Y+18, r17\n\t"           // ones = 0
+        "std  Y+19, r17\n\t"
+        // Column z, (6)-(8): (sb ca, sa cb, ca cb), normalised.
+        GC_PROD("r6", "r7", "r4", "r5", "r18", "r20", "r21")
+        GC_PROD("r2", "r3", "r8", "r9", "r19", "r22", "r23")
+        GC_PROD("r4", "r5", "r8", "r9", "r24", "r26", "r27")
+        "pop  r25\n\t"
+        "movw r30, r28\n\t"
+        "adiw r30, 4\n\t"
+        "rcall gc_norm\n\t"
+        "cp   r10, r17\n\t"
+        "cpc  r11, r17\n\t"
+        "brne 2f\n\t"
+        // mu = 0: column x (cb, 0, sb), column y (0, ca, sa) as they are:
+        // (0,0) = cb, +1.0 at 0 deg (bit 0); (1,1) = ca (bit 4); the sines
+        // never reach 1.0 within +-85 deg.
+        "std  Y+2, r17\n\t"
+        "std  Y+3, r17\n\t"
+        "std  Y+6, r17\n\t"
+        "std  Y+7, r17\n\t"
+        "movw r30, r28\n\t"
+        "movw r18, r8\n\t"
+        "sbrs r19, 7\n\t"
+        "rjmp 3f\n\t"
+        "ldi  r24, 0\n\t"
+        "rcall gc_one\n\t"
+        "clr  r18\n\t"
+        "clr  r19\n"
+        "3:\n\t"
+        "std  Y+0, r18\n\t"
+        "std  Y+1, r19\n\t"
+        "movw r18, r4\n\t"
+        "sbrs r19, 7\n\t"
+        "rjmp 3f\n\t"
+        "ldi  r24, 4\n\t"
+        "rcall gc_one\n\t"
+        "clr  r18\n\t"
+        "clr  r19\n"
+        "3:\n\t"
+        "std  Y+8, r18\n\t"
+        "std  Y+9, r19\n\t"
+        "movw r18, r6\n\t"             // (2,0) = +-sb
+        "sbrs r13, 0\n\t"
+        "rjmp 3f\n\t"
+        "com  r19\n\t"
+        "neg  r18\n\t"
+        "sbci r19, 0xFF\n"
+        "3:\n\t"
+        "std  Y+12, r18\n\t"
+        "std  Y+13, r19\n\t"
+        "movw r18, r2\n\t"             // (2,1) = +-sa
+        "sbrs r12, 0\n\t"
+        "rjmp 3f\n\t"
+        "com  r19\n\t"
+        "neg  r18\n\t"
+        "sbci r19, 0xFF\n"
+        "3:\n\t"
+        "std  Y+14, r18\n\t"
+        "std  Y+15, r19\n\t"
+        "rjmp 9f\n"
+        "2:\n\t"
+        // Column x, (22)-(24): (cb cm, sm cb, sb cm), normalised.
+        GC_PROD("r8", "r9", "r12", "r13", "r18", "r20", "r21")
+        GC_PROD("r10", "r11", "r8", "r9", "r19", "r22", "r23")
+        GC_PROD("r6", "r7", "r12", "r13", "r24", "r26", "r27")
+        "ldd  r25, Y+20\n\t"
+        "movw r30, r28\n\t"
+        "rcall gc_norm\n\t"
+        // Column y, (14)-(16): (sm ca, ca cm, sa cm), normalised.
+        GC_PROD("r10", "r11", "r4", "r5", "r18", "r20", "r21")
+        GC_PROD("r4", "r5", "r12", "r13", "r19", "r22", "r23")
+        GC_PROD("r2", "r3", "r12", "r13", "r24", "r26", "r27")
+        "ldd  r25, Y+21\n\t"
+        "movw r30, r28\n\t"
+        "adiw r30, 2\n\t"
+        "rcall gc_norm\n"
+        "9:\n\t"
+        "std  Y+20, r17\n\t"           // mode = GcMode::Paper
+        "std  Y+21, r16\n\t"           // flags
+        "mov  r24, r16\n\t"
+        "clr  r1\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "pop  r15\n\t"
+        "pop  r14\n\t"
+        "pop  r13\n\t"
+        "pop  r12\n\t"
+        "pop  r11\n\t"
+        "pop  r10\n\t"
+        "pop  r9\n\t"
+        "pop  r8\n\t"
+        "pop  r7\n\t"
+        "pop  r6\n\t"
+        "pop  r5\n\t"
+        "pop  r4\n\t"
+        "pop  r3\n\t"
+        "pop  r2\n\t"
+        "ret\n"
+
+        // gc_one: element Z + 2 r24 of mat (Y) is +1.0: set its bit,
+        // (Z - Y) / 2 + r24, in mat.ones. Uses r15, r18, r24.
+        "gc_one:\n\t"
+        "mov  r18, r30\n\t"
+        "sub  r18, r28\n\t"
+        "lsr  r18\n\t"
+        "add  r18, r24\n\t"
+        "ldi  r24, 1\n\t"
+        "clr  r15\n"
+        "1:\n\t"
+        "subi r18, 1\n\t"
+        "brcs 2f\n\t"
+        "lsl  r24\n\t"
+        "rol  r15\n\t"
+        "rjmp 1b\n"
+        "2:\n\t"
+        "ldd  r18, Y+18\n\t"
+        "or   r18, r24\n\t"
+        "std  Y+18, r18\n\t"
+        "ldd  r18, Y+19\n\t"
+        "or   r18, r15\n\t"
+        "std  Y+19, r18\n\t"
+        "ldi  r18, 0\n\t"              // the element itself holds 0
+        "ldi  r24, 0\n\t"
+        "ret\n"
+
+        // gc_norm: one normalised column (normalise() and setEl above).
+        // In: products n0 (r18; r21:r20), n1 (r19; r23:r22), n2 (r24;
+        // r27:r26) as bytes 1..3, signs r25, Z = &m[0][c]; keeps r2..r13,
+        // r16, r17, Y; clobbers r0, r1, r14, r15, r18..r27, r30, r31.
+        "gc_norm:\n\t"
+        "push r25\n\t"
+        "push r30\n\t"
+        "push r31\n\t"
+        // Block scaling: k = 1 if the largest product is at least 2^29,
+        // 2 if 2^28, 3 if 2^27, else 4 (from the OR of the top bytes).
+        "mov  r30, r21\n\t"
+        "or   r30, r23\n\t"
+        "or   r30, r27\n\t"
+        "ldi  r31, 1\n\t"
+        "cpi  r30, 0x20\n\t"
+        "brsh 2f\n\t"
+        "inc  r31\n\t"
+        "cpi  r30, 0x10\n\t"
+        "brsh 2f\n\t"
+        "inc  r31\n\t"
+        "cpi  r30, 0x08\n\t"
+        "brsh 2f\n\t"
+        "inc  r31\n"
+        "2:\n\t"
+        "lsl  r18\n\t"
+        "rol  r20\n\t"
+        "rol  r21\n\t"
+        "lsl  r19\n\t"
+        "rol  r22\n\t"
+        "rol  r23\n\t"
+        "lsl  r24\n\t"
+        "rol  r26\n\t"
+        "rol  r27\n\t"
+        "dec  r31\n\t"
+        "brne 2b\n\t"
+        // r = high word + bit 15: r21:r20, r23:r22, r27:r26.
+        "lsl  r18\n\t"
+        "adc  r20, r17\n\t"
+        "adc  r21, r17\n\t"
+        "lsl  r19\n\t"
+        "adc  r22, r17\n\t"
+        "adc  r23, r17\n\t"
+        "lsl  r24\n\t"
+        "adc  r26, r17\n\t"
+        "adc  r27, r17\n\t"
+        // len2 = sum of r^2 in r19:r18:r15:r14.
+        "mul  r20, r20\n\t"
+        "movw r14, r0\n\t"
+        "mul  r21, r21\n\t"
+        "movw r18, r0\n\t"
+        "mul  r20, r21\n\t"
+        "add  r15, r0\n\t"
+        "adc  r18, r1\n\t"
+        "adc  r19, r17\n\t"
+        "add  r15, r0\n\t"
+        "adc  r18, r1\n\t"
+        "adc  r19, r17\n\t"
+        GC_SQACC("r22", "r23")
+        GC_SQACC("r26", "r27")
+        // len2 > 2^30: / 4 and up = 0 (T clear); else up = 1 (T set).
+        "set\n\t"
+        "ldi  r24, 1\n\t"
+        "cp   r14, r24\n\t"
+        "cpc  r15, r17\n\t"
+        "cpc  r18, r17\n\t"
+        "ldi  r24, 0x40\n\t"
+        "cpc  r19, r24\n\t"
+        "brlo 3f\n\t"
+        "lsr  r19\n\t"
+        "ror  r18\n\t"
+        "ror  r15\n\t"
+        "ror  r14\n\t"
+        "lsr  r19\n\t"
+        "ror  r18\n\t"
+        "ror  r15\n\t"
+        "ror  r14\n\t"
+        "clt\n"
+        "3:\n\t"
+        // rsqrtQuad: below 2^29 doubled and the second part of the table;
+        // j = top byte - 0x20, f = r18:r15.
+        "ldi  r30, lo8(gc_rsqrt_quad - 64)\n\t"
+        "ldi  r31, hi8(gc_rsqrt_quad - 64)\n\t"
+        "cpi  r19, 0x20\n\t"
+        "brsh 4f\n\t"
+        "lsl  r14\n\t"
+        "rol  r15\n\t"
+        "rol  r18\n\t"
+        "rol  r19\n\t"
+        "ldi  r30, lo8(gc_rsqrt_quad + 66 - 64)\n\t"
+        "ldi  r31, hi8(gc_rsqrt_quad + 66 - 64)\n"
+        "4:\n\t"
+        "add  r30, r19\n\t"
+        "adc  r31, r17\n\t"
+        "add  r30, r19\n\t"
+        "adc  r31, r17\n\t"
+        "lpm  r14, Z+\n\t"             // t0 (r19:r14)
+        "lpm  r19, Z+\n\t"
+        "lpm  r24, Z+\n\t"             // t1 (r25:r24)
+        "lpm  r25, Z+\n\t"
+        "lpm  r0, Z\n\t"               // t2, low byte
+        "add  r0, r14\n\t"             // d2 = t0 + t2 - 2 t1 (8 bits)
+        "sub  r0, r24\n\t"
+        "sub  r0, r24\n\t"
+        "mov  r30, r0\n\t"
+        "sub  r24, r14\n\t"            // d1 = t0 - t1 (r25:r24)
+        "sbc  r25, r19\n\t"
+        "com  r25\n\t"
+        "neg  r24\n\t"
+        "sbci r25, 0xFF\n\t"
+        "mov  r31, r18\n\t"            // g2 = (fh (256 - fh)) >> 9
+        "neg  r31\n\t"
+        "mul  r18, r31\n\t"
+        "lsr  r1\n\t"
+        "mul  r1, r30\n\t"             // g2 d2 at byte 1
+        "movw r30, r0\n\t"
+        "mul  r15, r24\n\t"            // + f d1 (bytes 1..3: r30, r31, r24)
+        "add  r30, r1\n\t"
+        "adc  r31, r17\n\t"
+        "mul  r18, r24\n\t"
+        "ldi  r24, 0\n\t"
+        "add  r30, r0\n\t"
+        "adc  r31, r1\n\t"
+        "adc  r24, r17\n\t"
+        "mul  r15, r25\n\t"
+        "add  r30, r0\n\t"
+        "adc  r31, r1\n\t"
+        "adc  r24, r17\n\t"
+        "mul  r18, r25\n\t"
+        "add  r31, r0\n\t"
+        "adc  r24, r1\n\t"
+        "lsl  r30\n\t"                 // + 2^15, >> 16: corr = r24:r31
+        "adc  r31, r17\n\t"
+        "adc  r24, r17\n\t"
+        "sub  r14, r31\n\t"            // y = 32768 + t0 - corr, at most 65535
+        "sbc  r19, r24\n\t"
+        "subi r19, 0x80\n\t"
+        "brne 5f\n\t"
+        "ldi  r19, 0xFF\n\t"
+        "mov  r14, r19\n"
+        "5:\n\t"
+        "pop  r31\n\t"
+        "pop  r30\n\t"
+        "pop  r25\n\t"
+        GC_OUT("r20", "r21", "0", "0", "0")
+        GC_OUT("r22", "r23", "6", "1", "3")
+        GC_OUT("r26", "r27", "12", "2", "6")
+        "ret\n\t");
+}
+
+uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
+{
+    return fx_gc_pm(mat, alpha, beta, 0);
+}
+
+static inline uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu)
+{
+    return fx_gc_pm(mat, alpha, beta, mu);
+}
+#endif
 
 // Gravity's direction in sensor axes, g (-sin pitch, sin roll cos pitch,
 // cos roll cos pitch) = (sb, sa cb, ca cb) with roll = alpha, pitch = -beta:
@@ -1314,15 +1312,8 @@ __attribute__((naked, used, externally_visible, noinline)) uint8_t compensatePap
         "adiw r24, 1\n\t"
         "movw r22, r14\n\t"            // alpha
         "movw r20, r12\n\t"            // beta
-        "cp   r10, r1\n\t"
-        "cpc  r11, r1\n\t"
-        "brne 1f\n\t"
-        "call _Z18gcComputeMatrixMu0R8GcMatrixii\n\t"
-        "rjmp 2f\n"
-        "1:\n\t"
         "movw r18, r10\n\t"            // mu
-        "call fx_gc_paper_general\n"
-        "2:\n\t"
+        "call fx_gc_pm\n\t"
         "movw r30, r2\n\t"
         "std  Z+24, r24\n\t"           // out->flags = the matrix's flags
         "movw r24, r28\n\t"            // gcApply(mat, ax, ay, az, out->sum)
