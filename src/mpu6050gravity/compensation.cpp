@@ -258,9 +258,8 @@ static inline uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta,
 // ABI (avr-gcc): &mat r25:r24, alpha r23:r22, beta r21:r20, mu r19:r18;
 // flags in r24. Registers while the columns are formed: sa r3:r2, ca r5:r4,
 // sb r7:r6, cb r9:r8, sm r11:r10, cm r13:r12 (Q15 magnitudes, kept across the
-// columns), flags r16, zero r17, Y = mat. fxSinCosMag writes into mat.m (its
-// first 12 bytes, overwritten by the columns afterwards); the sign bytes of
-// columns x and y wait in mat.mode / mat.flags until the end.
+// columns), flags r16, zero r17, Y = mat. The sign bytes of columns x and y
+// wait in mat.mode / mat.flags until the end.
 extern "C" uint8_t fx_gc_pm(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu);
 
 // Clamp RL:RH to +-GC_ANGLE_LIMIT (15474), OR-ing BIT into r16 if it was
@@ -394,24 +393,19 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx
         GC_CLAMP("r18", "r19", "4")    // GC_MU_CLAMPED (0 stays 0)
         "movw r6, r20\n\t"             // beta, mu: kept over the calls
         "movw r10, r18\n\t"
-        // fxSinCosMag(alpha, sa -> m+0, ca -> m+2), (beta, sb -> m+4,
-        // cb -> m+6), (mu, sm -> m+8, cm -> m+10); it keeps r2..r17 and Y.
+        // fx_sincos_r (fixed_point.cpp: fxSinCosMag with the results in
+        // registers: |sin| r21:r20, |cos| r23:r22, signs r24; it keeps
+        // r2..r17 and Y) for alpha, beta and, unless it is 0, mu.
         "movw r24, r22\n\t"
-        "movw r22, r28\n\t"
-        "movw r20, r28\n\t"
-        "subi r20, -2\n\t"
-        "sbci r21, -1\n\t"
-        "call _Z11fxSinCosMagiRjS_\n\t"
-        "mov  r12, r24\n\t"            // alpha's sign bits
+        "call fx_sincos_r\n\t"
+        "movw r2, r20\n\t"            // sa
+        "movw r4, r22\n\t"            // ca
+        "mov  r12, r24\n\t"           // alpha's sign bits
         "movw r24, r6\n\t"
-        "movw r22, r28\n\t"
-        "subi r22, -4\n\t"
-        "sbci r23, -1\n\t"
-        "movw r20, r28\n\t"
-        "subi r20, -6\n\t"
-        "sbci r21, -1\n\t"
-        "call _Z11fxSinCosMagiRjS_\n\t"
-        "mov  r13, r24\n\t"            // beta's
+        "call fx_sincos_r\n\t"
+        "movw r6, r20\n\t"            // sb
+        "movw r8, r22\n\t"            // cb
+        "mov  r13, r24\n\t"           // beta's
         // Signs (bit i: element i negative). Column z (-sb ca, -sa cb,
         // ca cb): bit 0 unless sin beta < 0, bit 1 unless sin alpha < 0.
         // Column x (cb cm, -sm cb, sb cm): bit 1 unless sin mu < 0, bit 2 if
@@ -427,13 +421,8 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx
         "cpc  r11, r17\n\t"
         "breq 1f\n\t"
         "movw r24, r10\n\t"
-        "movw r22, r28\n\t"
-        "subi r22, -8\n\t"
-        "sbci r23, -1\n\t"
-        "movw r20, r28\n\t"
-        "subi r20, -10\n\t"
-        "sbci r21, -1\n\t"
-        "call _Z11fxSinCosMagiRjS_\n\t"
+        "call fx_sincos_r\n\t"
+        "movw r10, r20\n\t"           // sm
         "ldi  r25, 0x02\n\t"           // column x
         "sbrc r24, 0\n\t"
         "clr  r25\n\t"
@@ -446,19 +435,8 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx
         "sbrc r12, 0\n\t"
         "ori  r25, 0x04\n\t"
         "std  Y+21, r25\n\t"
-        "ldd  r10, Y+8\n\t"
-        "ldd  r11, Y+9\n\t"
-        "ldd  r12, Y+10\n\t"
-        "ldd  r13, Y+11\n"
+        "movw r12, r22\n"              // cm
         "1:\n\t"
-        "ldd  r2, Y+0\n\t"
-        "ldd  r3, Y+1\n\t"
-        "ldd  r4, Y+2\n\t"
-        "ldd  r5, Y+3\n\t"
-        "ldd  r6, Y+4\n\t"
-        "ldd  r7, Y+5\n\t"
-        "ldd  r8, Y+6\n\t"
-        "ldd  r9, Y+7\n\t"
         "std  Y+18, r17\n\t"           // ones = 0
         "std  Y+19, r17\n\t"
         // Column z, (6)-(8): (sb ca, sa cb, ca cb), normalised.
@@ -1128,25 +1106,22 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx
         "std  Y+3, r19\n\t"
         "std  Y+4, r16\n\t"
         "std  Y+5, r17\n\t"
-        // fxSinCosMag(alpha, sa, ca), fxSinCosMag(beta, sb, cb) into
-        // out->linear (Y+12..19); it keeps r2..r17 and Y.
+        // fx_sincos_r (fxSinCosMag with register results, fixed_point.cpp)
+        // for alpha and beta, the magnitudes into out->linear (Y+12..19);
+        // it keeps r2..r17 and Y.
         "movw r24, r14\n\t"
-        "movw r22, r28\n\t"
-        "subi r22, -12\n\t"
-        "sbci r23, -1\n\t"
-        "movw r20, r28\n\t"
-        "subi r20, -14\n\t"
-        "sbci r21, -1\n\t"
-        "call _Z11fxSinCosMagiRjS_\n\t"
+        "call fx_sincos_r\n\t"
+        "std  Y+12, r20\n\t"
+        "std  Y+13, r21\n\t"
+        "std  Y+14, r22\n\t"
+        "std  Y+15, r23\n\t"
         "mov  r11, r24\n\t"
         "movw r24, r12\n\t"
-        "movw r22, r28\n\t"
-        "subi r22, -16\n\t"
-        "sbci r23, -1\n\t"
-        "movw r20, r28\n\t"
-        "subi r20, -18\n\t"
-        "sbci r21, -1\n\t"
-        "call _Z11fxSinCosMagiRjS_\n\t"
+        "call fx_sincos_r\n\t"
+        "std  Y+16, r20\n\t"
+        "std  Y+17, r21\n\t"
+        "std  Y+18, r22\n\t"
+        "std  Y+19, r23\n\t"
         "lsl  r24\n\t"
         "lsl  r24\n\t"
         "or   r11, r24\n\t"            // sign bits: sa, ca, sb, cb

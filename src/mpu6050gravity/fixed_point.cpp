@@ -93,35 +93,35 @@ extern "C" __attribute__((used, externally_visible)) const uint16_t fx_rsqrt_tab
     "add  " XH ", " T0L "\n\t"                                                \
     "adc  " T1L ", " T0H "\n\t"
 
-// Naked: the body below is the whole function (its own prologue,
-// epilogue and ret); a real C++ definition, so that the symbol is
-// visible to the linker under LTO too (symbols defined in top-level
-// assembly are not).
-__attribute__((naked, used, externally_visible, noinline)) uint8_t fxSinCosMag(bangle_t, uint16_t &, uint16_t &)
+// fx_sincos_r: the body of fxSinCosMag with the results in registers, for
+// assembly callers (the compensation) that keep them there: angle in
+// r25:r24; |sin| in r21:r20, |cos| in r23:r22, sign bits in r24. Clobbers
+// r0, r18..r27, r30, r31 only (no register saves: about 80 cycles);
+// r1 is zero on return. Not callable from C.
+extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_sincos_r()
 {
     __asm__ volatile(
-        "push r16\n\t"
-        "push r28\n\t"
-        "push r29\n\t"
         "mov  r19, r25\n\t"        // quadrant q in bits 7..6
         "andi r25, 0x3F\n\t"       // x, the position in the quadrant
-        "movw r26, r22\n\t"        // X: where sin x goes
-        "sbrs r19, 6\n\t"          // odd quadrant: swap the destinations
-        "rjmp 1f\n\t"
-        "movw r26, r20\n\t"
-        "movw r20, r22\n"
-        "1:\n\t"
         "ldi  r22, 0\n\t"          // 16384 - x for cos x = sin(90deg - x)
         "ldi  r23, 0x40\n\t"
         "sub  r22, r24\n\t"
         "sbc  r23, r25\n\t"
-        FX_QSIN("r24", "r25", "r18", "r28", "r29", "r16")
-        "st   X+, r25\n\t"
-        "st   X, r29\n\t"
-        FX_QSIN("r22", "r23", "r18", "r24", "r25", "r26")
-        "movw r30, r20\n\t"
-        "st   Z+, r23\n\t"
-        "st   Z, r25\n\t"
+        FX_QSIN("r24", "r25", "r18", "r20", "r21", "r26")   // sin x: r21:r25
+        FX_QSIN("r22", "r23", "r18", "r20", "r27", "r26")   // cos x: r27:r23
+        // Odd quadrant: sin a = cos x, cos a = sin x.
+        "sbrc r19, 6\n\t"
+        "rjmp 1f\n\t"
+        "mov  r20, r25\n\t"
+        "mov  r22, r23\n\t"
+        "mov  r23, r27\n\t"
+        "rjmp 2f\n"
+        "1:\n\t"
+        "mov  r20, r23\n\t"
+        "mov  r22, r25\n\t"
+        "mov  r23, r21\n\t"
+        "mov  r21, r27\n"
+        "2:\n\t"
         // Signs: sin < 0 in quadrants 2, 3 (bit 7); cos < 0 in 1, 2
         // (bit 7 xor bit 6).
         "clr  r24\n\t"
@@ -132,9 +132,31 @@ __attribute__((naked, used, externally_visible, noinline)) uint8_t fxSinCosMag(b
         "eor  r18, r19\n\t"
         "sbrc r18, 7\n\t"
         "ori  r24, 2\n\t"          // FX_COS_NEGATIVE
+        "ret\n\t");
+}
+
+// fxSinCosMag: fx_sincos_r, then the two stores.
+// Naked: the body below is the whole function (its own prologue,
+// epilogue and ret); a real C++ definition, so that the symbol is
+// visible to the linker under LTO too (symbols defined in top-level
+// assembly are not).
+__attribute__((naked, used, externally_visible, noinline)) uint8_t fxSinCosMag(bangle_t, uint16_t &, uint16_t &)
+{
+    __asm__ volatile(
+        "push r28\n\t"
+        "push r29\n\t"
+        "push r20\n\t"             // &cosMag
+        "push r21\n\t"
+        "movw r28, r22\n\t"        // Y = &sinMag
+        "rcall fx_sincos_r\n\t"
+        "st   Y, r20\n\t"
+        "std  Y+1, r21\n\t"
+        "pop  r31\n\t"
+        "pop  r30\n\t"
+        "st   Z, r22\n\t"
+        "std  Z+1, r23\n\t"
         "pop  r29\n\t"
         "pop  r28\n\t"
-        "pop  r16\n\t"
         "ret\n\t");
 }
 #else
