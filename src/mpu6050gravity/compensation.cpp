@@ -793,14 +793,15 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
 // = the element (MULSU takes r16..r23 only: so are the inputs), r8..r11 the
 // term, r12..r15 the sum, r7 = 0 (r1 is busy with MUL results), r6 the row
 // count.
-// One element: either the signed 16x16-bit product (MUL/MULS/MULSU, sign
-// extension by SBC of MULSU's carry) halved by ASR/ROR, or a * 2^14 from
-// byte moves (+1.0); added into the sum.
-#define GC_TERM(AL, AH, BIT)                                                    \
+// One element: the signed 16x16-bit product (MUL/MULS/MULSU, sign
+// extension by SBC of MULSU's carry) halved by ASR/ROR, added into the sum;
+// an element marked +1.0 jumps out of line (label N) for a * 2^14 from byte
+// moves and comes back (label N + 1).
+#define GC_TERM(AL, AH, BIT, N)                                                 \
     "ld   r16, Z+\n\t"                                                        \
     "ld   r17, Z+\n\t"                                                        \
     "sbrc r24, " BIT "\n\t"                                                   \
-    "rjmp 2f\n\t"                                                             \
+    "rjmp " #N "f\n\t"                                                        \
     "mul  " AL ", r16\n\t"                                                    \
     "movw r8, r0\n\t"                                                         \
     "muls " AH ", r17\n\t"                                                    \
@@ -818,9 +819,16 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
     "asr  r11\n\t"                                                            \
     "ror  r10\n\t"                                                            \
     "ror  r9\n\t"                                                             \
-    "ror  r8\n\t"                                                             \
-    "rjmp 3f\n"                                                               \
-    "2:\n\t"                                                                  \
+    "ror  r8\n"                                                               \
+    #N "1:\n\t"                                                               \
+    "add  r12, r8\n\t"                                                        \
+    "adc  r13, r9\n\t"                                                        \
+    "adc  r14, r10\n\t"                                                       \
+    "adc  r15, r11\n\t"
+
+// The +1.0 term of GC_TERM N: a * 2^14 in r11..r8, back to N1.
+#define GC_TERM_ONE(AL, AH, N)                                                  \
+    #N ":\n\t"                                                                \
     "movw r10, " AL "\n\t"                                                    \
     "clr  r9\n\t"                                                             \
     "clr  r8\n\t"                                                             \
@@ -829,29 +837,14 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
     "ror  r9\n\t"                                                             \
     "asr  r11\n\t"                                                            \
     "ror  r10\n\t"                                                            \
-    "ror  r9\n"                                                               \
-    "3:\n\t"                                                                  \
-    "add  r12, r8\n\t"                                                        \
-    "adc  r13, r9\n\t"                                                        \
-    "adc  r14, r10\n\t"                                                       \
-    "adc  r15, r11\n\t"
+    "ror  r9\n\t"                                                             \
+    "rjmp " #N "1b\n\t"
 
-__attribute__((naked, used, externally_visible, noinline)) void gcApply(const GcMatrix &, int16_t,
-                                                                       int16_t, int16_t, GcVector &)
+// fx_gc_apply_body: gcApply without its register saves (r6..r17 are
+// clobbered), for gcApply and fx_gc_paper. Same registers as gcApply.
+extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc_apply_body()
 {
     __asm__ volatile(
-        "push r6\n\t"
-        "push r7\n\t"
-        "push r8\n\t"
-        "push r9\n\t"
-        "push r10\n\t"
-        "push r11\n\t"
-        "push r12\n\t"
-        "push r13\n\t"
-        "push r14\n\t"
-        "push r15\n\t"
-        "push r16\n\t"
-        "push r17\n\t"
         "movw r30, r24\n\t"            // Z = mat.m
         "movw r26, r16\n\t"            // X = &sum.x (x, y, z: consecutive int32)
         "ldd  r24, Z+18\n\t"           // mat.ones (offset 18 in GcMatrix)
@@ -863,9 +856,9 @@ __attribute__((naked, used, externally_visible, noinline)) void gcApply(const Gc
         "clr  r12\n\t"
         "clr  r13\n\t"
         "movw r14, r12\n\t"
-        GC_TERM("r22", "r23", "0")
-        GC_TERM("r20", "r21", "1")
-        GC_TERM("r18", "r19", "2")
+        GC_TERM("r22", "r23", "0", 5)
+        GC_TERM("r20", "r21", "1", 6)
+        GC_TERM("r18", "r19", "2", 7)
         "clr  r1\n\t"
         // floor((s + 2^13) / 2^14): add 2^13, shift the top three bytes left
         // by 2 into a sign byte, keep bytes 2..4 (|result| < 2^17) and
@@ -902,7 +895,30 @@ __attribute__((naked, used, externally_visible, noinline)) void gcApply(const Gc
         "dec  r6\n\t"
         "breq 4f\n\t"
         "rjmp 1b\n"
+        GC_TERM_ONE("r22", "r23", 5)
+        GC_TERM_ONE("r20", "r21", 6)
+        GC_TERM_ONE("r18", "r19", 7)
         "4:\n\t"
+        "ret\n\t");
+}
+
+__attribute__((naked, used, externally_visible, noinline)) void gcApply(const GcMatrix &, int16_t,
+                                                                       int16_t, int16_t, GcVector &)
+{
+    __asm__ volatile(
+        "push r6\n\t"
+        "push r7\n\t"
+        "push r8\n\t"
+        "push r9\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "call fx_gc_apply_body\n\t"
         "pop  r17\n\t"
         "pop  r16\n\t"
         "pop  r15\n\t"

@@ -148,7 +148,7 @@ __attribute__((naked, used, externally_visible, noinline)) uint8_t fxSinCosMag(b
         "push r20\n\t"             // &cosMag
         "push r21\n\t"
         "movw r28, r22\n\t"        // Y = &sinMag
-        "rcall fx_sincos_r\n\t"
+        "call fx_sincos_r\n\t"
         "st   Y, r20\n\t"
         "std  Y+1, r21\n\t"
         "pop  r31\n\t"
