@@ -364,27 +364,11 @@ extern "C" uint8_t fx_gc_pm(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle
     "std  Z+" OFF ", r18\n\t"                                                 \
     "std  Z+" OFF "+1, r24\n\t"
 
-extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx_gc_pm(GcMatrix &, bangle_t, bangle_t, bangle_t)
+// fx_gc_pm_body: fx_gc_pm without its register saves (r2..r17, Y are
+// clobbered; Y = mat on return), for fx_gc_pm and fx_gc_paper.
+extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc_pm_body()
 {
     __asm__ volatile(
-        "push r2\n\t"
-        "push r3\n\t"
-        "push r4\n\t"
-        "push r5\n\t"
-        "push r6\n\t"
-        "push r7\n\t"
-        "push r8\n\t"
-        "push r9\n\t"
-        "push r10\n\t"
-        "push r11\n\t"
-        "push r12\n\t"
-        "push r13\n\t"
-        "push r14\n\t"
-        "push r15\n\t"
-        "push r16\n\t"
-        "push r17\n\t"
-        "push r28\n\t"
-        "push r29\n\t"
         "movw r28, r24\n\t"            // Y = mat
         "clr  r16\n\t"                 // flags
         "clr  r17\n\t"                 // zero
@@ -518,24 +502,6 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx
         "std  Y+21, r16\n\t"           // flags
         "mov  r24, r16\n\t"
         "clr  r1\n\t"
-        "pop  r29\n\t"
-        "pop  r28\n\t"
-        "pop  r17\n\t"
-        "pop  r16\n\t"
-        "pop  r15\n\t"
-        "pop  r14\n\t"
-        "pop  r13\n\t"
-        "pop  r12\n\t"
-        "pop  r11\n\t"
-        "pop  r10\n\t"
-        "pop  r9\n\t"
-        "pop  r8\n\t"
-        "pop  r7\n\t"
-        "pop  r6\n\t"
-        "pop  r5\n\t"
-        "pop  r4\n\t"
-        "pop  r3\n\t"
-        "pop  r2\n\t"
         "ret\n"
 
         // gc_one: element Z + 2 r24 of mat (Y) is +1.0: set its bit,
@@ -710,6 +676,49 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx
         GC_OUT("r20", "r21", "0", "0", "0")
         GC_OUT("r22", "r23", "6", "1", "3")
         GC_OUT("r26", "r27", "12", "2", "6")
+        "ret\n\t");
+}
+
+extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx_gc_pm(GcMatrix &, bangle_t, bangle_t, bangle_t)
+{
+    __asm__ volatile(
+        "push r2\n\t"
+        "push r3\n\t"
+        "push r4\n\t"
+        "push r5\n\t"
+        "push r6\n\t"
+        "push r7\n\t"
+        "push r8\n\t"
+        "push r9\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "call fx_gc_pm_body\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "pop  r15\n\t"
+        "pop  r14\n\t"
+        "pop  r13\n\t"
+        "pop  r12\n\t"
+        "pop  r11\n\t"
+        "pop  r10\n\t"
+        "pop  r9\n\t"
+        "pop  r8\n\t"
+        "pop  r7\n\t"
+        "pop  r6\n\t"
+        "pop  r5\n\t"
+        "pop  r4\n\t"
+        "pop  r3\n\t"
+        "pop  r2\n\t"
         "ret\n\t");
 }
 
@@ -1265,12 +1274,14 @@ static inline uint8_t finish(GcResult &out, int16_t lsbPerG, uint8_t flags)
 // In assembly, with gcCompensate's argument registers (out r25:r24, ax
 // r21:r20, ay r19:r18, az r17:r16, alpha r15:r14, beta r13:r12, mu r11:r10,
 // lsbPerG r9:r8; mode unused): the dispatcher jumps here with them in place.
-// The matrix lives in a 22-byte frame (Y+1); the flags wait in out->flags
-// between the calls. Same steps as the C form below: the matrix
-// (gcComputeMatrixMu0 for mu = 0, else computePaperGeneral), gcApply, then
-// linear and the flags as finish(). The C form spent about 200 cycles on its
-// frame, register saves and moves; this one about 100.
-static_assert(sizeof(GcMatrix) == 22, "fx_gc_paper's frame holds one GcMatrix");
+// Same steps as the C form below: the matrix (fx_gc_pm_body), gcApply's body,
+// then linear and the flags as finish(), with one set of register saves for
+// all of them. The matrix is built in *out itself (GcMatrix, 22 bytes, fits
+// the 25 of GcResult): gcApply reads row r (bytes 6r..6r+5, and mat.ones
+// first) before it writes sum[r] (bytes 4r..4r+3), so every byte is read
+// before it is overwritten; linear then overwrites the rest.
+static_assert(sizeof(GcMatrix) <= offsetof(GcResult, flags),
+              "fx_gc_paper builds the matrix in the GcResult before out->flags");
 __attribute__((naked, used, externally_visible, noinline)) uint8_t compensatePaperAsm(
     GcResult &, GcMode, int16_t, int16_t, int16_t, bangle_t, bangle_t, bangle_t, int16_t)
     __asm__("fx_gc_paper");
@@ -1284,60 +1295,65 @@ __attribute__((naked, used, externally_visible, noinline)) uint8_t compensatePap
         "push r5\n\t"
         "push r6\n\t"
         "push r7\n\t"
+        "push r8\n\t"
+        "push r9\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
         "push r16\n\t"
         "push r17\n\t"
         "push r28\n\t"
         "push r29\n\t"
-        "movw r2, r24\n\t"             // out
-        "movw r4, r20\n\t"             // ax
-        "movw r6, r18\n\t"             // ay (az stays in r17:r16)
-        "in   r28, 0x3d\n\t"           // 22-byte frame: the matrix at Y+1
-        "in   r29, 0x3e\n\t"
-        "sbiw r28, 22\n\t"
-        "in   r0, 0x3f\n\t"
-        "cli\n\t"
-        "out  0x3e, r29\n\t"
-        "out  0x3f, r0\n\t"
-        "out  0x3d, r28\n\t"
-        "movw r24, r28\n\t"
-        "adiw r24, 1\n\t"
-        "movw r22, r14\n\t"            // alpha
+        "push r8\n\t"                  // lsbPerG, az, ay, ax: over the matrix
+        "push r9\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r18\n\t"
+        "push r19\n\t"
+        "push r20\n\t"
+        "push r21\n\t"
+        "movw r22, r14\n\t"            // alpha (r25:r24 = out = the matrix)
         "movw r20, r12\n\t"            // beta
         "movw r18, r10\n\t"            // mu
-        "call fx_gc_pm\n\t"
-        "movw r30, r2\n\t"
-        "std  Z+24, r24\n\t"           // out->flags = the matrix's flags
-        "movw r24, r28\n\t"            // gcApply(mat, ax, ay, az, out->sum)
-        "adiw r24, 1\n\t"
-        "movw r22, r4\n\t"
-        "movw r20, r6\n\t"
-        "movw r18, r16\n\t"
-        "movw r16, r2\n\t"
-        "call _Z7gcApplyRK8GcMatrixiiiR8GcVector\n\t"
+        "call fx_gc_pm_body\n\t"       // Y = out on return
+        "std  Y+24, r24\n\t"           // out->flags = the matrix's flags
+        "pop  r23\n\t"                 // ax
+        "pop  r22\n\t"
+        "pop  r21\n\t"                 // ay
+        "pop  r20\n\t"
+        "pop  r19\n\t"                 // az
+        "pop  r18\n\t"
+        "movw r24, r28\n\t"            // mat = out
+        "movw r16, r28\n\t"            // &out->sum
+        "call fx_gc_apply_body\n\t"
+        "pop  r9\n\t"                  // lsbPerG
+        "pop  r8\n\t"
         // linear = (sum.x, sum.y, sum.z - lsbPerG); lsbPerG <= 0:
         // GC_BAD_SCALE and z kept.
-        "movw r30, r2\n\t"
-        "ldd  r24, Z+0\n\t"
-        "std  Z+12, r24\n\t"
-        "ldd  r24, Z+1\n\t"
-        "std  Z+13, r24\n\t"
-        "ldd  r24, Z+2\n\t"
-        "std  Z+14, r24\n\t"
-        "ldd  r24, Z+3\n\t"
-        "std  Z+15, r24\n\t"
-        "ldd  r24, Z+4\n\t"
-        "std  Z+16, r24\n\t"
-        "ldd  r24, Z+5\n\t"
-        "std  Z+17, r24\n\t"
-        "ldd  r24, Z+6\n\t"
-        "std  Z+18, r24\n\t"
-        "ldd  r24, Z+7\n\t"
-        "std  Z+19, r24\n\t"
-        "ldd  r24, Z+8\n\t"
-        "ldd  r25, Z+9\n\t"
-        "ldd  r26, Z+10\n\t"
-        "ldd  r27, Z+11\n\t"
-        "ldd  r18, Z+24\n\t"
+        "ldd  r24, Y+0\n\t"
+        "std  Y+12, r24\n\t"
+        "ldd  r24, Y+1\n\t"
+        "std  Y+13, r24\n\t"
+        "ldd  r24, Y+2\n\t"
+        "std  Y+14, r24\n\t"
+        "ldd  r24, Y+3\n\t"
+        "std  Y+15, r24\n\t"
+        "ldd  r24, Y+4\n\t"
+        "std  Y+16, r24\n\t"
+        "ldd  r24, Y+5\n\t"
+        "std  Y+17, r24\n\t"
+        "ldd  r24, Y+6\n\t"
+        "std  Y+18, r24\n\t"
+        "ldd  r24, Y+7\n\t"
+        "std  Y+19, r24\n\t"
+        "ldd  r24, Y+8\n\t"
+        "ldd  r25, Y+9\n\t"
+        "ldd  r26, Y+10\n\t"
+        "ldd  r27, Y+11\n\t"
+        "ldd  r18, Y+24\n\t"
         "cp   r1, r8\n\t"
         "cpc  r1, r9\n\t"
         "brge 3f\n\t"
@@ -1349,22 +1365,24 @@ __attribute__((naked, used, externally_visible, noinline)) uint8_t compensatePap
         "3:\n\t"
         "ori  r18, 0x10\n"             // GC_BAD_SCALE
         "4:\n\t"
-        "std  Z+20, r24\n\t"
-        "std  Z+21, r25\n\t"
-        "std  Z+22, r26\n\t"
-        "std  Z+23, r27\n\t"
-        "std  Z+24, r18\n\t"
+        "std  Y+20, r24\n\t"
+        "std  Y+21, r25\n\t"
+        "std  Y+22, r26\n\t"
+        "std  Y+23, r27\n\t"
+        "std  Y+24, r18\n\t"
         "mov  r24, r18\n\t"
-        "adiw r28, 22\n\t"
-        "in   r0, 0x3f\n\t"
-        "cli\n\t"
-        "out  0x3e, r29\n\t"
-        "out  0x3f, r0\n\t"
-        "out  0x3d, r28\n\t"
         "pop  r29\n\t"
         "pop  r28\n\t"
         "pop  r17\n\t"
         "pop  r16\n\t"
+        "pop  r15\n\t"
+        "pop  r14\n\t"
+        "pop  r13\n\t"
+        "pop  r12\n\t"
+        "pop  r11\n\t"
+        "pop  r10\n\t"
+        "pop  r9\n\t"
+        "pop  r8\n\t"
         "pop  r7\n\t"
         "pop  r6\n\t"
         "pop  r5\n\t"
