@@ -319,50 +319,52 @@ extern "C" uint8_t fx_gc_pm(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle
     "adc  r19, r17\n\t"
 
 // One output of the column: m = round(((RL:RH * y) << up) / 2^16), y =
-// r19:r14, up = T; bytes 1..3 of the product in r15, r18, r24. Stored at
-// Z+OFF as setEl does: m >= 32768 is -1.0 (INT16_MIN) with sign bit K of
-// r25, else +1.0 (bit IDX of the column in mat.ones, element 0); otherwise
-// +-m.
-#define GC_OUT(RL, RH, OFF, K, IDX)                                             \
-    "mul  " RL ", r14\n\t"                                                    \
+// r25:r24, up = T; bytes 1..3 of the product in r15, r19:r18. Stored at
+// Z+OFF as setEl does: +-m with sign bit K of r16; m >= 32768 jumps out of
+// line to label N (GC_OUT_ONE) and comes back at N1 with the element.
+#define GC_OUT(RL, RH, OFF, K, IDX, N)                                          \
+    "mul  " RL ", r24\n\t"                                                    \
     "mov  r15, r1\n\t"                                                        \
-    "mul  " RH ", r19\n\t"                                                    \
-    "mov  r18, r0\n\t"                                                        \
-    "mov  r24, r1\n\t"                                                        \
-    "mul  " RL ", r19\n\t"                                                    \
+    "mul  " RH ", r25\n\t"                                                    \
+    "movw r18, r0\n\t"                                                        \
+    "mul  " RL ", r25\n\t"                                                    \
     "add  r15, r0\n\t"                                                        \
     "adc  r18, r1\n\t"                                                        \
-    "adc  r24, r17\n\t"                                                       \
-    "mul  " RH ", r14\n\t"                                                    \
+    "adc  r19, r17\n\t"                                                       \
+    "mul  " RH ", r24\n\t"                                                    \
     "add  r15, r0\n\t"                                                        \
     "adc  r18, r1\n\t"                                                        \
-    "adc  r24, r17\n\t"                                                       \
+    "adc  r19, r17\n\t"                                                       \
     "brtc 1f\n\t"                                                             \
     "lsl  r15\n\t"                                                            \
     "rol  r18\n\t"                                                            \
-    "rol  r24\n"                                                              \
+    "rol  r19\n"                                                              \
     "1:\n\t"                                                                  \
     "lsl  r15\n\t"                                                            \
     "adc  r18, r17\n\t"                                                       \
-    "adc  r24, r17\n\t"                                                       \
-    "sbrs r24, 7\n\t"                                                         \
-    "rjmp 3f\n\t"                                                             \
-    "ldi  r18, 0\n\t"                                                         \
-    "ldi  r24, 0x80\n\t"                                                      \
-    "sbrc r25, " K "\n\t"                                                     \
-    "rjmp 4f\n\t"                                                             \
-    "ldi  r24, " IDX "\n\t"                                                   \
-    "rcall gc_one\n\t"                                                        \
-    "rjmp 4f\n"                                                               \
-    "3:\n\t"                                                                  \
-    "sbrs r25, " K "\n\t"                                                     \
-    "rjmp 4f\n\t"                                                             \
-    "com  r24\n\t"                                                            \
+    "adc  r19, r17\n\t"                                                       \
+    "sbrc r19, 7\n\t"                                                         \
+    "rjmp " #N "f\n\t"                                                        \
+    "sbrs r16, " K "\n\t"                                                     \
+    "rjmp " #N "1f\n\t"                                                       \
+    "com  r19\n\t"                                                            \
     "neg  r18\n\t"                                                            \
-    "sbci r24, 0xFF\n"                                                        \
-    "4:\n\t"                                                                  \
+    "sbci r19, 0xFF\n"                                                        \
+    #N "1:\n\t"                                                               \
     "std  Z+" OFF ", r18\n\t"                                                 \
-    "std  Z+" OFF "+1, r24\n\t"
+    "std  Z+" OFF "+1, r19\n\t"
+
+// m >= 32768 for GC_OUT N: -1.0 (INT16_MIN) if negative, else +1.0: its
+// bit (element IDX of the column) in mat.ones and 0 in the element.
+#define GC_OUT_ONE(K, IDX, N)                                                   \
+    #N ":\n\t"                                                                \
+    "ldi  r18, 0\n\t"                                                         \
+    "ldi  r19, 0x80\n\t"                                                      \
+    "sbrc r16, " K "\n\t"                                                     \
+    "rjmp " #N "1b\n\t"                                                       \
+    "ldi  r19, " IDX "\n\t"                                                   \
+    "rcall gc_one\n\t"                                                        \
+    "rjmp " #N "1b\n\t"
 
 // fx_gc_pm_body: fx_gc_pm without its register saves (r2..r17, Y are
 // clobbered; Y = mat on return), for fx_gc_pm and fx_gc_paper.
@@ -375,6 +377,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         GC_CLAMP("r22", "r23", "1")    // GC_ALPHA_CLAMPED
         GC_CLAMP("r20", "r21", "2")    // GC_BETA_CLAMPED
         GC_CLAMP("r18", "r19", "4")    // GC_MU_CLAMPED (0 stays 0)
+        "push r16\n\t"                 // the flags, until the end
         "movw r6, r20\n\t"             // beta, mu: kept over the calls
         "movw r10, r18\n\t"
         // fx_sincos_r (fixed_point.cpp: fxSinCosMag with the results in
@@ -427,7 +430,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         GC_PROD("r6", "r7", "r4", "r5", "r18", "r20", "r21")
         GC_PROD("r2", "r3", "r8", "r9", "r19", "r22", "r23")
         GC_PROD("r4", "r5", "r8", "r9", "r24", "r26", "r27")
-        "pop  r25\n\t"
+        "pop  r16\n\t"
         "movw r30, r28\n\t"
         "adiw r30, 4\n\t"
         "rcall gc_norm\n\t"
@@ -445,20 +448,16 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "movw r18, r8\n\t"
         "sbrs r19, 7\n\t"
         "rjmp 3f\n\t"
-        "ldi  r24, 0\n\t"
-        "rcall gc_one\n\t"
-        "clr  r18\n\t"
-        "clr  r19\n"
+        "ldi  r19, 0\n\t"
+        "rcall gc_one\n"
         "3:\n\t"
         "std  Y+0, r18\n\t"
         "std  Y+1, r19\n\t"
         "movw r18, r4\n\t"
         "sbrs r19, 7\n\t"
         "rjmp 3f\n\t"
-        "ldi  r24, 4\n\t"
-        "rcall gc_one\n\t"
-        "clr  r18\n\t"
-        "clr  r19\n"
+        "ldi  r19, 4\n\t"
+        "rcall gc_one\n"
         "3:\n\t"
         "std  Y+8, r18\n\t"
         "std  Y+9, r19\n\t"
@@ -486,56 +485,56 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         GC_PROD("r8", "r9", "r12", "r13", "r18", "r20", "r21")
         GC_PROD("r10", "r11", "r8", "r9", "r19", "r22", "r23")
         GC_PROD("r6", "r7", "r12", "r13", "r24", "r26", "r27")
-        "ldd  r25, Y+20\n\t"
+        "ldd  r16, Y+20\n\t"
         "movw r30, r28\n\t"
         "rcall gc_norm\n\t"
         // Column y, (14)-(16): (sm ca, ca cm, sa cm), normalised.
         GC_PROD("r10", "r11", "r4", "r5", "r18", "r20", "r21")
         GC_PROD("r4", "r5", "r12", "r13", "r19", "r22", "r23")
         GC_PROD("r2", "r3", "r12", "r13", "r24", "r26", "r27")
-        "ldd  r25, Y+21\n\t"
+        "ldd  r16, Y+21\n\t"
         "movw r30, r28\n\t"
         "adiw r30, 2\n\t"
         "rcall gc_norm\n"
         "9:\n\t"
         "std  Y+20, r17\n\t"           // mode = GcMode::Paper
-        "std  Y+21, r16\n\t"           // flags
-        "mov  r24, r16\n\t"
+        "pop  r24\n\t"
+        "std  Y+21, r24\n\t"           // flags
         "clr  r1\n\t"
         "ret\n"
 
-        // gc_one: element Z + 2 r24 of mat (Y) is +1.0: set its bit,
-        // (Z - Y) / 2 + r24, in mat.ones. Uses r15, r18, r24.
+        // gc_one: element Z + 2 r19 of mat (Y) is +1.0: set its bit,
+        // (Z - Y) / 2 + r19, in mat.ones; r19:r18 = 0 (the element itself
+        // holds 0). Uses r15, r18, r19.
         "gc_one:\n\t"
         "mov  r18, r30\n\t"
         "sub  r18, r28\n\t"
         "lsr  r18\n\t"
-        "add  r18, r24\n\t"
-        "ldi  r24, 1\n\t"
+        "add  r18, r19\n\t"
+        "ldi  r19, 1\n\t"
         "clr  r15\n"
         "1:\n\t"
         "subi r18, 1\n\t"
         "brcs 2f\n\t"
-        "lsl  r24\n\t"
+        "lsl  r19\n\t"
         "rol  r15\n\t"
         "rjmp 1b\n"
         "2:\n\t"
         "ldd  r18, Y+18\n\t"
-        "or   r18, r24\n\t"
+        "or   r18, r19\n\t"
         "std  Y+18, r18\n\t"
         "ldd  r18, Y+19\n\t"
         "or   r18, r15\n\t"
         "std  Y+19, r18\n\t"
-        "ldi  r18, 0\n\t"              // the element itself holds 0
-        "ldi  r24, 0\n\t"
+        "ldi  r18, 0\n\t"
+        "ldi  r19, 0\n\t"
         "ret\n"
 
         // gc_norm: one normalised column (normalise() and setEl above).
         // In: products n0 (r18; r21:r20), n1 (r19; r23:r22), n2 (r24;
-        // r27:r26) as bytes 1..3, signs r25, Z = &m[0][c]; keeps r2..r13,
+        // r27:r26) as bytes 1..3, signs r16, Z = &m[0][c]; keeps r2..r13,
         // r16, r17, Y; clobbers r0, r1, r14, r15, r18..r27, r30, r31.
         "gc_norm:\n\t"
-        "push r25\n\t"
         "push r30\n\t"
         "push r31\n\t"
         // Block scaling: k = 1 if the largest product is at least 2^29,
@@ -625,57 +624,60 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "adc  r31, r17\n\t"
         "add  r30, r19\n\t"
         "adc  r31, r17\n\t"
-        "lpm  r14, Z+\n\t"             // t0 (r19:r14)
-        "lpm  r19, Z+\n\t"
-        "lpm  r24, Z+\n\t"             // t1 (r25:r24)
+        "lpm  r24, Z+\n\t"             // t0 (r25:r24)
         "lpm  r25, Z+\n\t"
+        "lpm  r14, Z+\n\t"             // t1 (r19:r14)
+        "lpm  r19, Z+\n\t"
         "lpm  r0, Z\n\t"               // t2, low byte
-        "add  r0, r14\n\t"             // d2 = t0 + t2 - 2 t1 (8 bits)
-        "sub  r0, r24\n\t"
-        "sub  r0, r24\n\t"
+        "add  r0, r24\n\t"             // d2 = t0 + t2 - 2 t1 (8 bits)
+        "sub  r0, r14\n\t"
+        "sub  r0, r14\n\t"
         "mov  r30, r0\n\t"
-        "sub  r24, r14\n\t"            // d1 = t0 - t1 (r25:r24)
-        "sbc  r25, r19\n\t"
-        "com  r25\n\t"
-        "neg  r24\n\t"
-        "sbci r25, 0xFF\n\t"
+        "sub  r14, r24\n\t"            // d1 = t0 - t1 (r19:r14)
+        "sbc  r19, r25\n\t"
+        "com  r19\n\t"
+        "neg  r14\n\t"
+        "sbci r19, 0xFF\n\t"
         "mov  r31, r18\n\t"            // g2 = (fh (256 - fh)) >> 9
         "neg  r31\n\t"
         "mul  r18, r31\n\t"
         "lsr  r1\n\t"
         "mul  r1, r30\n\t"             // g2 d2 at byte 1
         "movw r30, r0\n\t"
-        "mul  r15, r24\n\t"            // + f d1 (bytes 1..3: r30, r31, r24)
+        "mul  r15, r14\n\t"            // + f d1 (bytes 1..3: r30, r31, r14)
         "add  r30, r1\n\t"
         "adc  r31, r17\n\t"
-        "mul  r18, r24\n\t"
-        "ldi  r24, 0\n\t"
+        "mul  r18, r14\n\t"
+        "clr  r14\n\t"
         "add  r30, r0\n\t"
         "adc  r31, r1\n\t"
-        "adc  r24, r17\n\t"
-        "mul  r15, r25\n\t"
+        "adc  r14, r17\n\t"
+        "mul  r15, r19\n\t"
         "add  r30, r0\n\t"
         "adc  r31, r1\n\t"
-        "adc  r24, r17\n\t"
-        "mul  r18, r25\n\t"
+        "adc  r14, r17\n\t"
+        "mul  r18, r19\n\t"
         "add  r31, r0\n\t"
-        "adc  r24, r1\n\t"
-        "lsl  r30\n\t"                 // + 2^15, >> 16: corr = r24:r31
+        "adc  r14, r1\n\t"
+        "lsl  r30\n\t"                 // + 2^15, >> 16: corr = r14:r31
         "adc  r31, r17\n\t"
-        "adc  r24, r17\n\t"
-        "sub  r14, r31\n\t"            // y = 32768 + t0 - corr, at most 65535
-        "sbc  r19, r24\n\t"
-        "subi r19, 0x80\n\t"
+        "adc  r14, r17\n\t"
+        "sub  r24, r31\n\t"            // y = 32768 + t0 - corr, at most 65535
+        "sbc  r25, r14\n\t"
+        "subi r25, 0x80\n\t"
         "brne 5f\n\t"
-        "ldi  r19, 0xFF\n\t"
-        "mov  r14, r19\n"
+        "ldi  r24, 0xFF\n\t"
+        "ldi  r25, 0xFF\n"
         "5:\n\t"
         "pop  r31\n\t"
         "pop  r30\n\t"
-        "pop  r25\n\t"
-        GC_OUT("r20", "r21", "0", "0", "0")
-        GC_OUT("r22", "r23", "6", "1", "3")
-        GC_OUT("r26", "r27", "12", "2", "6")
+        GC_OUT("r20", "r21", "0", "0", "0", 6)
+        GC_OUT("r22", "r23", "6", "1", "3", 7)
+        GC_OUT("r26", "r27", "12", "2", "6", 8)
+        "ret\n\t"
+        GC_OUT_ONE("0", "0", 6)
+        GC_OUT_ONE("1", "3", 7)
+        GC_OUT_ONE("2", "6", 8)
         "ret\n\t");
 }
 
