@@ -262,24 +262,26 @@ static inline uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta,
 // wait in mat.mode / mat.flags until the end.
 extern "C" uint8_t fx_gc_pm(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu);
 
-// Clamp RL:RH to +-GC_ANGLE_LIMIT (15474), OR-ing BIT into r16 if it was
-// beyond (clampAngle). r26:r27 scratch.
+// Clamp RL:RH (r18..r23) to +-GC_ANGLE_LIMIT (15474), OR-ing BIT into r16
+// if it was beyond (clampAngle): in range iff a + 15474 < 30949 as uint16.
+// r26:r27 scratch.
 #define GC_CLAMP(RL, RH, BIT)                                                   \
-    "ldi  r26, lo8(15474)\n\t"                                                \
-    "ldi  r27, hi8(15474)\n\t"                                                \
-    "cp   r26, " RL "\n\t"                                                    \
-    "cpc  r27, " RH "\n\t"                                                    \
-    "brge 1f\n\t"                                                             \
-    "movw " RL ", r26\n\t"                                                    \
-    "ori  r16, " BIT "\n"                                                     \
+    "movw r26, " RL "\n\t"                                                    \
+    "subi r26, lo8(-15474)\n\t"                                               \
+    "sbci r27, hi8(-15474)\n\t"                                               \
+    "cpi  r26, lo8(30949)\n\t"                                                \
+    "ldi  r26, hi8(30949)\n\t"                                                \
+    "cpc  r27, r26\n\t"                                                       \
+    "brlo 2f\n\t"                                                             \
+    "ori  r16, " BIT "\n\t"                                                   \
+    "sbrc " RH ", 7\n\t"                                                      \
+    "rjmp 1f\n\t"                                                             \
+    "ldi  " RL ", lo8(15474)\n\t"                                             \
+    "ldi  " RH ", hi8(15474)\n\t"                                             \
+    "rjmp 2f\n"                                                               \
     "1:\n\t"                                                                  \
-    "ldi  r26, lo8(-15474)\n\t"                                               \
-    "ldi  r27, hi8(-15474)\n\t"                                               \
-    "cp   " RL ", r26\n\t"                                                    \
-    "cpc  " RH ", r27\n\t"                                                    \
-    "brge 2f\n\t"                                                             \
-    "movw " RL ", r26\n\t"                                                    \
-    "ori  r16, " BIT "\n"                                                     \
+    "ldi  " RL ", lo8(-15474)\n\t"                                            \
+    "ldi  " RH ", hi8(-15474)\n"                                              \
     "2:\n\t"
 
 // Bytes 1..3 of the product of two Q15 magnitudes AL:AH, BL:BH: B1, and
@@ -537,22 +539,11 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "gc_norm:\n\t"
         "push r30\n\t"
         "push r31\n\t"
-        // Block scaling: k = 1 if the largest product is at least 2^29,
-        // 2 if 2^28, 3 if 2^27, else 4 (from the OR of the top bytes).
+        // Block scaling: shift by k = 1 if the largest product is at least
+        // 2^29, 2 if 2^28, 3 if 2^27, else 4 (from the OR of the top bytes).
         "mov  r30, r21\n\t"
         "or   r30, r23\n\t"
         "or   r30, r27\n\t"
-        "ldi  r31, 1\n\t"
-        "cpi  r30, 0x20\n\t"
-        "brsh 2f\n\t"
-        "inc  r31\n\t"
-        "cpi  r30, 0x10\n\t"
-        "brsh 2f\n\t"
-        "inc  r31\n\t"
-        "cpi  r30, 0x08\n\t"
-        "brsh 2f\n\t"
-        "inc  r31\n"
-        "2:\n\t"
         "lsl  r18\n\t"
         "rol  r20\n\t"
         "rol  r21\n\t"
@@ -562,8 +553,40 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "lsl  r24\n\t"
         "rol  r26\n\t"
         "rol  r27\n\t"
-        "dec  r31\n\t"
-        "brne 2b\n\t"
+        "cpi  r30, 0x20\n\t"
+        "brsh 2f\n\t"
+        "lsl  r18\n\t"
+        "rol  r20\n\t"
+        "rol  r21\n\t"
+        "lsl  r19\n\t"
+        "rol  r22\n\t"
+        "rol  r23\n\t"
+        "lsl  r24\n\t"
+        "rol  r26\n\t"
+        "rol  r27\n\t"
+        "cpi  r30, 0x10\n\t"
+        "brsh 2f\n\t"
+        "lsl  r18\n\t"
+        "rol  r20\n\t"
+        "rol  r21\n\t"
+        "lsl  r19\n\t"
+        "rol  r22\n\t"
+        "rol  r23\n\t"
+        "lsl  r24\n\t"
+        "rol  r26\n\t"
+        "rol  r27\n\t"
+        "cpi  r30, 0x08\n\t"
+        "brsh 2f\n\t"
+        "lsl  r18\n\t"
+        "rol  r20\n\t"
+        "rol  r21\n\t"
+        "lsl  r19\n\t"
+        "rol  r22\n\t"
+        "rol  r23\n\t"
+        "lsl  r24\n\t"
+        "rol  r26\n\t"
+        "rol  r27\n\t"
+        "2:\n\t"
         // r = high word + bit 15: r21:r20, r23:r22, r27:r26.
         "lsl  r18\n\t"
         "adc  r20, r17\n\t"
@@ -590,13 +613,14 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         GC_SQACC("r26", "r27")
         // len2 > 2^30: / 4 and up = 0 (T clear); else up = 1 (T set).
         "set\n\t"
-        "ldi  r24, 1\n\t"
-        "cp   r14, r24\n\t"
-        "cpc  r15, r17\n\t"
-        "cpc  r18, r17\n\t"
-        "ldi  r24, 0x40\n\t"
-        "cpc  r19, r24\n\t"
+        "cpi  r19, 0x40\n\t"
         "brlo 3f\n\t"
+        "brne 6f\n\t"
+        "mov  r24, r14\n\t"
+        "or   r24, r15\n\t"
+        "or   r24, r18\n\t"
+        "breq 3f\n"
+        "6:\n\t"
         "lsr  r19\n\t"
         "ror  r18\n\t"
         "ror  r15\n\t"
