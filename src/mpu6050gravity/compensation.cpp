@@ -383,27 +383,28 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "movw r6, r20\n\t"             // beta, mu: kept over the calls
         "movw r10, r18\n\t"
         // fx_sincos_r (fixed_point.cpp: fxSinCosMag with the results in
-        // registers: |sin| r21:r20, |cos| r23:r22, signs r24; it keeps
-        // r2..r17 and Y) for alpha, beta and, unless it is 0, mu.
+        // registers: |sin| r21:r20, |cos| r23:r22, the quadrant in r19,
+        // bit 7 set when sin < 0; it keeps r2..r17 and Y) for alpha, beta
+        // and, unless it is 0, mu.
         "movw r24, r22\n\t"
         "call fx_sincos_r\n\t"
         "movw r2, r20\n\t"            // sa
         "movw r4, r22\n\t"            // ca
-        "mov  r12, r24\n\t"           // alpha's sign bits
+        "mov  r12, r19\n\t"           // alpha's quadrant (bit 7: sin < 0)
         "movw r24, r6\n\t"
         "call fx_sincos_r\n\t"
         "movw r6, r20\n\t"            // sb
         "movw r8, r22\n\t"            // cb
-        "mov  r13, r24\n\t"           // beta's
+        "mov  r13, r19\n\t"           // beta's
         // Signs (bit i: element i negative). Column z (-sb ca, -sa cb,
         // ca cb): bit 0 unless sin beta < 0, bit 1 unless sin alpha < 0.
         // Column x (cb cm, -sm cb, sb cm): bit 1 unless sin mu < 0, bit 2 if
         // sin beta < 0. Column y (-sm ca, ca cm, sa cm): bit 0 unless sin mu
         // < 0, bit 2 if sin alpha < 0. x and y wait in mat.mode, mat.flags.
         "ldi  r25, 0x03\n\t"
-        "sbrc r13, 0\n\t"
+        "sbrc r13, 7\n\t"
         "andi r25, 0xFE\n\t"
-        "sbrc r12, 0\n\t"
+        "sbrc r12, 7\n\t"
         "andi r25, 0xFD\n\t"
         "push r25\n\t"
         "cp   r10, r17\n\t"
@@ -413,15 +414,15 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "call fx_sincos_r\n\t"
         "movw r10, r20\n\t"           // sm
         "ldi  r25, 0x02\n\t"           // column x
-        "sbrc r24, 0\n\t"
+        "sbrc r19, 7\n\t"
         "clr  r25\n\t"
-        "sbrc r13, 0\n\t"
+        "sbrc r13, 7\n\t"
         "ori  r25, 0x04\n\t"
         "std  Y+20, r25\n\t"
         "ldi  r25, 0x01\n\t"           // column y
-        "sbrc r24, 0\n\t"
+        "sbrc r19, 7\n\t"
         "clr  r25\n\t"
-        "sbrc r12, 0\n\t"
+        "sbrc r12, 7\n\t"
         "ori  r25, 0x04\n\t"
         "std  Y+21, r25\n\t"
         "movw r12, r22\n"              // cm
@@ -464,7 +465,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "std  Y+8, r18\n\t"
         "std  Y+9, r19\n\t"
         "movw r18, r6\n\t"             // (2,0) = +-sb
-        "sbrs r13, 0\n\t"
+        "sbrs r13, 7\n\t"
         "rjmp 3f\n\t"
         "com  r19\n\t"
         "neg  r18\n\t"
@@ -473,7 +474,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "std  Y+12, r18\n\t"
         "std  Y+13, r19\n\t"
         "movw r18, r2\n\t"             // (2,1) = +-sa
-        "sbrs r12, 0\n\t"
+        "sbrs r12, 7\n\t"
         "rjmp 3f\n\t"
         "com  r19\n\t"
         "neg  r18\n\t"
@@ -1166,16 +1167,34 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx
         "std  Y+13, r21\n\t"
         "std  Y+14, r22\n\t"
         "std  Y+15, r23\n\t"
-        "mov  r11, r24\n\t"
+        "mov  r11, r19\n\t"            // alpha's quadrant
         "movw r24, r12\n\t"
         "call fx_sincos_r\n\t"
         "std  Y+16, r20\n\t"
         "std  Y+17, r21\n\t"
         "std  Y+18, r22\n\t"
         "std  Y+19, r23\n\t"
-        "lsl  r24\n\t"
-        "lsl  r24\n\t"
-        "or   r11, r24\n\t"            // sign bits: sa, ca, sb, cb
+        // Sign bits (bit 0..3: sa, ca, sb, cb negative) from the quadrants
+        // q (bits 7..6): sin < 0 in q = 2, 3, cos < 0 in q = 1, 2.
+        "clr  r24\n\t"
+        "mov  r18, r11\n\t"
+        "rcall 1f\n\t"
+        "mov  r18, r19\n\t"
+        "rcall 1f\n\t"
+        "mov  r11, r24\n\t"
+        "rjmp 2f\n"
+        "1:\n\t"                       // r24 = r24 >> 2 | signs of q in r18 << 2
+        "lsr  r24\n\t"
+        "lsr  r24\n\t"
+        "sbrc r18, 7\n\t"
+        "ori  r24, 0x04\n\t"
+        "mov  r0, r18\n\t"
+        "lsl  r0\n\t"
+        "eor  r0, r18\n\t"
+        "sbrc r0, 7\n\t"
+        "ori  r24, 0x08\n\t"
+        "ret\n"
+        "2:\n\t"
         "clr  r10\n\t"
         "ldd  r16, Y+0\n\t"
         "ldd  r17, Y+1\n\t"

@@ -95,9 +95,11 @@ extern "C" __attribute__((used, externally_visible)) const uint16_t fx_rsqrt_tab
 
 // fx_sincos_r: the body of fxSinCosMag with the results in registers, for
 // assembly callers (the compensation) that keep them there: angle in
-// r25:r24; |sin| in r21:r20, |cos| in r23:r22, sign bits in r24. Clobbers
-// r0, r18..r27, r30, r31 only (no register saves: about 80 cycles);
-// r1 is zero on return. Not callable from C.
+// r25:r24; |sin| in r21:r20, |cos| in r23:r22 and the quadrant in bits 7..6
+// of r19 (the caller derives the signs it needs: sin < 0 when bit 7 is set,
+// cos < 0 when bits 7 and 6 differ). Clobbers r0, r18..r27, r30, r31 only
+// (no register saves: about 90 cycles with the call); r1 is zero on return.
+// Not callable from C.
 extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_sincos_r()
 {
     __asm__ volatile(
@@ -122,16 +124,6 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_si
         "mov  r23, r21\n\t"
         "mov  r21, r27\n"
         "2:\n\t"
-        // Signs: sin < 0 in quadrants 2, 3 (bit 7); cos < 0 in 1, 2
-        // (bit 7 xor bit 6).
-        "clr  r24\n\t"
-        "sbrc r19, 7\n\t"
-        "ldi  r24, 1\n\t"          // FX_SIN_NEGATIVE
-        "mov  r18, r19\n\t"
-        "lsl  r18\n\t"
-        "eor  r18, r19\n\t"
-        "sbrc r18, 7\n\t"
-        "ori  r24, 2\n\t"          // FX_COS_NEGATIVE
         "ret\n\t");
 }
 
@@ -149,6 +141,16 @@ __attribute__((naked, used, externally_visible, noinline)) uint8_t fxSinCosMag(b
         "push r21\n\t"
         "movw r28, r22\n\t"        // Y = &sinMag
         "call fx_sincos_r\n\t"
+        // Signs: sin < 0 in quadrants 2, 3 (bit 7); cos < 0 in 1, 2
+        // (bit 7 xor bit 6).
+        "clr  r24\n\t"
+        "sbrc r19, 7\n\t"
+        "ldi  r24, 1\n\t"          // FX_SIN_NEGATIVE
+        "mov  r18, r19\n\t"
+        "lsl  r18\n\t"
+        "eor  r18, r19\n\t"
+        "sbrc r18, 7\n\t"
+        "ori  r24, 2\n\t"          // FX_COS_NEGATIVE
         "st   Y, r20\n\t"
         "std  Y+1, r21\n\t"
         "pop  r31\n\t"
