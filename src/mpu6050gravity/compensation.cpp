@@ -833,7 +833,7 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
 // extension by SBC of MULSU's carry) halved by ASR/ROR, added into the sum;
 // an element marked +1.0 jumps out of line (label N) for a * 2^14 from byte
 // moves and comes back (label N + 1).
-#define GC_TERM(AL, AH, BIT, N)                                                 \
+#define GC_TERM(AL, AH, BIT, N, ACC)                                            \
     "ld   r16, Z+\n\t"                                                        \
     "ld   r17, Z+\n\t"                                                        \
     "sbrc r24, " BIT "\n\t"                                                   \
@@ -857,10 +857,10 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
     "ror  r9\n\t"                                                             \
     "ror  r8\n"                                                               \
     #N "1:\n\t"                                                               \
-    "add  r12, r8\n\t"                                                        \
-    "adc  r13, r9\n\t"                                                        \
-    "adc  r14, r10\n\t"                                                       \
-    "adc  r15, r11\n\t"
+    ACC
+// The sum r15..r12: the first term of a row sets it, the others add.
+#define GC_ACC_FIRST "movw r12, r8\n\t" "movw r14, r10\n\t"
+#define GC_ACC_NEXT "add  r12, r8\n\t" "adc  r13, r9\n\t" "adc  r14, r10\n\t" "adc  r15, r11\n\t"
 
 // The +1.0 term of GC_TERM N: a * 2^14 in r11..r8, back to N1.
 #define GC_TERM_ONE(AL, AH, N)                                                  \
@@ -889,12 +889,9 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "ldi  r16, 3\n\t"
         "mov  r6, r16\n"
         "1:\n\t"
-        "clr  r12\n\t"
-        "clr  r13\n\t"
-        "movw r14, r12\n\t"
-        GC_TERM("r22", "r23", "0", 5)
-        GC_TERM("r20", "r21", "1", 6)
-        GC_TERM("r18", "r19", "2", 7)
+        GC_TERM("r22", "r23", "0", 5, GC_ACC_FIRST)
+        GC_TERM("r20", "r21", "1", 6, GC_ACC_NEXT)
+        GC_TERM("r18", "r19", "2", 7, GC_ACC_NEXT)
         "clr  r1\n\t"
         // floor((s + 2^13) / 2^14): add 2^13, shift the top three bytes left
         // by 2 into a sign byte, keep bytes 2..4 (|result| < 2^17) and
