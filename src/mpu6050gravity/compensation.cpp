@@ -892,28 +892,24 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         GC_TERM("r22", "r23", "0", 5, GC_ACC_FIRST)
         GC_TERM("r20", "r21", "1", 6, GC_ACC_NEXT)
         GC_TERM("r18", "r19", "2", 7, GC_ACC_NEXT)
-        "clr  r1\n\t"
         // floor((s + 2^13) / 2^14): add 2^13, shift the top three bytes left
-        // by 2 into a sign byte, keep bytes 2..4 (|result| < 2^17) and
-        // extend their sign.
+        // by 2 into a fifth byte (after the first shift it is all copies of
+        // the sign bit, which SBC makes from the carry), keep bytes 2..4
+        // (|result| < 2^17) and extend their sign (the carry of the last
+        // ROL).
         "ldi  r16, 0x20\n\t"
         "add  r13, r16\n\t"
         "adc  r14, r7\n\t"
         "adc  r15, r7\n\t"
-        "clr  r8\n\t"
-        "sbrc r15, 7\n\t"
-        "com  r8\n\t"
+        "lsl  r13\n\t"
+        "rol  r14\n\t"
+        "rol  r15\n\t"
+        "sbc  r8, r8\n\t"
         "lsl  r13\n\t"
         "rol  r14\n\t"
         "rol  r15\n\t"
         "rol  r8\n\t"
-        "lsl  r13\n\t"
-        "rol  r14\n\t"
-        "rol  r15\n\t"
-        "rol  r8\n\t"
-        "clr  r9\n\t"
-        "sbrc r8, 7\n\t"
-        "com  r9\n\t"
+        "sbc  r9, r9\n\t"
         "st   X+, r14\n\t"
         "st   X+, r15\n\t"
         "st   X+, r8\n\t"
@@ -932,6 +928,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         GC_TERM_ONE("r20", "r21", 6)
         GC_TERM_ONE("r18", "r19", 7)
         "4:\n\t"
+        "clr  r1\n\t"
         "ret\n\t");
 }
 
