@@ -6,11 +6,10 @@ build/firmware/bench_gc.elf) and avr-size of the module's objects.
 Two sets of limits. TARGET: the budgets the project set itself (paper model
 2,000 cycles worst case, exact 800, flash 2,048 bytes, static RAM 32 bytes).
 GUARD: what the code must not get worse than. Where a target is met the
-guard is the target; where it is not met yet (the paper model with mu != 0
-needs three normalised columns, about 470 cycles each; the unrolled
-assembly that buys the cycles costs flash) the guard sits just above
-today's figure, so a regression fails, and the gap to the target is printed
-on every run."""
+guard is the target; where it is not met yet (flash: the straight-line
+assembly that keeps the paper model under 2,000 cycles costs flash) the
+guard sits just above today's figure, so a regression fails, and the gap to
+the target is printed on every run."""
 import os
 import subprocess
 import sys
@@ -29,10 +28,10 @@ TARGET = {  # stage: max cycles (worst case)
     "compensate_exact": 800,
 }
 GUARD = {
-    "compensate_paper": 3100,   # measured 2,972
-    "compensate_exact": 800,    # measured 792: target met
+    "compensate_paper": 2000,   # measured 1,986: target met
+    "compensate_exact": 800,    # measured 778: target met
 }
-TARGET_FLASH, GUARD_FLASH = 2048, 5000   # measured 4,810 bytes
+TARGET_FLASH, GUARD_FLASH = 2048, 4400   # measured 4,372 bytes
 TARGET_RAM = GUARD_RAM = 32
 
 
