@@ -157,8 +157,10 @@ static void normColumn(GcMatrix &mat, uint8_t c, uint16_t bit, const uint16_t f[
 }
 #endif
 
+#ifndef __AVR__
 static bool sinNeg(uint8_t s) { return (s & FX_SIN_NEGATIVE) != 0; }
 static bool cosNeg(uint8_t s) { return (s & FX_COS_NEGATIVE) != 0; }
+#endif
 
 // Paper mode, (6)-(30): mu == 0 takes the short path (columns x and y need no
 // normalisation). One body for both entry points, so that they agree bit for
@@ -760,50 +762,50 @@ static inline uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta,
 }
 #endif
 
-// Gravity's direction in sensor axes, g (-sin pitch, sin roll cos pitch,
-// cos roll cos pitch) = (sb, sa cb, ca cb) with roll = alpha, pitch = -beta:
-// Q15 magnitudes and signs (bit i: component i negative). Also returns
-// sa, ca, sb, cb and their sign bits (fxSinCosMag) for the exact matrix.
-struct Tilt {
-    uint16_t sa, ca, sb, cb;
-    uint8_t ga, gb;
-    uint16_t g[3];
-    uint8_t gneg;
-};
-
-static void tilt(Tilt &t, bangle_t alpha, bangle_t beta)
-{
-    t.ga = fxSinCosMag(alpha, t.sa, t.ca);
-    t.gb = fxSinCosMag(beta, t.sb, t.cb);
-    t.g[0] = t.sb;
-    t.g[1] = mulQ15(t.sa, t.cb);
-    t.g[2] = mulQ15(t.ca, t.cb);
-    const bool ncb = cosNeg(t.gb);
-    t.gneg = (uint8_t)((sinNeg(t.gb) ? 1 : 0) | ((sinNeg(t.ga) ^ ncb) ? 2 : 0) |
-                       ((cosNeg(t.ga) ^ ncb) ? 4 : 0));
-}
-
 // level = Ry(pitch) Rx(roll) f with roll = alpha, pitch = -beta:
 //   Rx f  = (fx, cr fy - sr fz, sr fy + cr fz)
 //   Ry v  = (cp vx + sp vz, vy, -sp vx + cp vz)
 // so with sp = -sb, cp = cb, sr = sa, cr = ca:
 //   E = [[cb, -sb sa, -sb ca], [0, ca, -sa], [sb, cb sa, cb ca]].
-// Its last row is gravity's direction in sensor axes (tilt()).
+// Its last row is gravity's direction in sensor axes. Each element is the
+// rounded product of two of f = (sa, ca, sb, cb, 1.0, 0) (a product with 1.0
+// is the factor itself, bit for bit: mulQ15(x, 32768) = x), signed by the
+// parity of some of the four sign bits, inverted for the minus signs of E;
+// one table row per element, read in a loop (smaller than nine calls).
+// Row k: factor indices i | j << 4, then the sign bits that count (bit 0..3:
+// sa, ca, sb, cb negative) | 0x10 to invert.
+static const uint8_t kExactElements[9][2] FX_FLASH = {
+    {0x43, 0x08}, {0x02, 0x15}, {0x12, 0x16},   // cb, -sb sa, -sb ca
+    {0x55, 0x00}, {0x41, 0x02}, {0x40, 0x11},   // 0, ca, -sa
+    {0x42, 0x04}, {0x30, 0x09}, {0x31, 0x0A},   // sb, cb sa, cb ca
+};
+
+static uint8_t flashByte(const uint8_t *p)
+{
+#ifdef __AVR__
+    return pgm_read_byte(p);
+#else
+    return *p;
+#endif
+}
+
 static uint8_t computeExact(GcMatrix &mat, bangle_t alpha, bangle_t beta)
 {
-    Tilt t;
-    tilt(t, alpha, beta);
-    const bool nsa = sinNeg(t.ga), nca = cosNeg(t.ga), nsb = sinNeg(t.gb);
+    uint16_t f[6];
+    const uint8_t ga = fxSinCosMag(alpha, f[0], f[1]);
+    const uint8_t gb = fxSinCosMag(beta, f[2], f[3]);
+    f[4] = 32768u;
+    f[5] = 0;
+    const uint8_t neg = (uint8_t)(ga | (uint8_t)(gb << 2));
     mat.ones = 0;
-    setEl(mat, 0, 0x001, t.cb, cosNeg(t.gb));
-    setEl(mat, 1, 0x002, mulQ15(t.sb, t.sa), !(nsb ^ nsa));
-    setEl(mat, 2, 0x004, mulQ15(t.sb, t.ca), !(nsb ^ nca));
-    mat.m[1][0] = 0;
-    setEl(mat, 4, 0x010, t.ca, nca);
-    setEl(mat, 5, 0x020, t.sa, !nsa);
-    setEl(mat, 6, 0x040, t.g[0], t.gneg & 1);
-    setEl(mat, 7, 0x080, t.g[1], t.gneg & 2);
-    setEl(mat, 8, 0x100, t.g[2], t.gneg & 4);
+    for (uint8_t k = 0; k < 9; ++k) {
+        const uint8_t ij = flashByte(&kExactElements[k][0]);
+        const uint8_t sg = flashByte(&kExactElements[k][1]);
+        uint8_t x = (uint8_t)((neg & sg) ^ (sg >> 4));   // parity in bit 0
+        x ^= (uint8_t)(x >> 2);
+        x ^= (uint8_t)(x >> 1);
+        setEl(mat, k, (uint16_t)(1u << k), mulQ15(f[ij & 15], f[ij >> 4]), x & 1);
+    }
     mat.mode = GcMode::Exact;
     mat.flags = 0;
     return 0;
