@@ -1477,68 +1477,10 @@ uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t
 // gcLinearBody in assembly (670 cycles in C, mostly register saves and
 // moves around the two sin/cos calls): ABI (avr-gcc) ax r25:r24, ay r23:r22,
 // az r21:r20, alpha r19:r18, beta r17:r16, lsbPerG r15:r14, &out r13:r12;
-// result r24. The magnitudes (sa, ca, sb, cb) pass through out (rewritten
-// last). Same arithmetic as the C form below (bit-identical).
-
-// round(A * B / 2^15) of two uint16 (B may be g), as roundQ30: the product
-// in r27:r26 (bytes 0, 1) and r31:r30 (bytes 2, 3), + 2^14, the top bytes
-// shifted left once: result r31:r30. r7 is zero.
-#define GC_MULQ15(AL, AH, BL, BH)                                               \
-    "mul  " AL ", " BL "\n\t"                                                 \
-    "movw r26, r0\n\t"                                                        \
-    "mul  " AH ", " BH "\n\t"                                                 \
-    "movw r30, r0\n\t"                                                        \
-    "mul  " AL ", " BH "\n\t"                                                 \
-    "add  r27, r0\n\t"                                                        \
-    "adc  r30, r1\n\t"                                                        \
-    "adc  r31, r7\n\t"                                                        \
-    "mul  " AH ", " BL "\n\t"                                                 \
-    "add  r27, r0\n\t"                                                        \
-    "adc  r30, r1\n\t"                                                        \
-    "adc  r31, r7\n\t"                                                        \
-    "subi r27, 0xC0\n\t"                                                      \
-    "sbci r30, 0xFF\n\t"                                                      \
-    "sbci r31, 0xFF\n\t"                                                      \
-    "lsl  r27\n\t"                                                            \
-    "rol  r30\n\t"                                                            \
-    "rol  r31\n\t"
-
-// Z+OFF.. = sext(FL:FH) +- GL:GH (zero-extended); subtract unless the sign
-// bit BIT of SREG_BYTE is set (then add). Uses r24..r27.
-#define GC_BODY_OUT(FL, FH, GL, GH, OFF, SIGNREG, BIT)                          \
-    "movw r24, " FL "\n\t"                                                    \
-    "clr  r26\n\t"                                                            \
-    "sbrc r25, 7\n\t"                                                         \
-    "com  r26\n\t"                                                            \
-    "mov  r27, r26\n\t"                                                       \
-    "sbrc " SIGNREG ", " BIT "\n\t"                                           \
-    "rjmp 1f\n\t"                                                             \
-    "sub  r24, " GL "\n\t"                                                    \
-    "sbc  r25, " GH "\n\t"                                                    \
-    "sbc  r26, r7\n\t"                                                        \
-    "sbc  r27, r7\n\t"                                                        \
-    "rjmp 2f\n"                                                               \
-    "1:\n\t"                                                                  \
-    "add  r24, " GL "\n\t"                                                    \
-    "adc  r25, " GH "\n\t"                                                    \
-    "adc  r26, r7\n\t"                                                        \
-    "adc  r27, r7\n"                                                          \
-    "2:\n\t"                                                                  \
-    "std  Z+" OFF ", r24\n\t"                                                 \
-    "std  Z+" OFF "+1, r25\n\t"                                               \
-    "std  Z+" OFF "+2, r26\n\t"                                               \
-    "std  Z+" OFF "+3, r27\n\t"
-
-// Z+OFF.. = sext(RL:RH), for the bad-scale exit.
-#define GC_STORE_SEXT(RL, RH, OFF)                                              \
-    "clr  r26\n\t"                                                            \
-    "sbrc " RH ", 7\n\t"                                                      \
-    "com  r26\n\t"                                                            \
-    "std  Z+" OFF ", " RL "\n\t"                                              \
-    "std  Z+" OFF "+1, " RH "\n\t"                                            \
-    "std  Z+" OFF "+2, r26\n\t"                                               \
-    "std  Z+" OFF "+3, r26\n\t"
-
+// result r24. Same arithmetic as the C form below (bit-identical): five
+// rounded products by one subroutine, three outputs by another. f waits in
+// the low words of out, sa, ca and alpha's quadrant in their high words.
+// lsbPerG <= 0 takes the same path with g = 0 (every product 0: out = f).
 // Naked: the body below is the whole function (its own prologue,
 // epilogue and ret); a real C++ definition, so that the symbol is
 // visible to the linker under LTO too (symbols defined in top-level
@@ -1546,97 +1488,152 @@ uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t
 __attribute__((naked, used, externally_visible, noinline)) uint8_t gcLinearBody(int16_t, int16_t, int16_t, bangle_t, bangle_t, int16_t, GcVector &)
 {
     __asm__ volatile(
-        "movw r30, r12\n\t"            // Z = out
-        "cp   r1, r14\n\t"             // lsbPerG > 0?
-        "cpc  r1, r15\n\t"
-        "brlt 3f\n\t"
-        GC_STORE_SEXT("r24", "r25", "0")
-        GC_STORE_SEXT("r22", "r23", "4")
-        GC_STORE_SEXT("r20", "r21", "8")
-        "ldi  r24, 0x10\n\t"           // GC_BAD_SCALE, out = f
-        "ret\n"
-        "3:\n\t"
+        "push r2\n\t"
+        "push r3\n\t"
+        "push r4\n\t"
+        "push r5\n\t"
+        "push r6\n\t"
         "push r7\n\t"
-        "push r8\n\t"
-        "push r9\n\t"
-        "push r10\n\t"
-        "push r11\n\t"
         "push r16\n\t"
         "push r17\n\t"
         "push r28\n\t"
         "push r29\n\t"
-        "movw r10, r24\n\t"            // ax
-        "movw r8, r16\n\t"             // beta (r16 is needed for ay)
-        "movw r16, r22\n\t"            // ay
-        "movw r28, r20\n\t"            // az
-        // fxSinCosMag(alpha, sa -> out+0, ca -> out+2); (beta, sb -> out+4,
-        // cb -> out+6). It keeps r2..r17 and Y.
+        "movw r28, r12\n\t"            // Y = out
+        "std  Y+0, r24\n\t"            // f
+        "std  Y+1, r25\n\t"
+        "std  Y+4, r22\n\t"
+        "std  Y+5, r23\n\t"
+        "std  Y+8, r20\n\t"
+        "std  Y+9, r21\n\t"
+        // fx_sincos_r (fixed_point.cpp; keeps r2..r17 and Y): alpha, then
+        // beta (sb r21:r20, cb r23:r22, quadrant r19).
         "movw r24, r18\n\t"
-        "movw r22, r12\n\t"
-        "movw r20, r12\n\t"
-        "subi r20, -2\n\t"
-        "sbci r21, -1\n\t"
-        "call _Z11fxSinCosMagiRjS_\n\t"
-        "mov  r7, r24\n\t"             // alpha's sign bits, until beta's
-        "push r7\n\t"
-        "movw r24, r8\n\t"
-        "movw r22, r12\n\t"
-        "subi r22, -4\n\t"
-        "sbci r23, -1\n\t"
-        "movw r20, r12\n\t"
-        "subi r20, -6\n\t"
-        "sbci r21, -1\n\t"
-        "call _Z11fxSinCosMagiRjS_\n\t"
-        "mov  r9, r24\n\t"             // gb
-        "pop  r8\n\t"                  // ga
-        "clr  r7\n\t"
-        "movw r30, r12\n\t"
-        "ldd  r18, Z+0\n\t"            // sa
-        "ldd  r19, Z+1\n\t"
-        "ldd  r20, Z+2\n\t"            // ca
-        "ldd  r21, Z+3\n\t"
-        "ldd  r22, Z+4\n\t"            // sb
-        "ldd  r23, Z+5\n\t"
-        "ldd  r24, Z+6\n\t"            // cb
-        "ldd  r25, Z+7\n\t"
-        GC_MULQ15("r14", "r15", "r22", "r23")   // gx = g sb
-        "movw r22, r30\n\t"
-        GC_MULQ15("r18", "r19", "r24", "r25")   // sa cb
-        "movw r18, r30\n\t"
-        GC_MULQ15("r14", "r15", "r18", "r19")   // gy = g (sa cb)
-        "movw r18, r30\n\t"
-        GC_MULQ15("r20", "r21", "r24", "r25")   // ca cb
-        "movw r20, r30\n\t"
-        GC_MULQ15("r14", "r15", "r20", "r21")   // gz = g (ca cb)
-        "movw r20, r30\n\t"
-        "clr  r1\n\t"
-        // Signs: x by sin beta; y by sin alpha xor cos beta; z by cos alpha
-        // xor cos beta (ga, gb: bit 0 sin, bit 1 cos negative).
-        "mov  r0, r9\n\t"
-        "lsr  r0\n\t"                  // bit 0: cos beta negative
-        "mov  r26, r8\n\t"
-        "eor  r26, r0\n\t"             // bit 0: y's sign
-        "mov  r27, r8\n\t"
-        "lsr  r27\n\t"
-        "eor  r27, r0\n\t"             // bit 0: z's sign
-        "mov  r8, r26\n\t"
-        "mov  r0, r27\n\t"
-        "push r0\n\t"
-        "movw r30, r12\n\t"
-        GC_BODY_OUT("r10", "r11", "r22", "r23", "0", "r9", "0")
-        GC_BODY_OUT("r16", "r17", "r18", "r19", "4", "r8", "0")
-        "pop  r8\n\t"
-        GC_BODY_OUT("r28", "r29", "r20", "r21", "8", "r8", "0")
-        "clr  r24\n\t"
+        "call fx_sincos_r\n\t"
+        "std  Y+2, r20\n\t"            // sa
+        "std  Y+3, r21\n\t"
+        "std  Y+6, r22\n\t"            // ca
+        "std  Y+7, r23\n\t"
+        "std  Y+10, r19\n\t"           // alpha's quadrant
+        "movw r24, r16\n\t"
+        "call fx_sincos_r\n\t"
+        "std  Y+11, r19\n\t"           // beta's quadrant
+        "clr  r19\n\t"                 // zero for mulq
+        "movw r16, r14\n\t"            // g = lsbPerG, or 0 if it is <= 0
+        "cp   r1, r14\n\t"
+        "cpc  r1, r15\n\t"
+        "brlt 1f\n\t"
+        "clr  r16\n\t"
+        "clr  r17\n"
+        "1:\n\t"
+        "movw r24, r22\n\t"            // ca cb
+        "ldd  r26, Y+6\n\t"
+        "ldd  r27, Y+7\n\t"
+        "rcall 8f\n\t"
+        "movw r2, r30\n\t"
+        "ldd  r26, Y+2\n\t"            // sa cb
+        "ldd  r27, Y+3\n\t"
+        "rcall 8f\n\t"
+        "movw r4, r30\n\t"
+        "movw r24, r16\n\t"            // gx = g sb
+        "movw r26, r20\n\t"
+        "rcall 8f\n\t"
+        "movw r6, r30\n\t"
+        "movw r26, r2\n\t"             // gz = g (ca cb)
+        "rcall 8f\n\t"
+        "movw r2, r30\n\t"
+        "movw r26, r4\n\t"             // gy = g (sa cb)
+        "rcall 8f\n\t"
+        "movw r4, r30\n\t"
+        // Signs (quadrants q: sin < 0 when bit 7 is set, cos < 0 when bits
+        // 7 and 6 differ): x adds g sb if sin beta < 0; y adds if sin alpha
+        // < 0 differs from cos beta < 0; z if cos alpha < 0 differs from it.
+        "ldd  r20, Y+10\n\t"           // qa
+        "ldd  r21, Y+11\n\t"           // qb
+        "mov  r22, r21\n\t"            // bit 7: cos beta < 0
+        "lsl  r22\n\t"
+        "eor  r22, r21\n\t"
+        "movw r30, r28\n\t"
+        "movw r18, r6\n\t"
+        "bst  r21, 7\n\t"
+        "rcall 9f\n\t"
+        "adiw r30, 4\n\t"
+        "movw r18, r4\n\t"
+        "mov  r0, r20\n\t"
+        "eor  r0, r22\n\t"
+        "bst  r0, 7\n\t"
+        "rcall 9f\n\t"
+        "adiw r30, 4\n\t"
+        "movw r18, r2\n\t"
+        "mov  r0, r20\n\t"
+        "lsl  r0\n\t"
+        "eor  r0, r20\n\t"             // bit 7: cos alpha < 0
+        "eor  r0, r22\n\t"
+        "bst  r0, 7\n\t"
+        "rcall 9f\n\t"
+        "clr  r24\n\t"                 // flags: GC_BAD_SCALE if lsbPerG <= 0
+        "cp   r1, r14\n\t"
+        "cpc  r1, r15\n\t"
+        "brlt 1f\n\t"
+        "ldi  r24, 0x10\n"
+        "1:\n\t"
         "pop  r29\n\t"
         "pop  r28\n\t"
         "pop  r17\n\t"
         "pop  r16\n\t"
-        "pop  r11\n\t"
-        "pop  r10\n\t"
-        "pop  r9\n\t"
-        "pop  r8\n\t"
         "pop  r7\n\t"
+        "pop  r6\n\t"
+        "pop  r5\n\t"
+        "pop  r4\n\t"
+        "pop  r3\n\t"
+        "pop  r2\n\t"
+        "ret\n"
+        // r31:r30 = roundQ30(r25:r24 * r27:r26): bytes 1..3 of the product
+        // (r18, r31:r30), + 2^14, shifted left once. r19 is zero.
+        "8:\n\t"
+        "mul  r24, r26\n\t"
+        "mov  r18, r1\n\t"
+        "mul  r25, r27\n\t"
+        "movw r30, r0\n\t"
+        "mul  r24, r27\n\t"
+        "add  r18, r0\n\t"
+        "adc  r30, r1\n\t"
+        "adc  r31, r19\n\t"
+        "mul  r25, r26\n\t"
+        "add  r18, r0\n\t"
+        "adc  r30, r1\n\t"
+        "adc  r31, r19\n\t"
+        "clr  r1\n\t"
+        "subi r18, 0xC0\n\t"
+        "sbci r30, 0xFF\n\t"
+        "sbci r31, 0xFF\n\t"
+        "lsl  r18\n\t"
+        "rol  r30\n\t"
+        "rol  r31\n\t"
+        "ret\n"
+        // Z[0..3] = sext(Z[0..1]) - r19:r18, or + if T is set. r1 is zero.
+        "9:\n\t"
+        "ld   r24, Z\n\t"
+        "ldd  r25, Z+1\n\t"
+        "clr  r26\n\t"
+        "sbrc r25, 7\n\t"
+        "com  r26\n\t"
+        "mov  r27, r26\n\t"
+        "brts 1f\n\t"
+        "sub  r24, r18\n\t"
+        "sbc  r25, r19\n\t"
+        "sbc  r26, r1\n\t"
+        "sbc  r27, r1\n\t"
+        "rjmp 2f\n"
+        "1:\n\t"
+        "add  r24, r18\n\t"
+        "adc  r25, r19\n\t"
+        "adc  r26, r1\n\t"
+        "adc  r27, r1\n"
+        "2:\n\t"
+        "st   Z, r24\n\t"
+        "std  Z+1, r25\n\t"
+        "std  Z+2, r26\n\t"
+        "std  Z+3, r27\n\t"
         "ret\n\t");
 }
 #else
