@@ -1047,22 +1047,20 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear)
     "clr  r26\n\t"                                                            \
     "clr  r27\n\t"
 
-// floor((acc + 2^14) / 2^15): bytes r14, r15, r25 and sign r24.
+// floor((acc + 2^14) / 2^15): bytes r14, r15 and the sign in r25, r24
+// (the result fits 17 bits, |w| <= 46341: bit 16 is the sign; after the
+// shift the fifth byte is all copies of the sign bit, which SBC makes from
+// the carry).
 #define GC_ROUND15                                                              \
     "ldi  r24, 0x40\n\t"                                                      \
     "add  r13, r24\n\t"                                                       \
     "adc  r14, r10\n\t"                                                       \
     "adc  r15, r10\n\t"                                                       \
-    "clr  r25\n\t"                                                            \
-    "sbrc r15, 7\n\t"                                                         \
-    "com  r25\n\t"                                                            \
     "lsl  r13\n\t"                                                            \
     "rol  r14\n\t"                                                            \
     "rol  r15\n\t"                                                            \
-    "rol  r25\n\t"                                                            \
-    "clr  r24\n\t"                                                            \
-    "sbrc r25, 7\n\t"                                                         \
-    "com  r24\n\t"
+    "sbc  r25, r25\n\t"                                                       \
+    "mov  r24, r25\n\t"
 
 #define GC_STORE(OFF)                                                           \
     "std  Y+" OFF ", r14\n\t"                                                 \
@@ -1070,63 +1068,13 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear)
     "std  Y+" OFF "+2, r25\n\t"                                               \
     "std  Y+" OFF "+3, r24\n\t"
 
-// The levelling itself: f = (fx r17:r16, fy r19:r18, fz r21:r20), m at Z,
-// sign bits in r11, r10 = 0; level.x, .y, .z to Y+0, Y+4, Y+8.
-#define GC_LEVEL_CORE \
-        GC_SPROD("r18", "r19", "2", "1") \
-        GC_ACC_SET \
-        GC_SPROD("r20", "r21", "0", "0") \
-        GC_ACC_SUB \
-        GC_ROUND15 \
-        GC_STORE("4") \
-        GC_SPROD("r18", "r19", "0", "0") \
-        GC_ACC_SET \
-        GC_SPROD("r20", "r21", "2", "1") \
-        GC_ACC_ADD \
-        GC_ROUND15 \
-        "bst  r14, 0\n\t" \
-        "asr  r25\n\t" \
-        "ror  r15\n\t" \
-        "ror  r14\n\t" \
-        "movw r18, r14\n\t" \
-        GC_SPROD("r16", "r17", "6", "3") \
-        GC_ACC_SET \
-        GC_SPROD("r18", "r19", "4", "2") \
-        GC_P_TWICE \
-        GC_ACC_SUB \
-        "brtc 2f\n\t" \
-        GC_P_MAG("4") \
-        "sbrc r11, 2\n\t" \
-        "rjmp 3f\n\t" \
-        GC_ACC_SUB \
-        "rjmp 2f\n" \
-        "3:\n\t" \
-        GC_ACC_ADD \
-        "2:\n\t" \
-        GC_ROUND15 \
-        GC_STORE("0") \
-        GC_SPROD("r16", "r17", "4", "2") \
-        GC_ACC_SET \
-        GC_SPROD("r18", "r19", "6", "3") \
-        GC_P_TWICE \
-        GC_ACC_ADD \
-        "brtc 2f\n\t" \
-        GC_P_MAG("6") \
-        "sbrc r11, 3\n\t" \
-        "rjmp 3f\n\t" \
-        GC_ACC_ADD \
-        "rjmp 2f\n" \
-        "3:\n\t" \
-        GC_ACC_SUB \
-        "2:\n\t" \
-        GC_ROUND15 \
-        GC_STORE("8")
-
 // gcCompensate in Exact mode, in assembly, with gcCompensate's own argument
 // registers (out r25:r24, mode r22, ax r21:r20, ay r19:r18, az r17:r16,
 // alpha r15:r14, beta r13:r12, mu r11:r10, lsbPerG r9:r8), so that
-// gcCompensate reaches it by a jump. out->sum holds f and out->linear the
-// four magnitudes until they are overwritten (no stack frame).
+// gcCompensate reaches it by a jump. The levelling is two rotations by one
+// subroutine (gc_rot): (y, w) from (fy, fz) by alpha, then (x, z) from
+// (fx, w) by beta. *out holds the work (no stack frame): sa, ca at bytes
+// 0..3, sb, cb at 8..11, f at 12..17, each read before it is overwritten.
 extern "C" uint8_t fx_gc_exact(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                                bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG);
 
@@ -1148,99 +1096,93 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx
         "push r28\n\t"
         "push r29\n\t"
         "movw r28, r24\n\t"            // Y = out
-        "std  Y+0, r20\n\t"            // f = (ax, ay, az) in out->sum
-        "std  Y+1, r21\n\t"
-        "std  Y+2, r18\n\t"
-        "std  Y+3, r19\n\t"
-        "std  Y+4, r16\n\t"
-        "std  Y+5, r17\n\t"
-        // fx_sincos_r (fxSinCosMag with register results, fixed_point.cpp)
-        // for alpha and beta, the magnitudes into out->linear (Y+12..19);
-        // it keeps r2..r17 and Y.
+        "std  Y+12, r20\n\t"           // f = (ax, ay, az)
+        "std  Y+13, r21\n\t"
+        "std  Y+14, r18\n\t"
+        "std  Y+15, r19\n\t"
+        "std  Y+16, r16\n\t"
+        "std  Y+17, r17\n\t"
+        // fx_sincos_r (fxSinCosMag with register results, fixed_point.cpp;
+        // it keeps r2..r17 and Y) for alpha and beta.
         "movw r24, r14\n\t"
         "call fx_sincos_r\n\t"
-        "std  Y+12, r20\n\t"
-        "std  Y+13, r21\n\t"
-        "std  Y+14, r22\n\t"
-        "std  Y+15, r23\n\t"
+        "std  Y+0, r20\n\t"            // sa
+        "std  Y+1, r21\n\t"
+        "std  Y+2, r22\n\t"            // ca
+        "std  Y+3, r23\n\t"
         "mov  r11, r19\n\t"            // alpha's quadrant
         "movw r24, r12\n\t"
         "call fx_sincos_r\n\t"
-        "std  Y+16, r20\n\t"
-        "std  Y+17, r21\n\t"
-        "std  Y+18, r22\n\t"
-        "std  Y+19, r23\n\t"
-        // Sign bits (bit 0..3: sa, ca, sb, cb negative) from the quadrants
-        // q (bits 7..6): sin < 0 in q = 2, 3, cos < 0 in q = 1, 2.
+        "std  Y+8, r20\n\t"            // sb
+        "std  Y+9, r21\n\t"
+        "std  Y+10, r22\n\t"           // cb
+        "std  Y+11, r23\n\t"
+        // Sign bits in r11 (bit 0..3: sa, ca, sb, cb negative) from the
+        // quadrants q (bits 7..6): sin < 0 when bit 7 is set, cos < 0 when
+        // bits 7 and 6 differ.
         "clr  r24\n\t"
-        "mov  r18, r11\n\t"
-        "rcall 1f\n\t"
-        "mov  r18, r19\n\t"
-        "rcall 1f\n\t"
-        "mov  r11, r24\n\t"
-        "rjmp 2f\n"
-        "1:\n\t"                       // r24 = r24 >> 2 | signs of q in r18 << 2
-        "lsr  r24\n\t"
-        "lsr  r24\n\t"
-        "sbrc r18, 7\n\t"
-        "ori  r24, 0x04\n\t"
-        "mov  r0, r18\n\t"
+        "sbrc r11, 7\n\t"
+        "ori  r24, 0x01\n\t"
+        "mov  r0, r11\n\t"
         "lsl  r0\n\t"
-        "eor  r0, r18\n\t"
+        "eor  r0, r11\n\t"
+        "sbrc r0, 7\n\t"
+        "ori  r24, 0x02\n\t"
+        "sbrc r19, 7\n\t"
+        "ori  r24, 0x04\n\t"
+        "mov  r0, r19\n\t"
+        "lsl  r0\n\t"
+        "eor  r0, r19\n\t"
         "sbrc r0, 7\n\t"
         "ori  r24, 0x08\n\t"
-        "ret\n"
-        "2:\n\t"
+        "mov  r11, r24\n\t"
         "clr  r10\n\t"
-        "ldd  r16, Y+0\n\t"
-        "ldd  r17, Y+1\n\t"
-        "ldd  r18, Y+2\n\t"
-        "ldd  r19, Y+3\n\t"
-        "ldd  r20, Y+4\n\t"
-        "ldd  r21, Y+5\n\t"
-        "movw r30, r28\n\t"
-        "adiw r30, 12\n\t"             // Z = m
-        GC_LEVEL_CORE
-        "clr  r1\n\t"
-        // linear = (x, y, z - lsbPerG); lsbPerG <= 0: GC_BAD_SCALE, z kept.
-        "ldd  r24, Y+0\n\t"
-        "std  Y+12, r24\n\t"
-        "ldd  r24, Y+1\n\t"
-        "std  Y+13, r24\n\t"
-        "ldd  r24, Y+2\n\t"
-        "std  Y+14, r24\n\t"
-        "ldd  r24, Y+3\n\t"
-        "std  Y+15, r24\n\t"
-        "ldd  r24, Y+4\n\t"
-        "std  Y+16, r24\n\t"
-        "ldd  r24, Y+5\n\t"
-        "std  Y+17, r24\n\t"
-        "ldd  r24, Y+6\n\t"
-        "std  Y+18, r24\n\t"
-        "ldd  r24, Y+7\n\t"
-        "std  Y+19, r24\n\t"
-        "ldd  r24, Y+8\n\t"
-        "ldd  r25, Y+9\n\t"
-        "ldd  r26, Y+10\n\t"
-        "ldd  r27, Y+11\n\t"
+        "ldd  r16, Y+12\n\t"           // fx
+        "ldd  r17, Y+13\n\t"
+        "ldd  r18, Y+14\n\t"           // u = fy
+        "ldd  r19, Y+15\n\t"
+        "ldd  r20, Y+16\n\t"           // v = fz
+        "ldd  r21, Y+17\n\t"
+        // Rx: y = ca fy - sa fz to sum.y and linear.y, w = sa fy + ca fz.
+        "movw r30, r28\n\t"            // Z = (sa, ca)
+        "clt\n\t"
+        "rcall 5f\n\t"
+        // w rounded to counts, as 2 h + l: h = w >> 1 (int16), l in T.
+        "bst  r14, 0\n\t"
+        "asr  r25\n\t"
+        "ror  r15\n\t"
+        "ror  r14\n\t"
+        "movw r20, r14\n\t"            // v = h
+        "movw r18, r16\n\t"            // u = fx
+        // Ry: x = cb fx - sb w to sum.x and linear.x (Y moved back by 4),
+        // z = sb fx + cb w. Sign bits of sb, cb down to bits 0, 1; bit 7:
+        // v is h (its products doubled, plus l).
+        "lsr  r11\n\t"
+        "lsr  r11\n\t"
+        "ldi  r24, 0x80\n\t"
+        "or   r11, r24\n\t"
+        "adiw r30, 8\n\t"              // Z = (sb, cb)
+        "sbiw r28, 4\n\t"
+        "rcall 5f\n\t"
+        "adiw r28, 4\n\t"
+        GC_STORE("8")
+        // linear.z = z - lsbPerG; lsbPerG <= 0: GC_BAD_SCALE, z kept.
         "clr  r18\n\t"
-        "cp   r1, r8\n\t"
-        "cpc  r1, r9\n\t"
+        "cp   r10, r8\n\t"
+        "cpc  r10, r9\n\t"
         "brge 8f\n\t"
-        "sub  r24, r8\n\t"
-        "sbc  r25, r9\n\t"
-        "sbc  r26, r1\n\t"
-        "sbc  r27, r1\n\t"
+        "sub  r14, r8\n\t"
+        "sbc  r15, r9\n\t"
+        "sbc  r25, r10\n\t"
+        "sbc  r24, r10\n\t"
         "rjmp 9f\n"
         "8:\n\t"
         "ldi  r18, 0x10\n"             // GC_BAD_SCALE
         "9:\n\t"
-        "std  Y+20, r24\n\t"
-        "std  Y+21, r25\n\t"
-        "std  Y+22, r26\n\t"
-        "std  Y+23, r27\n\t"
+        GC_STORE("20")
         "std  Y+24, r18\n\t"           // out->flags
         "mov  r24, r18\n\t"
+        "clr  r1\n\t"
         "pop  r29\n\t"
         "pop  r28\n\t"
         "pop  r17\n\t"
@@ -1251,6 +1193,50 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx
         "pop  r12\n\t"
         "pop  r11\n\t"
         "pop  r10\n\t"
+        "ret\n"
+        // gc_rot: one rotation. u = r19:r18, v = r21:r20 (if bit 7 of r11:
+        // v is h of 2 h + l, l in T), Z = (s, c) magnitudes with signs in
+        // bits 0, 1 of r11; r10 = 0. c u - s v to Y+4 and Y+16 (rounded);
+        // s u + c v rounded in r24:r25:r15:r14 (sign bytes r24, r25).
+        "5:\n\t"
+        GC_SPROD("r18", "r19", "2", "1")
+        GC_ACC_SET
+        GC_SPROD("r20", "r21", "0", "0")
+        "sbrs r11, 7\n\t"
+        "rjmp 1f\n\t"
+        GC_P_TWICE
+        "1:\n\t"
+        GC_ACC_SUB
+        "brtc 2f\n\t"
+        GC_P_MAG("0")
+        "sbrc r11, 0\n\t"
+        "rjmp 3f\n\t"
+        GC_ACC_SUB
+        "rjmp 2f\n"
+        "3:\n\t"
+        GC_ACC_ADD
+        "2:\n\t"
+        GC_ROUND15
+        GC_STORE("4")
+        GC_STORE("16")
+        GC_SPROD("r18", "r19", "0", "0")
+        GC_ACC_SET
+        GC_SPROD("r20", "r21", "2", "1")
+        "sbrs r11, 7\n\t"
+        "rjmp 1f\n\t"
+        GC_P_TWICE
+        "1:\n\t"
+        GC_ACC_ADD
+        "brtc 2f\n\t"
+        GC_P_MAG("2")
+        "sbrc r11, 1\n\t"
+        "rjmp 3f\n\t"
+        GC_ACC_ADD
+        "rjmp 2f\n"
+        "3:\n\t"
+        GC_ACC_SUB
+        "2:\n\t"
+        GC_ROUND15
         "ret\n\t");
 }
 
