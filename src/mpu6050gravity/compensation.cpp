@@ -48,6 +48,8 @@ static bangle_t clampAngle(bangle_t a, uint8_t bit, uint8_t &flags)
 }
 #endif
 
+#ifndef __AVR__
+// The C forms (host) of what the assembly does on the AVR.
 // Store element idx = 3 r + c (row-major) from its Q15 magnitude (0..32768)
 // and sign; bit is 1 << idx, passed in by the caller (a constant there: a
 // variable shift is a bit loop on the AVR). mat.ones must have been cleared
@@ -80,6 +82,8 @@ static uint16_t mulQ15(uint16_t a, uint16_t b)
 {
     return roundQ30(fxMulUU(a, b));
 }
+
+#endif
 
 // Column normalisation: out[i] = (f[2i] f[2i+1]) / |v| in Q15 (0..32768),
 // v = (f0 f1, f2 f3, f4 f5), for Q15 magnitudes f of sines and cosines.
@@ -774,12 +778,13 @@ static inline uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta,
 // one table row per element, read in a loop (smaller than nine calls).
 // Row k: factor indices i | j << 4, then the sign bits that count (bit 0..3:
 // sa, ca, sb, cb negative) | 0x10 to invert.
-static const uint8_t kExactElements[9][2] FX_FLASH = {
+extern "C" __attribute__((used, externally_visible)) const uint8_t gc_exact_elements[9][2] FX_FLASH = {
     {0x43, 0x08}, {0x02, 0x15}, {0x12, 0x16},   // cb, -sb sa, -sb ca
     {0x55, 0x00}, {0x41, 0x02}, {0x40, 0x11},   // 0, ca, -sa
     {0x42, 0x04}, {0x30, 0x09}, {0x31, 0x0A},   // sb, cb sa, cb ca
 };
 
+#ifndef __AVR__
 static uint8_t flashByte(const uint8_t *p)
 {
 #ifdef __AVR__
@@ -799,8 +804,8 @@ static uint8_t computeExact(GcMatrix &mat, bangle_t alpha, bangle_t beta)
     const uint8_t neg = (uint8_t)(ga | (uint8_t)(gb << 2));
     mat.ones = 0;
     for (uint8_t k = 0; k < 9; ++k) {
-        const uint8_t ij = flashByte(&kExactElements[k][0]);
-        const uint8_t sg = flashByte(&kExactElements[k][1]);
+        const uint8_t ij = flashByte(&gc_exact_elements[k][0]);
+        const uint8_t sg = flashByte(&gc_exact_elements[k][1]);
         uint8_t x = (uint8_t)((neg & sg) ^ (sg >> 4));   // parity in bit 0
         x ^= (uint8_t)(x >> 2);
         x ^= (uint8_t)(x >> 1);
@@ -816,6 +821,205 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
     if (mode == GcMode::Exact) return computeExact(mat, alpha, beta);
     return computePaper(mat, alpha, beta, mu);
 }
+#else
+// The exact matrix in assembly, computeExact's loop step for step
+// (bit-identical): f = (sa, ca, sb, cb, 1.0, 0) in r3:r2 .. r13:r12, read
+// by index through the data space (the ATmega328P maps r0..r31 at data
+// addresses 0..31: f[i] is at address 2 + 2 i), one table row of
+// gc_exact_elements per element. ABI: &mat r25:r24, alpha r23:r22, beta
+// r21:r20; returns 0.
+extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx_gc_em(GcMatrix &, bangle_t, bangle_t)
+{
+    __asm__ volatile(
+        "push r2\n\t"
+        "push r3\n\t"
+        "push r4\n\t"
+        "push r5\n\t"
+        "push r6\n\t"
+        "push r7\n\t"
+        "push r8\n\t"
+        "push r9\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "movw r28, r24\n\t"            // Y = mat
+        "movw r16, r20\n\t"            // beta
+        "movw r24, r22\n\t"
+        "call fx_sincos_r\n\t"
+        "movw r2, r20\n\t"             // sa
+        "movw r4, r22\n\t"             // ca
+        "mov  r14, r19\n\t"            // alpha's quadrant
+        "movw r24, r16\n\t"
+        "call fx_sincos_r\n\t"
+        "movw r6, r20\n\t"             // sb
+        "movw r8, r22\n\t"             // cb
+        "clr  r10\n\t"                 // 1.0
+        "ldi  r24, 0x80\n\t"
+        "mov  r11, r24\n\t"
+        "clr  r12\n\t"                 // 0
+        "clr  r13\n\t"
+        // Sign bits in r15 (bit 0..3: sa, ca, sb, cb negative) from the
+        // quadrants (sin < 0: bit 7; cos < 0: bits 7 and 6 differ).
+        "clr  r24\n\t"
+        "sbrc r14, 7\n\t"
+        "ori  r24, 0x01\n\t"
+        "mov  r0, r14\n\t"
+        "lsl  r0\n\t"
+        "eor  r0, r14\n\t"
+        "sbrc r0, 7\n\t"
+        "ori  r24, 0x02\n\t"
+        "sbrc r19, 7\n\t"
+        "ori  r24, 0x04\n\t"
+        "mov  r0, r19\n\t"
+        "lsl  r0\n\t"
+        "eor  r0, r19\n\t"
+        "sbrc r0, 7\n\t"
+        "ori  r24, 0x08\n\t"
+        "mov  r15, r24\n\t"
+        "std  Y+18, r1\n\t"            // ones = 0
+        "std  Y+19, r1\n\t"
+        "ldi  r16, 1\n\t"              // bit of element k in ones (r17:r16)
+        "clr  r17\n\t"
+        "clr  r14\n\t"                 // 2 k
+        "ldi  r30, lo8(gc_exact_elements)\n\t"
+        "ldi  r31, hi8(gc_exact_elements)\n"
+        "1:\n\t"
+        "lpm  r18, Z+\n\t"             // i | j << 4
+        "lpm  r19, Z+\n\t"             // sign bits | 0x10 to invert
+        "ldi  r26, 2\n\t"              // X = &f[i]: A = r21:r20
+        "clr  r27\n\t"
+        "mov  r0, r18\n\t"
+        "andi r18, 0x0F\n\t"
+        "add  r26, r18\n\t"
+        "add  r26, r18\n\t"
+        "ld   r20, X+\n\t"
+        "ld   r21, X\n\t"
+        "ldi  r26, 2\n\t"              // X = &f[j]: B = r23:r22
+        "swap r0\n\t"
+        "mov  r18, r0\n\t"
+        "andi r18, 0x0F\n\t"
+        "add  r26, r18\n\t"
+        "add  r26, r18\n\t"
+        "ld   r22, X+\n\t"
+        "ld   r23, X\n\t"
+        // mag = roundQ30(A B) in r25:r24: bytes 1..3 of the product,
+        // + 2^14, shifted left once.
+        "mul  r20, r22\n\t"
+        "mov  r18, r1\n\t"
+        "mul  r21, r23\n\t"
+        "movw r24, r0\n\t"
+        "clr  r26\n\t"
+        "mul  r20, r23\n\t"
+        "add  r18, r0\n\t"
+        "adc  r24, r1\n\t"
+        "adc  r25, r26\n\t"
+        "mul  r21, r22\n\t"
+        "add  r18, r0\n\t"
+        "adc  r24, r1\n\t"
+        "adc  r25, r26\n\t"
+        "clr  r1\n\t"
+        "subi r18, 0xC0\n\t"
+        "sbci r24, 0xFF\n\t"
+        "sbci r25, 0xFF\n\t"
+        "lsl  r18\n\t"
+        "rol  r24\n\t"
+        "rol  r25\n\t"
+        // Negative: the parity of (sign bits & mask) ^ invert, bit 0.
+        "mov  r18, r19\n\t"
+        "and  r18, r15\n\t"
+        "swap r19\n\t"
+        "eor  r18, r19\n\t"
+        "mov  r19, r18\n\t"
+        "lsr  r19\n\t"
+        "lsr  r19\n\t"
+        "eor  r18, r19\n\t"
+        "mov  r19, r18\n\t"
+        "lsr  r19\n\t"
+        "eor  r18, r19\n\t"
+        // setEl: mag >= 32768 is -1.0 (INT16_MIN) or +1.0 (its bit r17:r16
+        // in ones, at Y + 18 - 2 k, r14 = 2 k; 0 stored); otherwise +-mag.
+        "sbrs r25, 7\n\t"
+        "rjmp 3f\n\t"
+        "ldi  r24, 0\n\t"
+        "ldi  r25, 0x80\n\t"
+        "sbrc r18, 0\n\t"
+        "rjmp 4f\n\t"
+        "movw r26, r28\n\t"
+        "sub  r26, r14\n\t"
+        "sbc  r27, r1\n\t"
+        "adiw r26, 18\n\t"
+        "ld   r0, X\n\t"
+        "or   r0, r16\n\t"
+        "st   X+, r0\n\t"
+        "ld   r0, X\n\t"
+        "or   r0, r17\n\t"
+        "st   X, r0\n\t"
+        "clr  r25\n\t"
+        "rjmp 4f\n"
+        "3:\n\t"
+        "sbrs r18, 0\n\t"
+        "rjmp 4f\n\t"
+        "com  r25\n\t"
+        "neg  r24\n\t"
+        "sbci r25, 0xFF\n"
+        "4:\n\t"
+        "st   Y+, r24\n\t"
+        "st   Y+, r25\n\t"
+        "lsl  r16\n\t"
+        "rol  r17\n\t"
+        "inc  r14\n\t"
+        "inc  r14\n\t"
+        "cpi  r30, lo8(gc_exact_elements + 18)\n\t"
+        "breq 7f\n\t"
+        "rjmp 1b\n"
+        "7:\n\t"
+        "sbiw r28, 18\n\t"
+        "ldi  r24, 1\n\t"              // mode = GcMode::Exact, flags = 0
+        "std  Y+20, r24\n\t"
+        "std  Y+21, r1\n\t"
+        "clr  r24\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "pop  r15\n\t"
+        "pop  r14\n\t"
+        "pop  r13\n\t"
+        "pop  r12\n\t"
+        "pop  r11\n\t"
+        "pop  r10\n\t"
+        "pop  r9\n\t"
+        "pop  r8\n\t"
+        "pop  r7\n\t"
+        "pop  r6\n\t"
+        "pop  r5\n\t"
+        "pop  r4\n\t"
+        "pop  r3\n\t"
+        "pop  r2\n\t"
+        "ret\n\t");
+}
+
+// gcComputeMatrix: a jump on mode with the arguments moved into place.
+__attribute__((naked, used, externally_visible, noinline)) uint8_t gcComputeMatrix(GcMatrix &, GcMode, bangle_t, bangle_t, bangle_t)
+{
+    __asm__ volatile(
+        "cpi  r22, 1\n\t"              // GcMode::Exact
+        "movw r22, r20\n\t"            // alpha
+        "movw r20, r18\n\t"            // beta
+        "breq 1f\n\t"
+        "movw r18, r16\n\t"            // mu
+        "jmp  fx_gc_pm\n"
+        "1:\n\t"
+        "jmp  fx_gc_em\n\t");
+}
+#endif
 
 // gcApply, row by row: round(sum of a_c m_c / 2^15), c = 0..2, as
 //   floor((sum of floor(a_c m_c / 2) + 2^13) / 2^14)

@@ -152,6 +152,31 @@ int main()
             }
         }
     }
+    // Matrices at the angles where elements reach +-1.0 (line 'z'): 0 and
+    // +-90 deg and their neighbours, both modes and the mu = 0 entry; every
+    // element, the "ones" bits and the flags.
+    {
+        static const int16_t kAng[7] = {0, 1, -1, 16384, -16384, 15474, -32768};
+        for (uint8_t i = 0; i < 7; ++i) {
+            for (uint8_t j = 0; j < 7; ++j) {
+                for (uint8_t k = 0; k < 4; ++k) {
+                    GcMatrix mat;
+                    uint8_t fl;
+                    if (k == 3) fl = gcComputeMatrixMu0(mat, kAng[i], kAng[j]);
+                    else fl = gcComputeMatrix(mat, k == 2 ? GcMode::Exact : GcMode::Paper, kAng[i], kAng[j],
+                                              k == 0 ? 0 : kAng[(i + j) % 7]);
+                    outC('z');
+                    sp(i);
+                    sp(j);
+                    sp(k);
+                    sp(fl);
+                    sp((int32_t)mat.ones);
+                    for (uint8_t e = 0; e < 9; ++e) sp((&mat.m[0][0])[e]);
+                    outC('\n');
+                }
+            }
+        }
+    }
     // Bad scales (line 'b'): GC_BAD_SCALE and f unchanged, from both the
     // compensation and gcLinearBody.
     {
