@@ -266,7 +266,6 @@ static inline uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta,
 // sb r7:r6, cb r9:r8, sm r11:r10, cm r13:r12 (Q15 magnitudes, kept across the
 // columns), flags r16, zero r17, Y = mat. The sign bytes of columns x and y
 // wait in mat.mode / mat.flags until the end.
-extern "C" uint8_t fx_gc_pm(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu);
 
 // Clamp RL:RH (r18..r23) to +-GC_ANGLE_LIMIT (15474), OR-ing BIT into r16
 // if it was beyond (clampAngle): in range iff a + 15474 < 30949 as uint16.
@@ -374,8 +373,8 @@ extern "C" uint8_t fx_gc_pm(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle
     "rcall gc_one\n\t"                                                        \
     "rjmp " #N "1b\n\t"
 
-// fx_gc_pm_body: fx_gc_pm without its register saves (r2..r17, Y are
-// clobbered; Y = mat on return), for fx_gc_pm and fx_gc_paper.
+// fx_gc_pm_body: the paper matrix without register saves (r2..r17, Y are
+// clobbered; Y = mat on return), for gcComputeMatrix and fx_gc_paper.
 extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc_pm_body()
 {
     __asm__ volatile(
@@ -712,57 +711,9 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "ret\n\t");
 }
 
-extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx_gc_pm(GcMatrix &, bangle_t, bangle_t, bangle_t)
-{
-    __asm__ volatile(
-        "push r2\n\t"
-        "push r3\n\t"
-        "push r4\n\t"
-        "push r5\n\t"
-        "push r6\n\t"
-        "push r7\n\t"
-        "push r8\n\t"
-        "push r9\n\t"
-        "push r10\n\t"
-        "push r11\n\t"
-        "push r12\n\t"
-        "push r13\n\t"
-        "push r14\n\t"
-        "push r15\n\t"
-        "push r16\n\t"
-        "push r17\n\t"
-        "push r28\n\t"
-        "push r29\n\t"
-        "call fx_gc_pm_body\n\t"
-        "pop  r29\n\t"
-        "pop  r28\n\t"
-        "pop  r17\n\t"
-        "pop  r16\n\t"
-        "pop  r15\n\t"
-        "pop  r14\n\t"
-        "pop  r13\n\t"
-        "pop  r12\n\t"
-        "pop  r11\n\t"
-        "pop  r10\n\t"
-        "pop  r9\n\t"
-        "pop  r8\n\t"
-        "pop  r7\n\t"
-        "pop  r6\n\t"
-        "pop  r5\n\t"
-        "pop  r4\n\t"
-        "pop  r3\n\t"
-        "pop  r2\n\t"
-        "ret\n\t");
-}
-
 uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
 {
-    return fx_gc_pm(mat, alpha, beta, 0);
-}
-
-static inline uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta, bangle_t mu)
-{
-    return fx_gc_pm(mat, alpha, beta, mu);
+    return gcComputeMatrix(mat, GcMode::Paper, alpha, beta, 0);
 }
 #endif
 
@@ -828,27 +779,9 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
 // addresses 0..31: f[i] is at address 2 + 2 i), one table row of
 // gc_exact_elements per element. ABI: &mat r25:r24, alpha r23:r22, beta
 // r21:r20; returns 0.
-extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx_gc_em(GcMatrix &, bangle_t, bangle_t)
+extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc_em_body()
 {
     __asm__ volatile(
-        "push r2\n\t"
-        "push r3\n\t"
-        "push r4\n\t"
-        "push r5\n\t"
-        "push r6\n\t"
-        "push r7\n\t"
-        "push r8\n\t"
-        "push r9\n\t"
-        "push r10\n\t"
-        "push r11\n\t"
-        "push r12\n\t"
-        "push r13\n\t"
-        "push r14\n\t"
-        "push r15\n\t"
-        "push r16\n\t"
-        "push r17\n\t"
-        "push r28\n\t"
-        "push r29\n\t"
         "movw r28, r24\n\t"            // Y = mat
         "movw r16, r20\n\t"            // beta
         "movw r24, r22\n\t"
@@ -985,6 +918,43 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx
         "std  Y+20, r24\n\t"
         "std  Y+21, r1\n\t"
         "clr  r24\n\t"
+        "ret\n\t");
+}
+
+// gcComputeMatrix: the register saves (r2..r17, Y) for both bodies, and a
+// branch on mode with the arguments moved into place (mat r25:r24, alpha
+// r23:r22, beta r21:r20, mu r19:r18).
+__attribute__((naked, used, externally_visible, noinline)) uint8_t gcComputeMatrix(GcMatrix &, GcMode, bangle_t, bangle_t, bangle_t)
+{
+    __asm__ volatile(
+        "push r2\n\t"
+        "push r3\n\t"
+        "push r4\n\t"
+        "push r5\n\t"
+        "push r6\n\t"
+        "push r7\n\t"
+        "push r8\n\t"
+        "push r9\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "cpi  r22, 1\n\t"              // GcMode::Exact
+        "movw r22, r20\n\t"            // alpha
+        "movw r20, r18\n\t"            // beta
+        "movw r18, r16\n\t"            // mu
+        "breq 1f\n\t"
+        "call fx_gc_pm_body\n\t"
+        "rjmp 2f\n"
+        "1:\n\t"
+        "call fx_gc_em_body\n"
+        "2:\n\t"
         "pop  r29\n\t"
         "pop  r28\n\t"
         "pop  r17\n\t"
@@ -1004,20 +974,6 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx
         "pop  r3\n\t"
         "pop  r2\n\t"
         "ret\n\t");
-}
-
-// gcComputeMatrix: a jump on mode with the arguments moved into place.
-__attribute__((naked, used, externally_visible, noinline)) uint8_t gcComputeMatrix(GcMatrix &, GcMode, bangle_t, bangle_t, bangle_t)
-{
-    __asm__ volatile(
-        "cpi  r22, 1\n\t"              // GcMode::Exact
-        "movw r22, r20\n\t"            // alpha
-        "movw r20, r18\n\t"            // beta
-        "breq 1f\n\t"
-        "movw r18, r16\n\t"            // mu
-        "jmp  fx_gc_pm\n"
-        "1:\n\t"
-        "jmp  fx_gc_em\n\t");
 }
 #endif
 
