@@ -406,7 +406,8 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         // Column x (cb cm, -sm cb, sb cm): bit 1 unless sin mu < 0, bit 2 if
         // sin beta < 0. Column y (-sm ca, ca cm, sa cm): bit 0 unless sin mu
         // < 0, bit 2 if sin alpha < 0. x and y wait in mat.mode, mat.flags.
-        "ldi  r25, 0x03\n\t"
+        // Bits 4..7: 2 c, the column's offset in mat (gc_norm's Z).
+        "ldi  r25, 0x43\n\t"
         "sbrc r13, 7\n\t"
         "andi r25, 0xFE\n\t"
         "sbrc r12, 7\n\t"
@@ -424,9 +425,9 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "sbrc r13, 7\n\t"
         "ori  r25, 0x04\n\t"
         "std  Y+20, r25\n\t"
-        "ldi  r25, 0x01\n\t"           // column y
+        "ldi  r25, 0x21\n\t"           // column y
         "sbrc r19, 7\n\t"
-        "clr  r25\n\t"
+        "andi r25, 0xFE\n\t"
         "sbrc r12, 7\n\t"
         "ori  r25, 0x04\n\t"
         "std  Y+21, r25\n\t"
@@ -439,8 +440,6 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         GC_PROD("r2", "r3", "r8", "r9", "r19", "r22", "r23")
         GC_PROD("r4", "r5", "r8", "r9", "r24", "r26", "r27")
         "pop  r16\n\t"
-        "movw r30, r28\n\t"
-        "adiw r30, 4\n\t"
         "rcall gc_norm\n\t"
         "cp   r10, r17\n\t"
         "cpc  r11, r17\n\t"
@@ -494,15 +493,12 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         GC_PROD("r10", "r11", "r8", "r9", "r19", "r22", "r23")
         GC_PROD("r6", "r7", "r12", "r13", "r24", "r26", "r27")
         "ldd  r16, Y+20\n\t"
-        "movw r30, r28\n\t"
         "rcall gc_norm\n\t"
         // Column y, (14)-(16): (sm ca, ca cm, sa cm), normalised.
         GC_PROD("r10", "r11", "r4", "r5", "r18", "r20", "r21")
         GC_PROD("r4", "r5", "r12", "r13", "r19", "r22", "r23")
         GC_PROD("r2", "r3", "r12", "r13", "r24", "r26", "r27")
         "ldd  r16, Y+21\n\t"
-        "movw r30, r28\n\t"
-        "adiw r30, 2\n\t"
         "rcall gc_norm\n"
         "9:\n\t"
         "std  Y+20, r17\n\t"           // mode = GcMode::Paper
@@ -540,11 +536,10 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
 
         // gc_norm: one normalised column (normalise() and setEl above).
         // In: products n0 (r18; r21:r20), n1 (r19; r23:r22), n2 (r24;
-        // r27:r26) as bytes 1..3, signs r16, Z = &m[0][c]; keeps r2..r13,
-        // r16, r17, Y; clobbers r0, r1, r14, r15, r18..r27, r30, r31.
+        // r27:r26) as bytes 1..3, signs r16 (bits 0..2) and 2 c (bits 4..7)
+        // for column c; keeps r2..r13, r16, r17, Y; clobbers r0, r1, r14,
+        // r15, r18..r27, r30, r31 (Z = &m[0][c] on return).
         "gc_norm:\n\t"
-        "push r30\n\t"
-        "push r31\n\t"
         // Block scaling: shift by k = 1 if the largest product is at least
         // 2^29, 2 if 2^28, 3 if 2^27, else 4 (from the OR of the top bytes).
         "mov  r30, r21\n\t"
@@ -699,8 +694,12 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "ldi  r24, 0xFF\n\t"
         "ldi  r25, 0xFF\n"
         "5:\n\t"
-        "pop  r31\n\t"
-        "pop  r30\n\t"
+        "mov  r30, r16\n\t"            // Z = Y + 2 c
+        "swap r30\n\t"
+        "andi r30, 0x0F\n\t"
+        "add  r30, r28\n\t"
+        "mov  r31, r29\n\t"
+        "adc  r31, r17\n\t"
         GC_OUT("r20", "r21", "0", "0", "0", 6)
         GC_OUT("r22", "r23", "6", "1", "3", 7)
         GC_OUT("r26", "r27", "12", "2", "6", 8)
