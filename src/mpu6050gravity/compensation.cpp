@@ -19,17 +19,15 @@ static_assert(offsetof(GcResult, linear) == 12 && offsetof(GcResult, flags) == 2
 
 // 1/sqrt for the column normalisation, quadratic interpolation (Newton's
 // forward form through entries j, j + 1, j + 2): round(32768 / sqrt(x)) -
-// 32768 at x = 1/2 + j/64, j = 0..32 (entries 0..32), then at x = 1/4 +
-// j/128, j = 0..33 (entries 33..66). Two steps so that the error, which
-// grows as h^3 x^-3.5, stays below 1e-5 (relative) on both octaves; entries
-// 33, 34 also serve as the (zero-weighted) neighbours of x = 1.
-extern "C" __attribute__((used, externally_visible)) const uint16_t gc_rsqrt_quad[67] FX_FLASH = {
-    13573, 12865, 12189, 11542, 10923, 10328, 9757, 9209, 8681, 8172, 7682, 7209,
-    6752, 6310, 5883, 5470, 5069, 4681, 4305, 3940, 3585, 3240, 2905, 2579,
-    2262, 1954, 1653, 1360, 1075, 796, 524, 259, 0,
-    32768, 31767, 30811, 29896, 29020, 28179, 27372, 26596, 25849, 25130, 24437, 23767,
-    23121, 22497, 21893, 21308, 20742, 20193, 19661, 19144, 18643, 18155, 17682, 17221,
-    16773, 16336, 15911, 15497, 15093, 14699, 14314, 13939, 13573, 13215,
+// 32768 at x = 1/4 + j/64, j = 0..48 (x in [1/4, 1]). The error grows as
+// h^3 x^-3.5: 3e-5 (relative) at x = 1/4, far less above. Entries 49, 50
+// are only read for x = 1 exactly, with weight 0.
+extern "C" __attribute__((used, externally_visible)) const uint16_t gc_rsqrt_quad[51] FX_FLASH = {
+    32768, 30811, 29020, 27372, 25849, 24437, 23121, 21893, 20742, 19661, 18643, 17682,
+    16773, 15911, 15093, 14314, 13573, 12865, 12189, 11542, 10923, 10328, 9757, 9209,
+    8681, 8172, 7682, 7209, 6752, 6310, 5883, 5470, 5069, 4681, 4305, 3940,
+    3585, 3240, 2905, 2579, 2262, 1954, 1653, 1360, 1075, 796, 524, 259,
+    0, 0, 0,
 };
 
 // Products of the compensation go through fixed_mul.h: 16x16-bit products
@@ -104,14 +102,9 @@ static uint16_t mulQ15(uint16_t a, uint16_t b)
 // in gc_rsqrt_quad (no Newton step): see the table.
 static uint16_t rsqrtQuad(uint32_t x)
 {
-    uint8_t base = 0;                       // [1/2, 1]: step 1/64
-    if (x < (1UL << 29)) {                  // [1/4, 1/2): step 1/128
-        x <<= 1;
-        base = 33;
-    }
-    const uint8_t j = (uint8_t)((uint8_t)(x >> 24) - 0x20);
+    const uint8_t j = (uint8_t)((uint8_t)(x >> 24) - 0x10);
     const uint16_t f = (uint16_t)(x >> 8);  // position in the interval, 2^-16
-    const uint16_t *t = &gc_rsqrt_quad[base + j];
+    const uint16_t *t = &gc_rsqrt_quad[j];
     const uint16_t t0 = t[0], t1 = t[1];
     const uint8_t t2 = (uint8_t)t[2];
     const uint16_t d1 = (uint16_t)(t0 - t1);                       // falls: d1 >= 0
@@ -632,19 +625,9 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "ror  r14\n\t"
         "clt\n"
         "3:\n\t"
-        // rsqrtQuad: below 2^29 doubled and the second part of the table;
-        // j = top byte - 0x20, f = r18:r15.
-        "ldi  r30, lo8(gc_rsqrt_quad - 64)\n\t"
-        "ldi  r31, hi8(gc_rsqrt_quad - 64)\n\t"
-        "cpi  r19, 0x20\n\t"
-        "brsh 4f\n\t"
-        "lsl  r14\n\t"
-        "rol  r15\n\t"
-        "rol  r18\n\t"
-        "rol  r19\n\t"
-        "ldi  r30, lo8(gc_rsqrt_quad + 66 - 64)\n\t"
-        "ldi  r31, hi8(gc_rsqrt_quad + 66 - 64)\n"
-        "4:\n\t"
+        // rsqrtQuad: j = top byte - 0x10, f = r18:r15.
+        "ldi  r30, lo8(gc_rsqrt_quad - 32)\n\t"
+        "ldi  r31, hi8(gc_rsqrt_quad - 32)\n\t"
         "add  r30, r19\n\t"
         "adc  r31, r17\n\t"
         "add  r30, r19\n\t"
