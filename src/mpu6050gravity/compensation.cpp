@@ -260,9 +260,9 @@ static inline uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta,
 // columns), flags r16, zero r17, Y = mat. The sign bytes of columns x and y
 // wait in mat.mode / mat.flags until the end.
 
-// Clamp RL:RH (r18..r23) to +-GC_ANGLE_LIMIT (15474), OR-ing BIT into r16
-// if it was beyond (clampAngle): in range iff a + 15474 < 30949 as uint16.
-// r26:r27 scratch.
+// Clamp RL:RH to +-GC_ANGLE_LIMIT (15474), OR-ing BIT into r16 if it was
+// beyond (clampAngle): in range iff a + 15474 < 30949 as uint16; beyond,
+// gc_clamp gives the limit of its sign. r26:r27 scratch.
 #define GC_CLAMP(RL, RH, BIT)                                                   \
     "movw r26, " RL "\n\t"                                                    \
     "subi r26, lo8(-15474)\n\t"                                               \
@@ -272,14 +272,9 @@ static inline uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta,
     "cpc  r27, r26\n\t"                                                       \
     "brlo 2f\n\t"                                                             \
     "ori  r16, " BIT "\n\t"                                                   \
-    "sbrc " RH ", 7\n\t"                                                      \
-    "rjmp 1f\n\t"                                                             \
-    "ldi  " RL ", lo8(15474)\n\t"                                             \
-    "ldi  " RH ", hi8(15474)\n\t"                                             \
-    "rjmp 2f\n"                                                               \
-    "1:\n\t"                                                                  \
-    "ldi  " RL ", lo8(-15474)\n\t"                                            \
-    "ldi  " RH ", hi8(-15474)\n"                                              \
+    "mov  r26, " RH "\n\t"                                                    \
+    "rcall gc_clamp\n\t"                                                      \
+    "movw " RL ", r26\n"                                                      \
     "2:\n\t"
 
 // Bytes 1..3 of the product of two Q15 magnitudes AL:AH, BL:BH: B1, and
@@ -498,6 +493,18 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "pop  r24\n\t"
         "std  Y+21, r24\n\t"           // flags
         "clr  r1\n\t"
+        "ret\n"
+
+        // gc_clamp: r27:r26 = 15474, or -15474 if bit 7 of r26 is set.
+        "gc_clamp:\n\t"
+        "sbrc r26, 7\n\t"
+        "rjmp 1f\n\t"
+        "ldi  r26, lo8(15474)\n\t"
+        "ldi  r27, hi8(15474)\n\t"
+        "ret\n"
+        "1:\n\t"
+        "ldi  r26, lo8(-15474)\n\t"
+        "ldi  r27, hi8(-15474)\n\t"
         "ret\n"
 
         // gc_one: element Z + 2 r19 of mat (Y) is +1.0: set its bit,
