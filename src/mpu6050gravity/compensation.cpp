@@ -92,14 +92,20 @@ static uint16_t mulQ15(uint16_t a, uint16_t b)
 // to the rounding of its elements. Steps:
 //   n = f f' (Q30); block scaling r = round((n << k) / 2^16), k in 1..4 so
 //   that the largest r lies in [2^14, 2^15] (15 significant bits whatever the
-//   length); len2 = sum r^2 in [2^28, 3 * 2^30]; y = 1/sqrt(len2) as fxRsqrt
-//   (mantissa y, shift sh in -1..1); out = round(((r y) << (sh + 1)) / 2^16).
+//   length); len2 = sum r^2 in [2^28, 3 * 2^30], divided by 4 if above 2^30
+//   (up = 0, else up = 1); y = 1/sqrt(len2 / 2^30) in Q15 by rsqrtQuad;
+//   out = round(((r y) << up) / 2^16).
 // Precondition: the largest product is at least 2^26 (true for |angles| <=
 // 85 deg: the length is at least sqrt(1 - sin^4 85deg) = 0.123, the largest
 // component at least 0.123 / sqrt 3 = 0.071 > 2^-4).
 #ifndef __AVR__
 // 1/sqrt(x / 2^30) in Q15 for x in [2^28, 2^30], by quadratic interpolation
-// in gc_rsqrt_quad (no Newton step): see the table.
+// in gc_rsqrt_quad: y = 1 + t0 - (f d1 + g2 d2 / 256) with the position f in
+// the interval (16 bits), d1 = t0 - t1, d2 = t0 - 2 t1 + t2 (8 bits: at most
+// 166) and g2 = s (1 - s) / 2 in Q8 from the top byte of f. No Newton step:
+// the table's 3e-5 and the 0.5 LSB rounding keep the compensation within
+// its 8 counts (test_compensation prints the worst, about 4.4). Result
+// [32767, 65535] (2.0 at x = 2^28 is clamped to 65535).
 static uint16_t rsqrtQuad(uint32_t x)
 {
     const uint8_t j = (uint8_t)((uint8_t)(x >> 24) - 0x10);

@@ -124,14 +124,15 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
                         bangle_t mu);
 // Paper mode with mu = 0: one 1/sqrt instead of three (columns x and y need
 // none: (cb, 0, sb) and (0, ca, sa)). Same result as gcComputeMatrix(..., 0).
-// AVR assembly: 947 cycles (gcComputeMatrix: Paper mu != 0 2,407, Exact 912).
+// AVR assembly: 754 cycles (gcComputeMatrix: Paper mu != 0 1,466, Exact
+// 1,071; worst case, make bench).
 uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta);
 
 // sum = M (ax, ay, az), rounded to nearest count: per row
 // floor((sum of floor(a m / 2) + 2^13) / 2^14) (products halved so that
 // three fit an int32; off the exact rounding by at most one count). Cannot
 // overflow: each output is at most 3 * 32768 in magnitude (68 000 at worst
-// for a real row of M), kept in int32. AVR assembly: 497 cycles.
+// for a real row of M), kept in int32. AVR assembly: 455 cycles.
 void gcApply(const GcMatrix &mat, int16_t ax, int16_t ay, int16_t az, GcVector &sum);
 
 // linear = (sum.x, sum.y, sum.z - lsbPerG). lsbPerG: counts per g, 1..32767
@@ -145,15 +146,17 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear);
 // rotations through w = sa fy + ca fz (8 products instead of 4 + 9): within
 // 2 counts of gcComputeMatrix + gcApply (their roundings differ), with the
 // same precision bound.
-// Cycles (ATmega328P, worst case, make bench): Exact 792, Paper with mu = 0
-// 1,610, Paper with mu != 0 2,972 (three normalised columns).
+// Cycles (ATmega328P, worst case, make bench): Exact 750, Paper with mu = 0
+// 1,249, Paper with mu != 0 1,979 (three normalised columns; the matrix is
+// built in out itself and gcApply's body runs on it under one set of
+// register saves).
 uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                      bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG);
 
 // Exact mode in sensor axes: linear_body = f - g (-sin pitch,
 // sin roll cos pitch, cos roll cos pitch) with roll = alpha, pitch = -beta,
 // i.e. f - g (sin beta, sin alpha cos beta, cos alpha cos beta). Counts.
-// lsbPerG as in gcLinear (GC_BAD_SCALE: out = f). AVR assembly: about 540
+// lsbPerG as in gcLinear (GC_BAD_SCALE: out = f). AVR assembly: 570
 // cycles (two sin/cos, five products).
 uint8_t gcLinearBody(int16_t ax, int16_t ay, int16_t az, bangle_t alpha, bangle_t beta,
                      int16_t lsbPerG, GcVector &out);

@@ -1,5 +1,5 @@
 // The part of the fixed-point math that the compensation links: the sin and
-// 1/sqrt tables and fxSinCosMag (see fixed_point.h for ranges, error bounds
+// 1/sqrt tables, fxSinCosMag and its register form fx_sincos_r (see fixed_point.h for ranges, error bounds
 // and edge behaviour). The other functions of fixed_point.h live in objects
 // of their own, by who links them: fixed_scalar.cpp (single-value sin/cos,
 // fxRsqrt: the angle estimator and integrator), fixed_angle.cpp (atan2,
@@ -45,9 +45,9 @@ extern "C" __attribute__((used, externally_visible)) const uint16_t fx_sin_table
 // 32767 so that the start value stays below 2.0 in a uint16; Newton's step
 // removes that 3e-5. Linear interpolation error at most 3 h^2 = 2.9e-3
 // (relative 1.5e-3, at 1/4); one Newton step (rsqrtNormalised) takes it to
-// 1.5 * (1.5e-3)^2 = 3.4e-6. Shared with the column normalisation of
-// compensation.cpp (declared in fixed_mul.h). Kept for the assembly under
-// LTO as fx_sin_table is.
+// 1.5 * (1.5e-3)^2 = 3.4e-6. Read by fxRsqrt (fixed_scalar.cpp; declared
+// in fixed_mul.h); the compensation's column normalisation has its own
+// table (gc_rsqrt_quad, compensation.cpp) and does not use this one.
 extern "C" __attribute__((used, externally_visible)) const uint16_t fx_rsqrt_table[25] PROGMEM = {
     32767, 29020, 25849, 23121, 20742, 18643, 16773, 15093, 13573, 12189, 10923, 9757,
     8681, 7682, 6752, 5883, 5069, 4305, 3585, 2905, 2262, 1653, 1075, 524,

@@ -18,7 +18,9 @@
 // the caller owns (`uint8_t &sat`); they never wrap. The caller clears it.
 //
 // Objects (so that a program links only what it calls): fixed_point.cpp has
-// the tables and fxSinCosMag (all the compensation takes), fixed_scalar.cpp
+// the tables and fxSinCosMag (all the compensation takes, with
+// fx_sincos_r: fxSinCosMag's body with register results for the
+// compensation's assembly), fixed_scalar.cpp
 // the single-value sin/cos and fxRsqrt, fixed_angle.cpp atan2 and the angle
 // conversions, fixed_sat.cpp the saturating arithmetic. The hot paths are
 // AVR assembly (MUL/MULS/MULSU, LPM Z+) with C twins for the host; the
@@ -79,8 +81,8 @@ int16_t fxAngleToCentideg(bangle_t a);
 // 0..128, centred for interpolation, plus one guard entry) with linear
 // interpolation between entries: index and fraction from byte moves, the
 // entry pair by one LPM Z+ run, one 16x8-bit product per value.
-// Cycles: fxSinCosMag 126 (both values), fxSinQ14/fxCosQ14 and
-// fxSinQ15/fxCosQ15 about 85 (one value), fxSinCosQ15 230.
+// Cycles: fxSinCosMag about 140 (both values), fxSinQ14/fxCosQ14 and
+// fxSinQ15/fxCosQ15 about 85 (one value), fxSinCosQ15 245.
 //
 // fxSinCosMag: the magnitudes |sin a|, |cos a| in Q15 ([0, 32768]) and the
 //   signs as a bit set (FX_SIN_NEGATIVE, FX_COS_NEGATIVE): the cheapest form

@@ -57,6 +57,7 @@ enum : uint8_t {
     S_SINCOS,
     S_RSQRT,
     S_ATAN2,
+    S_LINEAR_BODY,
 };
 
 int main()
@@ -74,6 +75,7 @@ int main()
     fw_bench_stage(S_SINCOS, PSTR("fx_sincos"));
     fw_bench_stage(S_RSQRT, PSTR("fx_rsqrt"));
     fw_bench_stage(S_ATAN2, PSTR("fx_atan2"));
+    fw_bench_stage(S_LINEAR_BODY, PSTR("linear_body"));
 
     GcResult res;
     GcMatrix mat;
@@ -172,6 +174,15 @@ int main()
         const bangle_t t = fxAtan2(y, x);
         fw_mark(0);
         g_sink = t;
+    }
+    for (uint16_t i = 0; i < kRuns; ++i) {
+        const int16_t ax = rnd16(), ay = rnd16(), az = rnd16();
+        const bangle_t roll = rnd16(), beta = (bangle_t)(rnd16() / 2);   // pitch +-90
+        GcVector v;
+        fw_mark(S_LINEAR_BODY);
+        gcLinearBody(ax, ay, az, roll, beta, 16384, v);
+        fw_mark(0);
+        g_sink = v.z;
     }
     fw_puts_P(PSTR("done\n"));
     fw_stop();
