@@ -1,5 +1,5 @@
 // The part of the fixed-point math that the compensation links: the sin and
-// 1/sqrt tables and fxSinCosMag (see fixed_point.h for ranges, error bounds
+// 1/sqrt tables, fxSinCosMag and its register form fx_sincos_r (see fixed_point.h for ranges, error bounds
 // and edge behaviour). The other functions of fixed_point.h live in objects
 // of their own, by who links them: fixed_scalar.cpp (single-value sin/cos,
 // fxRsqrt: the angle estimator and integrator), fixed_angle.cpp (atan2,
@@ -45,9 +45,9 @@ extern "C" __attribute__((used, externally_visible)) const uint16_t fx_sin_table
 // 32767 so that the start value stays below 2.0 in a uint16; Newton's step
 // removes that 3e-5. Linear interpolation error at most 3 h^2 = 2.9e-3
 // (relative 1.5e-3, at 1/4); one Newton step (rsqrtNormalised) takes it to
-// 1.5 * (1.5e-3)^2 = 3.4e-6. Shared with the column normalisation of
-// compensation.cpp (declared in fixed_mul.h). Kept for the assembly under
-// LTO as fx_sin_table is.
+// 1.5 * (1.5e-3)^2 = 3.4e-6. Read by fxRsqrt (fixed_scalar.cpp; declared
+// in fixed_mul.h); the compensation's column normalisation has its own
+// table (gc_rsqrt_quad, compensation.cpp) and does not use this one.
 extern "C" __attribute__((used, externally_visible)) const uint16_t fx_rsqrt_table[25] PROGMEM = {
     32767, 29020, 25849, 23121, 20742, 18643, 16773, 15093, 13573, 12189, 10923, 9757,
     8681, 7682, 6752, 5883, 5069, 4305, 3585, 2905, 2262, 1653, 1075, 524,
@@ -93,6 +93,41 @@ extern "C" __attribute__((used, externally_visible)) const uint16_t fx_rsqrt_tab
     "add  " XH ", " T0L "\n\t"                                                \
     "adc  " T1L ", " T0H "\n\t"
 
+// fx_sincos_r: the body of fxSinCosMag with the results in registers, for
+// assembly callers (the compensation) that keep them there: angle in
+// r25:r24; |sin| in r21:r20, |cos| in r23:r22 and the quadrant in bits 7..6
+// of r19 (the caller derives the signs it needs: sin < 0 when bit 7 is set,
+// cos < 0 when bits 7 and 6 differ). Clobbers r0, r18..r27, r30, r31 only
+// (no register saves: about 90 cycles with the call); r1 is zero on return.
+// Not callable from C.
+extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_sincos_r()
+{
+    __asm__ volatile(
+        "mov  r19, r25\n\t"        // quadrant q in bits 7..6
+        "andi r25, 0x3F\n\t"       // x, the position in the quadrant
+        "ldi  r22, 0\n\t"          // 16384 - x for cos x = sin(90deg - x)
+        "ldi  r23, 0x40\n\t"
+        "sub  r22, r24\n\t"
+        "sbc  r23, r25\n\t"
+        FX_QSIN("r24", "r25", "r18", "r20", "r21", "r26")   // sin x: r21:r25
+        FX_QSIN("r22", "r23", "r18", "r20", "r27", "r26")   // cos x: r27:r23
+        // Odd quadrant: sin a = cos x, cos a = sin x.
+        "sbrc r19, 6\n\t"
+        "rjmp 1f\n\t"
+        "mov  r20, r25\n\t"
+        "mov  r22, r23\n\t"
+        "mov  r23, r27\n\t"
+        "rjmp 2f\n"
+        "1:\n\t"
+        "mov  r20, r23\n\t"
+        "mov  r22, r25\n\t"
+        "mov  r23, r21\n\t"
+        "mov  r21, r27\n"
+        "2:\n\t"
+        "ret\n\t");
+}
+
+// fxSinCosMag: fx_sincos_r, then the two stores.
 // Naked: the body below is the whole function (its own prologue,
 // epilogue and ret); a real C++ definition, so that the symbol is
 // visible to the linker under LTO too (symbols defined in top-level
@@ -100,28 +135,12 @@ extern "C" __attribute__((used, externally_visible)) const uint16_t fx_rsqrt_tab
 __attribute__((naked, used, externally_visible, noinline)) uint8_t fxSinCosMag(bangle_t, uint16_t &, uint16_t &)
 {
     __asm__ volatile(
-        "push r16\n\t"
         "push r28\n\t"
         "push r29\n\t"
-        "mov  r19, r25\n\t"        // quadrant q in bits 7..6
-        "andi r25, 0x3F\n\t"       // x, the position in the quadrant
-        "movw r26, r22\n\t"        // X: where sin x goes
-        "sbrs r19, 6\n\t"          // odd quadrant: swap the destinations
-        "rjmp 1f\n\t"
-        "movw r26, r20\n\t"
-        "movw r20, r22\n"
-        "1:\n\t"
-        "ldi  r22, 0\n\t"          // 16384 - x for cos x = sin(90deg - x)
-        "ldi  r23, 0x40\n\t"
-        "sub  r22, r24\n\t"
-        "sbc  r23, r25\n\t"
-        FX_QSIN("r24", "r25", "r18", "r28", "r29", "r16")
-        "st   X+, r25\n\t"
-        "st   X, r29\n\t"
-        FX_QSIN("r22", "r23", "r18", "r24", "r25", "r26")
-        "movw r30, r20\n\t"
-        "st   Z+, r23\n\t"
-        "st   Z, r25\n\t"
+        "push r20\n\t"             // &cosMag
+        "push r21\n\t"
+        "movw r28, r22\n\t"        // Y = &sinMag
+        "call fx_sincos_r\n\t"
         // Signs: sin < 0 in quadrants 2, 3 (bit 7); cos < 0 in 1, 2
         // (bit 7 xor bit 6).
         "clr  r24\n\t"
@@ -132,9 +151,14 @@ __attribute__((naked, used, externally_visible, noinline)) uint8_t fxSinCosMag(b
         "eor  r18, r19\n\t"
         "sbrc r18, 7\n\t"
         "ori  r24, 2\n\t"          // FX_COS_NEGATIVE
+        "st   Y, r20\n\t"
+        "std  Y+1, r21\n\t"
+        "pop  r31\n\t"
+        "pop  r30\n\t"
+        "st   Z, r22\n\t"
+        "std  Z+1, r23\n\t"
         "pop  r29\n\t"
         "pop  r28\n\t"
-        "pop  r16\n\t"
         "ret\n\t");
 }
 #else
