@@ -677,8 +677,11 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "ret\n\t"
         GC_OUT_ONE("0", "0", 6)
         GC_OUT_ONE("1", "3", 7)
-        GC_OUT_ONE("2", "6", 8)
-        "ret\n\t");
+        // No ret after the last GC_OUT_ONE: it ends in a jump, and GNU ld
+        // 2.26's --relax deletes an unreachable ret after a jump; at the end
+        // of this routine that deletion crashes it (signal 11, seen linking
+        // for the ATmega2560).
+        GC_OUT_ONE("2", "6", 8));
 }
 
 uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
