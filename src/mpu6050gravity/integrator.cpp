@@ -126,6 +126,193 @@ inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t 
 }
 
 #ifdef __AVR__
+// fx_int_turn: the front of MotionIntegrator::update() (its C form below is
+// the twin): lin[0..2] saturated to int16 (INT_SATURATED), X and Y turned by
+// the heading with |sin|, |cos| from fx_sincos_r (fixed_point.cpp, the same
+// values as fxSinCosMagInline) halved to Q14, the Q14 sums rounded back to
+// counts by q14ToCountsSat's rule (x = v + 2^13; saturated unless bits 31..29
+// of x agree; else bits 29..14), Z as it is. acc[0..2] out (int32, the
+// values in int16 range: accWorld_); returns the
+// flags. The C form cost about 560 cycles (the sine's table walk inline, the
+// 32-bit saturation tests and the fallback loops' register pressure); this
+// one about 200. Registers: Y acc, r16 flags until the call (ORI needs an
+// upper register), then r7; r6 zero; lx r19:r18 and ly r17:r16 after the
+// call (MULS/MULSU take r16..r23 only), sy r21:r20, cy r23:r22; the sums in
+// r27..r24 and r5..r2; r30 scratch.
+extern "C" uint8_t fx_int_turn(const int32_t *lin, bangle_t yaw, int32_t *acc)
+    __attribute__((naked, used, externally_visible, noinline));
+
+// v = Z+OFF (int32) saturated to int16 into r19:r18 (r21..r18 and r26 used).
+#define IT_SAT16(OFF)                                                           \
+    "ldd  r18, Z+" #OFF "\n\t"                                                \
+    "ldd  r19, Z+" #OFF "+1\n\t"                                              \
+    "ldd  r20, Z+" #OFF "+2\n\t"                                              \
+    "ldd  r21, Z+" #OFF "+3\n\t"                                              \
+    "mov  r26, r19\n\t"                                                       \
+    "lsl  r26\n\t"                                                            \
+    "sbc  r26, r26\n\t"                                                       \
+    "cp   r20, r26\n\t"                                                       \
+    "cpc  r21, r26\n\t"                                                       \
+    "breq 1f\n\t"                                                             \
+    "ori  r16, %[sat]\n\t"                                                    \
+    "ldi  r18, 0xFF\n\t"                                                      \
+    "ldi  r19, 0x7F\n\t"                                                      \
+    "sbrs r21, 7\n\t"                                                         \
+    "rjmp 1f\n\t"                                                             \
+    "ldi  r18, 0\n\t"                                                         \
+    "ldi  r19, 0x80\n"                                                        \
+    "1:\n\t"
+
+// P3:P2:P1:P0 = (AH:AL) (BH:BL), both signed (P0, P2 even: MOVW); r6 zero.
+// MULSU leaves the sign of its 16-bit product in C: the SBC extends it.
+#define IT_MULSS(AL, AH, BL, BH, P0, P1, P2, P3)                                \
+    "mul  " AL ", " BL "\n\t"                                                 \
+    "movw " P0 ", r0\n\t"                                                     \
+    "muls " AH ", " BH "\n\t"                                                 \
+    "movw " P2 ", r0\n\t"                                                     \
+    "mulsu " AH ", " BL "\n\t"                                                \
+    "sbc  " P3 ", r6\n\t"                                                     \
+    "add  " P1 ", r0\n\t"                                                     \
+    "adc  " P2 ", r1\n\t"                                                     \
+    "adc  " P3 ", r6\n\t"                                                     \
+    "mulsu " BH ", " AL "\n\t"                                                \
+    "sbc  " P3 ", r6\n\t"                                                     \
+    "add  " P1 ", r0\n\t"                                                     \
+    "adc  " P2 ", r1\n\t"                                                     \
+    "adc  " P3 ", r6\n\t"
+
+// r27..r24 (a Q14 sum, |v| <= 2^30) rounded to counts at Y+OFF
+// (q14ToCountsSat).
+#define IT_ROUND_STORE(OFF)                                                     \
+    "subi r25, 0xE0\n\t"                                                      \
+    "sbci r26, 0xFF\n\t"                                                      \
+    "sbci r27, 0xFF\n\t"                                                      \
+    "mov  r30, r27\n\t"                                                       \
+    "lsl  r30\n\t"                                                            \
+    "eor  r30, r27\n\t"                                                       \
+    "andi r30, 0xC0\n\t"                                                      \
+    "breq 1f\n\t"                                                             \
+    "mov  r30, r7\n\t"                                                        \
+    "ori  r30, %[sat]\n\t"                                                    \
+    "mov  r7, r30\n\t"                                                        \
+    "sbrc r27, 7\n\t"                                                         \
+    "rjmp 3f\n\t"                                                             \
+    "ldi  r26, 0xFF\n\t"                                                      \
+    "ldi  r27, 0x7F\n\t"                                                      \
+    "rjmp 2f\n"                                                               \
+    "3:\n\t"                                                                  \
+    "ldi  r26, 0\n\t"                                                         \
+    "ldi  r27, 0x80\n\t"                                                      \
+    "rjmp 2f\n"                                                               \
+    "1:\n\t"                                                                  \
+    "lsl  r25\n\t"                                                            \
+    "rol  r26\n\t"                                                            \
+    "rol  r27\n\t"                                                            \
+    "lsl  r25\n\t"                                                            \
+    "rol  r26\n\t"                                                            \
+    "rol  r27\n"                                                              \
+    "2:\n\t"                                                                  \
+    "std  Y+" #OFF ", r26\n\t"                                                \
+    "std  Y+" #OFF "+1, r27\n\t"                                              \
+    "lsl  r27\n\t"                                                            \
+    "sbc  r27, r27\n\t"                                                       \
+    "std  Y+" #OFF "+2, r27\n\t"                                              \
+    "std  Y+" #OFF "+3, r27\n\t"
+
+extern "C" uint8_t fx_int_turn(const int32_t *, bangle_t, int32_t *)
+{
+    asm volatile(
+        "push r2\n\t"
+        "push r3\n\t"
+        "push r4\n\t"
+        "push r5\n\t"
+        "push r6\n\t"
+        "push r7\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "movw r30, r24\n\t"
+        "movw r28, r20\n\t"
+        "clr  r16\n\t"
+        IT_SAT16(0)
+        "movw r2, r18\n\t"             // lx
+        IT_SAT16(4)
+        "movw r4, r18\n\t"             // ly
+        IT_SAT16(8)
+        "std  Y+8, r18\n\t"            // acc[2] = lz
+        "std  Y+9, r19\n\t"
+        "lsl  r19\n\t"
+        "sbc  r19, r19\n\t"
+        "std  Y+10, r19\n\t"
+        "std  Y+11, r19\n\t"
+        "mov  r7, r16\n\t"
+        "movw r24, r22\n\t"
+        "call fx_sincos_r\n\t"
+        // sy = +-((|sin| + 1) >> 1): negative when bit 7 of r19 is set.
+        "subi r20, 0xFF\n\t"
+        "sbci r21, 0xFF\n\t"
+        "lsr  r21\n\t"
+        "ror  r20\n\t"
+        "sbrs r19, 7\n\t"
+        "rjmp 1f\n\t"
+        "com  r21\n\t"
+        "neg  r20\n\t"
+        "sbci r21, 0xFF\n"
+        "1:\n\t"
+        // cy = +-((|cos| + 1) >> 1): negative when bits 7 and 6 differ.
+        "subi r22, 0xFF\n\t"
+        "sbci r23, 0xFF\n\t"
+        "lsr  r23\n\t"
+        "ror  r22\n\t"
+        "mov  r26, r19\n\t"
+        "lsl  r26\n\t"
+        "eor  r26, r19\n\t"
+        "sbrs r26, 7\n\t"
+        "rjmp 1f\n\t"
+        "com  r23\n\t"
+        "neg  r22\n\t"
+        "sbci r23, 0xFF\n"
+        "1:\n\t"
+        "clr  r6\n\t"
+        "movw r18, r2\n\t"             // lx
+        "movw r16, r4\n\t"             // ly
+        // acc[0] = lx cy - ly sy
+        IT_MULSS("r18", "r19", "r22", "r23", "r24", "r25", "r26", "r27")
+        IT_MULSS("r16", "r17", "r20", "r21", "r2", "r3", "r4", "r5")
+        "sub  r24, r2\n\t"
+        "sbc  r25, r3\n\t"
+        "sbc  r26, r4\n\t"
+        "sbc  r27, r5\n\t"
+        IT_ROUND_STORE(0)
+        // acc[1] = lx sy + ly cy
+        IT_MULSS("r18", "r19", "r20", "r21", "r24", "r25", "r26", "r27")
+        IT_MULSS("r16", "r17", "r22", "r23", "r2", "r3", "r4", "r5")
+        "add  r24, r2\n\t"
+        "adc  r25, r3\n\t"
+        "adc  r26, r4\n\t"
+        "adc  r27, r5\n\t"
+        IT_ROUND_STORE(4)
+        "mov  r24, r7\n\t"
+        "clr  r1\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "pop  r7\n\t"
+        "pop  r6\n\t"
+        "pop  r5\n\t"
+        "pop  r4\n\t"
+        "pop  r3\n\t"
+        "pop  r2\n\t"
+        "ret\n\t"
+        :
+        : [sat] "n"(INT_SATURATED));
+}
+#undef IT_SAT16
+#undef IT_MULSS
+#undef IT_ROUND_STORE
+
 // The velocity and position steps of all three axes in one assembly loop,
 // for the common gains (velocity shift 9..16, position shift 17..32: every
 // sample period from 0.5 to 60 ms at the usual ranges): the same
@@ -136,7 +323,8 @@ inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t 
 // registers: the C form spends about 700 cycles here, mostly moving 32-bit
 // values between registers and the stack around the products.
 //
-// state: vel[3] then pos[3] (int32, contiguous); acc: three int16 counts;
+// state: vel[3] then pos[3] (int32, contiguous); acc: three counts as int32
+// (accWorld_, in int16 range: the low half of each is read);
 // hi, lo: velHi_, velLo_; m, s2: the position gain's mantissa and shift -
 // 16 (1..16); still: nonzero sets each velocity to zero and leaves the
 // position. Returns INT_SATURATED or 0. Registers: Z state, X acc, r23:r22
@@ -144,10 +332,10 @@ inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t 
 // argument registers, read only), r24 flags, r25 scratch, r15 zero, r13
 // the axis count, r2-r5 the product, r6-r9 the velocity or position,
 // r10-r11 a partial product.
-extern "C" uint8_t fx_int_axes(int32_t *state, const int16_t *acc, uint16_t hi, uint16_t lo, uint16_t m,
+extern "C" uint8_t fx_int_axes(int32_t *state, const int32_t *acc, uint16_t hi, uint16_t lo, uint16_t m,
                                uint8_t s2, uint8_t still)
     __attribute__((naked, used, externally_visible, noinline));
-extern "C" uint8_t fx_int_axes(int32_t *, const int16_t *, uint16_t, uint16_t, uint16_t, uint8_t, uint8_t)
+extern "C" uint8_t fx_int_axes(int32_t *, const int32_t *, uint16_t, uint16_t, uint16_t, uint8_t, uint8_t)
 {
     asm volatile(
         "push r2\n\t"
@@ -171,6 +359,7 @@ extern "C" uint8_t fx_int_axes(int32_t *, const int16_t *, uint16_t, uint16_t, u
         "1:\n\t"
         "ld   r22, X+\n\t"
         "ld   r23, X+\n\t"
+        "adiw r26, 2\n\t"            // int32 elements in int16 range
         "tst  r12\n\t"
         "breq 10f\n\t"
         // Still: velocity zero; the position keeps its value.
@@ -370,6 +559,17 @@ extern "C" uint8_t fx_int_axes(int32_t *, const int16_t *, uint16_t, uint16_t, u
 
 uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
 {
+#ifdef __AVR__
+    uint8_t flags = fx_int_turn(lin, yaw, accWorld_);
+    static_assert(offsetof(MotionIntegrator, pos_) == offsetof(MotionIntegrator, vel_) + 12,
+                  "fx_int_axes takes vel_ and pos_ as one array");
+    if (velShift1_ >= 8 && velShift1_ <= 15 && posMode_ == POS_SHIFT_SMALL) {
+        if (still) flags |= INT_ZERO_VELOCITY;
+        flags |= fx_int_axes(vel_, accWorld_, velHi_, velLo_, posGain_.mant, posShift2_, still ? 1u : 0u);
+        flags_ = flags;
+        return flags;
+    }
+#else
     uint8_t flags = 0;
     // The horizontal components as 16-bit counts (+-2 g at the +-2 g range,
     // where the sensor's own axes saturate; clamped and flagged beyond), so
@@ -385,26 +585,23 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     const int16_t sy = (int16_t)((neg & FX_SIN_NEGATIVE) ? -(int16_t)((sm + 1u) >> 1) : (int16_t)((sm + 1u) >> 1));
     const int16_t cy = (int16_t)((neg & FX_COS_NEGATIVE) ? -(int16_t)((cm + 1u) >> 1) : (int16_t)((cm + 1u) >> 1));
     // Q14 products rounded back to counts (|sum| <= 2^30: no overflow).
-    int16_t acc[3];
-    acc[0] = q14ToCountsSat(fxMulSS(lx, cy) - fxMulSS(ly, sy), flags);
-    acc[1] = q14ToCountsSat(fxMulSS(lx, sy) + fxMulSS(ly, cy), flags);
-    acc[2] = lz;
+    accWorld_[0] = q14ToCountsSat(fxMulSS(lx, cy) - fxMulSS(ly, sy), flags);
+    accWorld_[1] = q14ToCountsSat(fxMulSS(lx, sy) + fxMulSS(ly, cy), flags);
+    accWorld_[2] = lz;
+#endif
+    return steps(still, flags);
+}
 
+// The velocity and position steps in C: the host's form of fx_int_axes and
+// the AVR's for the gains it does not take. Out of line, so that update()'s
+// assembly path needs no stack frame.
+uint8_t MotionIntegrator::steps(bool still, uint8_t flags)
+{
     // Velocity, then position (semi-implicit Euler: the position takes the
     // updated velocity). The form of each step is chosen once per sample,
     // outside the loops, with the gain in registers: short loops that keep
-    // few 32-bit values live, so nothing spills to the stack.
-    for (uint8_t i = 0; i < 3; ++i) accWorld_[i] = acc[i];
-#ifdef __AVR__
-    static_assert(offsetof(MotionIntegrator, pos_) == offsetof(MotionIntegrator, vel_) + 12,
-                  "fx_int_axes takes vel_ and pos_ as one array");
-    if (velShift1_ >= 8 && velShift1_ <= 15 && posMode_ == POS_SHIFT_SMALL) {
-        if (still) flags |= INT_ZERO_VELOCITY;
-        flags |= fx_int_axes(vel_, acc, velHi_, velLo_, posGain_.mant, posShift2_, still ? 1u : 0u);
-        flags_ = flags;
-        return flags;
-    }
-#endif
+    // few 32-bit values live, so nothing spills to the stack. accWorld_
+    // holds int16 counts (update() saturated them).
     if (still) {
         for (uint8_t i = 0; i < 3; ++i) vel_[i] = 0;
         flags |= INT_ZERO_VELOCITY;
@@ -416,11 +613,12 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
         // bit loop, the same bits. acc * velLo_ + 2^15 < 2^31: no overflow.
         const uint16_t hi = velHi_, lo = velLo_;
         for (uint8_t i = 0; i < 3; ++i) {
-            const int32_t dv = fxMulSU(acc[i], hi) + ((fxMulSU(acc[i], lo) + 32768L) >> 16);
+            const int16_t a = (int16_t)accWorld_[i];
+            const int32_t dv = fxMulSU(a, hi) + ((fxMulSU(a, lo) + 32768L) >> 16);
             vel_[i] = addSat(vel_[i], dv, flags);
         }
     } else {
-        for (uint8_t i = 0; i < 3; ++i) vel_[i] = addSat(vel_[i], velStep(acc[i]), flags);
+        for (uint8_t i = 0; i < 3; ++i) vel_[i] = addSat(vel_[i], velStep((int16_t)accWorld_[i]), flags);
     }
     if (posMode_ == POS_SHIFT_SMALL) {
         // Gain shift 17..32, which every valid period gives (125 us ..

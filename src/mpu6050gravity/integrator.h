@@ -73,6 +73,7 @@ private:
     uint8_t posMode_;
     uint8_t posShift2_;   // posGain_.shift - 16
     int32_t velStep(int16_t acc) const;
+    uint8_t steps(bool still, uint8_t flags) __attribute__((noinline));
     int32_t vel_[3];
     int32_t pos_[3];
     int32_t accWorld_[3];
