@@ -31,7 +31,7 @@ GUARD = {
     "compensate_paper": 2000,   # measured 1,986: target met
     "compensate_exact": 800,    # measured 778: target met
 }
-TARGET_FLASH, GUARD_FLASH = 2048, 4400   # measured 4,372 bytes
+TARGET_FLASH, GUARD_FLASH = 2048, 3500   # measured 3,468 bytes
 TARGET_RAM = GUARD_RAM = 32
 
 

@@ -1,0 +1,64 @@
+#!/usr/bin/python3
+"""Guard the cycle budget of one whole sample (MPU6050Gravity::processSample:
+calibration, estimate, compensation, integration and the bookkeeping) with
+the simulator's exact cycle counts (test/bench/bench.py on
+build/firmware/bench_pipeline.elf and, for the float baseline,
+build/firmware/bench_filter.elf).
+
+TARGET: the project's budget, 4,000 cycles worst case in exact mode (a
+quarter of a 1 kHz sample period), and the float pipeline at least 5 times
+slower. GUARD: what the code must not get worse than; the cycle target is
+not met yet, so the guard sits just above today's worst case and the gap is
+printed on every run. Paper mode has no target of its own: its guard only
+catches a regression."""
+import os
+import sys
+
+HERE = os.path.dirname(__file__)
+sys.path.insert(0, os.path.join(HERE, "..", "lib"))
+sys.path.insert(0, os.path.join(HERE, "..", "bench"))
+from testlib import check, finish, BUILD  # noqa: E402
+import bench  # noqa: E402
+
+ELFS = [os.path.join(BUILD, "firmware", "bench_pipeline.elf"),
+        os.path.join(BUILD, "firmware", "bench_filter.elf")]
+
+TARGET = {"pipeline": 4000}
+GUARD = {
+    "pipeline": 4160,         # measured 4,138
+    "pipeline_paper": 5460,   # measured 5,428
+}
+TARGET_RATIO = 5.0
+
+
+def main():
+    try:
+        rows = bench.bench(ELFS, tmpdir=os.path.join(BUILD, "test-tmp", "pipeline-budget"))
+    except bench.BenchError as e:
+        check("pipeline_bench_runs", False, str(e))
+        finish()
+    by = {r[0]: r for r in rows}
+    for name in ("pipeline", "pipeline_paper", "pipeline_float"):
+        check("stage_%s_measured" % name, name in by and by[name][4] >= 1000,
+              "samples: %s" % (by[name][4] if name in by else "none"))
+    for name, limit in GUARD.items():
+        if name not in by:
+            continue
+        mx = by[name][3]
+        if name in TARGET:
+            gap = mx - TARGET[name]
+            print("# %s: worst case %d cycles, target %d (%s)"
+                  % (name, mx, TARGET[name], "met" if gap <= 0 else "not met: %d cycles over" % gap))
+        else:
+            print("# %s: worst case %d cycles" % (name, mx))
+        check("%s_max_le_%d_cycles" % (name, limit), mx <= limit,
+              "worst case %d cycles (mean %.0f), guard %d" % (mx, by[name][2], limit))
+    if "pipeline" in by and "pipeline_float" in by:
+        ratio = by["pipeline_float"][3] / float(by["pipeline"][3])
+        print("# pipeline_float / pipeline (worst cases): %.2f, target %.1f" % (ratio, TARGET_RATIO))
+        check("float_ratio_ge_%.0f" % TARGET_RATIO, ratio >= TARGET_RATIO,
+              "float %d / fixed %d = %.2f" % (by["pipeline_float"][3], by["pipeline"][3], ratio))
+    finish()
+
+
+main()
