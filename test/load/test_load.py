@@ -37,12 +37,12 @@ MG_STALE = 0x0400
 # CPU awake share bound, percent of all cycles (begin() with its
 # calibration included, about 1 % of a 60 s run). The target is
 # 30 %; what stands between is the per-sample arithmetic (estimator,
-# compensation, integrator: about 6,000 cycles of the 16,000 a 1 kHz
+# compensation, integrator: about 4,000 cycles of the 16,000 a 1 kHz
 # sample period has) plus the driver's interrupt-driven burst and the
-# pipeline's fault rules. Measured today: see the printed values. Tighten
-# this as the arithmetic gets faster. Measured 72.6 % (DLPF 1) and 70.7 %
-# (DLPF 4) once the main loop sleeps through a burst in flight.
-AWAKE_BOUND_PCT = 80.0
+# pipeline's bookkeeping and fault rules. Measured today: see the printed
+# values (52.5 % at DLPF 1, 51.9 % at DLPF 4); the bound sits a few points
+# above, so that a regression fails. Tighten it as the work gets faster.
+AWAKE_BOUND_PCT = 56.0
 # FIFO mode: blocking FIFO_COUNT and FIFO_R_W reads on top (busy waits).
 FIFO_AWAKE_BOUND_PCT = 99.0
 
