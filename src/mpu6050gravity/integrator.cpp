@@ -126,21 +126,41 @@ inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t 
 }
 
 #ifdef __AVR__
-// fx_int_turn: the front of MotionIntegrator::update() (its C form below is
-// the twin): lin[0..2] saturated to int16 (INT_SATURATED), X and Y turned by
+// fx_int_update: MotionIntegrator::update() on the AVR, in two parts (their
+// C forms below are the twins).
+//
+// The turn: lin[0..2] saturated to int16 (INT_SATURATED), X and Y turned by
 // the heading with |sin|, |cos| from fx_sincos_r (fixed_point.cpp, the same
 // values as fxSinCosMagInline) halved to Q14, the Q14 sums rounded back to
 // counts by q14ToCountsSat's rule (x = v + 2^13; saturated unless bits 31..29
-// of x agree; else bits 29..14), Z as it is. acc[0..2] out (int32, the
-// values in int16 range: accWorld_); returns the
-// flags. The C form cost about 560 cycles (the sine's table walk inline, the
-// 32-bit saturation tests and the fallback loops' register pressure); this
-// one about 200. Registers: Y acc, r16 flags until the call (ORI needs an
-// upper register), then r7; r6 zero; lx r19:r18 and ly r17:r16 after the
-// call (MULS/MULSU take r16..r23 only), sy r21:r20, cy r23:r22; the sums in
-// r27..r24 and r5..r2; r30 scratch.
-extern "C" uint8_t fx_int_turn(const int32_t *lin, bangle_t yaw, int32_t *acc)
+// of x agree; else bits 29..14), Z as it is; into accWorld_ (int32, values
+// in int16 range). Registers: Y accWorld_, r16 flags until the call (ORI
+// needs an upper register), then r7; r6 zero; lx r19:r18 and ly r17:r16
+// after the call (MULS/MULSU take r16..r23 only), sy r21:r20, cy r23:r22;
+// the sums in r27..r24 and r5..r2; r30 scratch.
+//
+// The axes, when fast != 0 (velocity shift 9..16, position shift 17..32:
+// every sample period from 0.5 to 60 ms at the usual ranges): velocity and
+// position of the three axes in one loop, the same arithmetic and bits as
+// the C loops of steps() (velocity from the two products of the
+// byte-aligned gain, saturating add; then, when the velocity is not zero,
+// fxMulGainShr's rounding product and another saturating add), every value
+// in registers. Registers: Z vel_ then pos_, X accWorld_, r23:r22 the
+// count, r21:r20 velHi_, r19:r18 velLo_, r17:r16 the position gain's
+// mantissa, r14 its shift - 16 (1..16), r12 still (read only), r24 flags,
+// r25 scratch, r15 zero, r13 the axis count, r2-r5 the product, r6-r9 the
+// velocity or position, r10-r11 a partial product.
+//
+// gains: &posGain_, the other members at the fixed offsets below
+// (static_assert in update()); still: nonzero sets each velocity to zero
+// and leaves the position. Returns the INT_SATURATED flag. One call with one
+// set of register saves: the C form of the turn cost about 560 cycles, the
+// C loops about 700; here about 240 and 570.
+extern "C" uint8_t fx_int_update(const int32_t *lin, bangle_t yaw, FxGain *gains, uint8_t still, uint8_t fast)
     __attribute__((naked, used, externally_visible, noinline));
+// Offsets from posGain_ of the members fx_int_update reads (velLo_ follows
+// velHi_).
+static const uint8_t IT_HI_OFFSET = 4, IT_S2_OFFSET = 9, IT_VEL_OFFSET = 10, IT_ACC_OFFSET = 34;
 
 // v = Z+OFF (int32) saturated to int16 into r19:r18 (r21..r18 and r26 used).
 #define IT_SAT16(OFF)                                                           \
@@ -219,7 +239,7 @@ extern "C" uint8_t fx_int_turn(const int32_t *lin, bangle_t yaw, int32_t *acc)
     "std  Y+" #OFF "+2, r27\n\t"                                              \
     "std  Y+" #OFF "+3, r27\n\t"
 
-extern "C" uint8_t fx_int_turn(const int32_t *, bangle_t, int32_t *)
+extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t, uint8_t)
 {
     asm volatile(
         "push r2\n\t"
@@ -228,12 +248,23 @@ extern "C" uint8_t fx_int_turn(const int32_t *, bangle_t, int32_t *)
         "push r5\n\t"
         "push r6\n\t"
         "push r7\n\t"
+        "push r8\n\t"
+        "push r9\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
         "push r16\n\t"
         "push r17\n\t"
         "push r28\n\t"
         "push r29\n\t"
+        "mov  r8, r18\n\t"             // still
+        "mov  r9, r16\n\t"             // fast
         "movw r30, r24\n\t"
         "movw r28, r20\n\t"
+        "adiw r28, %[acc]\n\t"        // Y = accWorld_
         "clr  r16\n\t"
         IT_SAT16(0)
         "movw r2, r18\n\t"             // lx
@@ -293,67 +324,28 @@ extern "C" uint8_t fx_int_turn(const int32_t *, bangle_t, int32_t *)
         "adc  r26, r4\n\t"
         "adc  r27, r5\n\t"
         IT_ROUND_STORE(4)
+        // The axes, when the gains suit them (fast != 0): their registers
+        // from the object (Y back at the gains).
+        "tst  r9\n\t"
+        "brne 50f\n\t"
         "mov  r24, r7\n\t"
-        "clr  r1\n\t"
-        "pop  r29\n\t"
-        "pop  r28\n\t"
-        "pop  r17\n\t"
-        "pop  r16\n\t"
-        "pop  r7\n\t"
-        "pop  r6\n\t"
-        "pop  r5\n\t"
-        "pop  r4\n\t"
-        "pop  r3\n\t"
-        "pop  r2\n\t"
-        "ret\n\t"
-        :
-        : [sat] "n"(INT_SATURATED));
-}
-#undef IT_SAT16
-#undef IT_MULSS
-#undef IT_ROUND_STORE
-
-// The velocity and position steps of all three axes in one assembly loop,
-// for the common gains (velocity shift 9..16, position shift 17..32: every
-// sample period from 0.5 to 60 ms at the usual ranges): the same
-// arithmetic and bits as the C loops in update() (velocity from the two
-// products of the byte-aligned gain, saturating add; then, when the
-// velocity is not zero, fxMulGainShr's rounding product and another
-// saturating add), per axis instead of per loop, with every value in
-// registers: the C form spends about 700 cycles here, mostly moving 32-bit
-// values between registers and the stack around the products.
-//
-// state: vel[3] then pos[3] (int32, contiguous); acc: three counts as int32
-// (accWorld_, in int16 range: the low half of each is read);
-// hi, lo: velHi_, velLo_; m, s2: the position gain's mantissa and shift -
-// 16 (1..16); still: nonzero sets each velocity to zero and leaves the
-// position. Returns INT_SATURATED or 0. Registers: Z state, X acc, r23:r22
-// the count, r21:r20 hi, r19:r18 lo, r17:r16 m, r14 s2, r12 still (the
-// argument registers, read only), r24 flags, r25 scratch, r15 zero, r13
-// the axis count, r2-r5 the product, r6-r9 the velocity or position,
-// r10-r11 a partial product.
-extern "C" uint8_t fx_int_axes(int32_t *state, const int32_t *acc, uint16_t hi, uint16_t lo, uint16_t m,
-                               uint8_t s2, uint8_t still)
-    __attribute__((naked, used, externally_visible, noinline));
-extern "C" uint8_t fx_int_axes(int32_t *, const int32_t *, uint16_t, uint16_t, uint16_t, uint8_t, uint8_t)
-{
-    asm volatile(
-        "push r2\n\t"
-        "push r3\n\t"
-        "push r4\n\t"
-        "push r5\n\t"
-        "push r6\n\t"
-        "push r7\n\t"
-        "push r8\n\t"
-        "push r9\n\t"
-        "push r10\n\t"
-        "push r11\n\t"
-        "push r13\n\t"
-        "push r15\n\t"
-        "movw r30, r24\n\t"
-        "movw r26, r22\n\t"
+        "rjmp 59f\n"
+        "50:\n\t"
+        "sbiw r28, %[acc]\n\t"
+        "ldd  r16, Y+0\n\t"            // m = posGain_.mant
+        "ldd  r17, Y+1\n\t"
+        "ldd  r20, Y+%[hi]\n\t"        // velHi_
+        "ldd  r21, Y+%[hi]+1\n\t"
+        "ldd  r18, Y+%[hi]+2\n\t"      // velLo_
+        "ldd  r19, Y+%[hi]+3\n\t"
+        "ldd  r14, Y+%[s2]\n\t"        // posShift2_
+        "mov  r12, r8\n\t"             // still
+        "movw r30, r28\n\t"
+        "adiw r30, %[vel]\n\t"         // Z = vel_ (then pos_)
+        "movw r26, r28\n\t"
+        "adiw r26, %[acc]\n\t"         // X = accWorld_
         "clr  r15\n\t"
-        "ldi  r24, 0\n\t"
+        "mov  r24, r7\n\t"             // the turn's flags
         "ldi  r25, 3\n\t"
         "mov  r13, r25\n"
         "1:\n\t"
@@ -538,9 +530,16 @@ extern "C" uint8_t fx_int_axes(int32_t *, const int32_t *, uint16_t, uint16_t, u
         "breq 41f\n\t"
         "rjmp 1b\n"
         "41:\n\t"
+        "59:\n\t"
         "clr  r1\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
         "pop  r15\n\t"
+        "pop  r14\n\t"
         "pop  r13\n\t"
+        "pop  r12\n\t"
         "pop  r11\n\t"
         "pop  r10\n\t"
         "pop  r9\n\t"
@@ -553,19 +552,31 @@ extern "C" uint8_t fx_int_axes(int32_t *, const int32_t *, uint16_t, uint16_t, u
         "pop  r2\n\t"
         "ret\n\t"
         :
-        : [sat] "n"(INT_SATURATED));
+        : [sat] "n"(INT_SATURATED), [acc] "n"(IT_ACC_OFFSET),
+          [hi] "n"(IT_HI_OFFSET), [s2] "n"(IT_S2_OFFSET),
+          [vel] "n"(IT_VEL_OFFSET));
 }
+#undef IT_SAT16
+#undef IT_MULSS
+#undef IT_ROUND_STORE
 #endif
 
 uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
 {
 #ifdef __AVR__
-    uint8_t flags = fx_int_turn(lin, yaw, accWorld_);
     static_assert(offsetof(MotionIntegrator, pos_) == offsetof(MotionIntegrator, vel_) + 12,
-                  "fx_int_axes takes vel_ and pos_ as one array");
-    if (velShift1_ >= 8 && velShift1_ <= 15 && posMode_ == POS_SHIFT_SMALL) {
+                  "fx_int_update takes vel_ and pos_ as one array");
+    static_assert(offsetof(MotionIntegrator, accWorld_) - offsetof(MotionIntegrator, posGain_) == IT_ACC_OFFSET &&
+                  offsetof(MotionIntegrator, velHi_) - offsetof(MotionIntegrator, posGain_) == IT_HI_OFFSET &&
+                  offsetof(MotionIntegrator, velLo_) == offsetof(MotionIntegrator, velHi_) + 2 &&
+                  offsetof(MotionIntegrator, posShift2_) - offsetof(MotionIntegrator, posGain_) == IT_S2_OFFSET &&
+                  offsetof(MotionIntegrator, vel_) - offsetof(MotionIntegrator, posGain_) == IT_VEL_OFFSET &&
+                  offsetof(FxGain, mant) == 0,
+                  "fx_int_update reads the members at these offsets from posGain_");
+    const bool fast = velShift1_ >= 8 && velShift1_ <= 15 && posMode_ == POS_SHIFT_SMALL;
+    uint8_t flags = fx_int_update(lin, yaw, &posGain_, still ? 1u : 0u, fast ? 1u : 0u);
+    if (fast) {
         if (still) flags |= INT_ZERO_VELOCITY;
-        flags |= fx_int_axes(vel_, accWorld_, velHi_, velLo_, posGain_.mant, posShift2_, still ? 1u : 0u);
         flags_ = flags;
         return flags;
     }
@@ -592,7 +603,7 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     return steps(still, flags);
 }
 
-// The velocity and position steps in C: the host's form of fx_int_axes and
+// The velocity and position steps in C: the host's form of fx_int_update's and
 // the AVR's for the gains it does not take. Out of line, so that update()'s
 // assembly path needs no stack frame.
 uint8_t MotionIntegrator::steps(bool still, uint8_t flags)
