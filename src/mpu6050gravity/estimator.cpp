@@ -1245,22 +1245,6 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
 #endif
 
 
-AngleEstimator::AngleEstimator()
-    : roll_(0), pitch_(0), yaw_(0), rateMant_(0), rateS2_(0), errS2_(1), rollErrS2_(0), phase_(0), errMant_(0),
-      rejectCounts_(0), stillAccel_(0), rejectSamples_(0), holdSamples_(0), rejectCount_(0), holdCount_(0),
-      stillGyro_(0), stillSamples_(0), stillCount_(0), biasShift_(0), biasAxis_(0), flags_(EST_INITIALISING)
-{
-    rateGain_.mant = 0;
-    rateGain_.shift = 16;
-    errGain_ = rollErrGain_ = rateGain_;
-    for (uint8_t i = 0; i < 3; ++i) {
-        bias_q16_[i] = 0;
-        biasStep_[i].whole = 0;
-        biasStep_[i].frac = 0;
-        biasStep_[i].acc = 0;
-    }
-}
-
 EstStatus AngleEstimator::begin(const EstimatorSettings &s)
 {
     if (s.samplePeriod_us == 0 || s.samplePeriod_us > 256000UL || s.accelLsbPerG == 0 ||

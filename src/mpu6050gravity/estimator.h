@@ -78,7 +78,16 @@ struct EstimatorSettings {
 
 class AngleEstimator {
 public:
-    AngleEstimator();
+    // constexpr: a global estimator (or one inside a global MPU6050Gravity)
+    // is initialised at load time, without constructor code.
+    constexpr AngleEstimator()
+        : rateGain_{0, 16}, errGain_{0, 16}, rollErrGain_{0, 16}, roll_(0), pitch_(0), yaw_(0),
+          rateMant_(0), rateS2_(0), errS2_(1), rollErrS2_(0), phase_(0), errMant_(0),
+          rejectCounts_(0), stillAccel_(0), rejectSamples_(0), holdSamples_(0), rejectCount_(0),
+          holdCount_(0), stillGyro_(0), stillSamples_(0), stillCount_(0), biasShift_(0), biasAxis_(0),
+          flags_(EST_INITIALISING), bias_q16_(), biasStep_()
+    {
+    }
 
     // Convert the settings (a few divisions: set-up only) and reset().
     // Ok, or BadArgument (period 0 or above 256000 us, a scale of 0, tau

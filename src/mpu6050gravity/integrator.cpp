@@ -56,19 +56,6 @@ int32_t divRound1000(int32_t v)
 
 }  // namespace
 
-MotionIntegrator::MotionIntegrator() : flags_(0)
-{
-    velGain_.mant = 0;
-    velGain_.shift = 16;
-    posGain_ = velGain_;
-    velShift1_ = 15;
-    velHi_ = 0;
-    velLo_ = 0;
-    posMode_ = POS_GENERAL;
-    posShift2_ = 0;
-    reset();
-}
-
 IntStatus MotionIntegrator::begin(uint32_t period_us, uint16_t lsbPerG)
 {
     if (period_us == 0 || period_us > 256000UL || lsbPerG == 0) return IntStatus::BadArgument;

@@ -36,7 +36,12 @@ enum class IntStatus : uint8_t {
 
 class MotionIntegrator {
 public:
-    MotionIntegrator();
+    // constexpr: initialised at load time when global (no constructor code).
+    constexpr MotionIntegrator()
+        : velGain_{0, 16}, posGain_{0, 16}, velShift1_(15), velHi_(0), velLo_(0), posMode_(POS_GENERAL),
+          posShift2_(0), vel_(), pos_(), accWorld_(), flags_(0)
+    {
+    }
 
     // samplePeriod_us: 125..256000; accelLsbPerG: counts per g (16384 at
     // +-2 g). Ok or BadArgument. Calls reset().

@@ -13,7 +13,7 @@ namespace {
 // PWR_MGMT_1 (RM 4.28).
 const uint8_t kDeviceReset = 0x80;
 const uint8_t kSleep = 0x40;
-const uint8_t kPwrMgmt1AfterReset = 0x40;   // RM 3: reset value, asleep
+const uint8_t kPwrMgmt1AfterReset = 0x40;   // RM 3: reset value, asleep (also in MPU6050Device())
 // SIGNAL_PATH_RESET (RM 4.26): gyro, accel and temperature paths.
 const uint8_t kSignalPathResetAll = 0x07;
 // USER_CTRL (RM 4.27).
@@ -160,19 +160,6 @@ const char *mpuStatusName(MpuStatus status)
     const uint8_t i = static_cast<uint8_t>(status);
     if (i >= sizeof(kNames) / sizeof(kNames[0])) return kNameUnknown;
     return reinterpret_cast<const char *>(pgm_read_word(&kNames[i]));
-}
-
-MPU6050Device::MPU6050Device()
-    : address_(MPU6050_ADDRESS_AD0_LOW), acceptIds_(0), whoAmI_(0), lastRegValue_(0), ready_(false),
-      lastTwi_(TwiStatus::Ok), accelRange_(MpuAccelRange::G2), gyroRange_(MpuGyroRange::Dps250),
-      dlpf_(0), divider_(0), pwrMgmt1_(kPwrMgmt1AfterReset), fifoFrame_(0),
-      fifoOverflowSeen_(false), pollTimeout_(2000), calibration_(), last_(), intMode_(0),
-      readPending_(false), queueHead_(0), queueCount_(0), asyncError_(TwiStatus::Ok), drdyCount_(0),
-      overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0),
-      queue_()
-{
-    calibration_.accelRange = MpuAccelRange::G2;
-    calibration_.gyroRange = MpuGyroRange::Dps250;
 }
 
 // TwiStatus -> MpuStatus, indexed by the TwiStatus value. A table in flash:

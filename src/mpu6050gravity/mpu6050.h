@@ -160,7 +160,7 @@ struct Mpu6050Config {
     MpuClock clock;
     TwiClock busClock;
     bool internalPullups;
-    Mpu6050Config()
+    constexpr Mpu6050Config()
         : address(MPU6050_ADDRESS_AD0_LOW), acceptIds(0), accelRange(MpuAccelRange::G2),
           gyroRange(MpuGyroRange::Dps250), dlpf(3), sampleRateDivider(9),
           clock(MpuClock::PllGyroX), busClock(TwiClock::Fast400kHz), internalPullups(false) {}
@@ -168,7 +168,18 @@ struct Mpu6050Config {
 
 class MPU6050Device {
 public:
-    MPU6050Device();
+    // constexpr: a global device is initialised at load time (no
+    // constructor code; its bytes come with the program's initialised data).
+    constexpr MPU6050Device()
+        : address_(MPU6050_ADDRESS_AD0_LOW), acceptIds_(0), whoAmI_(0), lastRegValue_(0), ready_(false),
+          lastTwi_(TwiStatus::Ok), accelRange_(MpuAccelRange::G2), gyroRange_(MpuGyroRange::Dps250),
+          dlpf_(0), divider_(0), pwrMgmt1_(0x40 /* RM 3: PWR_MGMT_1 reset value */), fifoFrame_(0),
+          fifoOverflowSeen_(false), pollTimeout_(2000), calibration_(), last_(), intMode_(0),
+          readPending_(false), queueHead_(0), queueCount_(0), asyncError_(TwiStatus::Ok), drdyCount_(0),
+          overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0),
+          queue_()
+    {
+    }
 
     // Start the TWI master and bring the part up (RM 4.28, PS 9):
     // DEVICE_RESET, wait 100 ms, check PWR_MGMT_1 == 0x40, WHO_AM_I,

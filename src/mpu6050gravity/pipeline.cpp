@@ -100,24 +100,6 @@ bool isBusError(MpuStatus st)
 
 }  // namespace
 
-MPU6050Gravity::MPU6050Gravity()
-    : mode_(GcMode::Exact), muFromYaw_(false), fifo_(nullptr), fifoStatus_(MpuStatus::Ok), fifoFramesPerRead_(4),
-      clock_us_(nullptr), haveFeed_(false), lsbPerG_(16384), accelShift_(14), period_us_(1000), processed_(0), t_ms_(0),
-      t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), gap_us_(3000), polledLost_us_(10000),
-      twoPeriods_us_(2000), pendingFlags_(MG_INITIALISING), lastDropped_(0),
-      state_(PipelineState::Idle),
-      haveClock_(false), noiseSeen_(false), noiseCount_(0), errorRun_(0), repeatRun_(0),
-      skipRun_(0), healthCount_(0), lostCalls_(0), skipCalls_(0), restartPending_(false), pendingSeen_(false),
-      yawOffset_(0), droppedBase_(0), lastSample_us_(0), lastSlot_us_(0), lastProbe_us_(0),
-      warmStart_us_(0), fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0)
-{
-    memset(&faults_, 0, sizeof faults_);
-    prev_ = Mpu6050Raw();
-    feedLinear_[0] = feedLinear_[1] = feedLinear_[2] = 0;
-    comp_ = GcResult();
-    result_ = MotionResult();
-}
-
 MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo)
 {
     sensor_ = config.sensor;

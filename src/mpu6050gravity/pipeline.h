@@ -204,7 +204,22 @@ struct PipelineConfig {
 
 class MPU6050Gravity {
 public:
-    MPU6050Gravity();
+    // constexpr: a global MPU6050Gravity is initialised at load time, its
+    // bytes copied with the program's initialised data, instead of by about
+    // a kilobyte of constructor code.
+    constexpr MPU6050Gravity()
+        : sensor_(), mode_(GcMode::Exact), muFromYaw_(false), fifo_(nullptr), fifoStatus_(MpuStatus::Ok),
+          fifoFramesPerRead_(4), clock_us_(nullptr), device_(), estimator_(), integrator_(), comp_(),
+          feedLinear_(), haveFeed_(false), lsbPerG_(16384), accelShift_(14), period_us_(1000),
+          processed_(0), t_ms_(0), t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), gap_us_(3000),
+          polledLost_us_(10000), twoPeriods_us_(2000), pendingFlags_(MG_INITIALISING), lastDropped_(0),
+          result_(), faults_(), state_(PipelineState::Idle), haveClock_(false), noiseSeen_(false),
+          noiseCount_(0), errorRun_(0), repeatRun_(0), skipRun_(0), healthCount_(0), lostCalls_(0),
+          skipCalls_(0), restartPending_(false), pendingSeen_(false), yawOffset_(0), droppedBase_(0),
+          lastSample_us_(0), lastSlot_us_(0), lastProbe_us_(0), warmStart_us_(0), prev_(),
+          fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0)
+    {
+    }
 
     // Bring the sensor up (MPU6050Device::begin), calibrate it at rest (or
     // load the stored calibration), set up the estimator and integrator, and
