@@ -22,7 +22,7 @@ static_assert(offsetof(GcResult, linear) == 12 && offsetof(GcResult, flags) == 2
 // 32768 at x = 1/4 + j/64, j = 0..48 (x in [1/4, 1]). The error grows as
 // h^3 x^-3.5: 3e-5 (relative) at x = 1/4, far less above. Entries 49, 50
 // are only read for x = 1 exactly, with weight 0.
-extern "C" __attribute__((used, externally_visible)) const uint16_t gc_rsqrt_quad[51] FX_FLASH = {
+extern "C" __attribute__((used, externally_visible)) const uint16_t gc_rsqrt_quad[51] FX_OWN_FLASH("gc_rsqrt_quad") = {
     32768, 30811, 29020, 27372, 25849, 24437, 23121, 21893, 20742, 19661, 18643, 17682,
     16773, 15911, 15093, 14314, 13573, 12865, 12189, 11542, 10923, 10328, 9757, 9209,
     8681, 8172, 7682, 7209, 6752, 6310, 5883, 5470, 5069, 4681, 4305, 3940,
@@ -369,7 +369,7 @@ static inline uint8_t computePaper(GcMatrix &mat, bangle_t alpha, bangle_t beta,
 
 // fx_gc_pm_body: the paper matrix without register saves (r2..r17, Y are
 // clobbered; Y = mat on return), for gcComputeMatrix and fx_gc_paper.
-extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc_pm_body()
+extern "C" __attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fx_gc_pm_body") void fx_gc_pm_body()
 {
     __asm__ volatile(
         "movw r28, r24\n\t"            // Y = mat
@@ -702,7 +702,7 @@ uint8_t gcComputeMatrixMu0(GcMatrix &mat, bangle_t alpha, bangle_t beta)
 // one table row per element, read in a loop (smaller than nine calls).
 // Row k: factor indices i | j << 4, then the sign bits that count (bit 0..3:
 // sa, ca, sb, cb negative) | 0x10 to invert.
-extern "C" __attribute__((used, externally_visible)) const uint8_t gc_exact_elements[9][2] FX_FLASH = {
+extern "C" __attribute__((used, externally_visible)) const uint8_t gc_exact_elements[9][2] FX_OWN_FLASH("gc_exact_elements") = {
     {0x43, 0x08}, {0x02, 0x15}, {0x12, 0x16},   // cb, -sb sa, -sb ca
     {0x55, 0x00}, {0x41, 0x02}, {0x40, 0x11},   // 0, ca, -sa
     {0x42, 0x04}, {0x30, 0x09}, {0x31, 0x0A},   // sb, cb sa, cb ca
@@ -752,7 +752,7 @@ uint8_t gcComputeMatrix(GcMatrix &mat, GcMode mode, bangle_t alpha, bangle_t bet
 // addresses 0..31: f[i] is at address 2 + 2 i), one table row of
 // gc_exact_elements per element. ABI: &mat r25:r24, alpha r23:r22, beta
 // r21:r20; returns 0.
-extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc_em_body()
+extern "C" __attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fx_gc_em_body") void fx_gc_em_body()
 {
     __asm__ volatile(
         "movw r28, r24\n\t"            // Y = mat
@@ -897,7 +897,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
 // gcComputeMatrix: the register saves (r2..r17, Y) for both bodies, and a
 // branch on mode with the arguments moved into place (mat r25:r24, alpha
 // r23:r22, beta r21:r20, mu r19:r18).
-__attribute__((naked, used, externally_visible, noinline)) uint8_t gcComputeMatrix(GcMatrix &, GcMode, bangle_t, bangle_t, bangle_t)
+__attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("gcComputeMatrix") uint8_t gcComputeMatrix(GcMatrix &, GcMode, bangle_t, bangle_t, bangle_t)
 {
     __asm__ volatile(
         "push r2\n\t"
@@ -1013,7 +1013,7 @@ __attribute__((naked, used, externally_visible, noinline)) uint8_t gcComputeMatr
 
 // fx_gc_apply_body: gcApply without its register saves (r6..r17 are
 // clobbered), for gcApply and fx_gc_paper. Same registers as gcApply.
-extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc_apply_body()
+extern "C" __attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fx_gc_apply_body") void fx_gc_apply_body()
 {
     __asm__ volatile(
         "movw r30, r24\n\t"            // Z = mat.m
@@ -1067,7 +1067,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_gc
         "ret\n\t");
 }
 
-__attribute__((naked, used, externally_visible, noinline)) void gcApply(const GcMatrix &, int16_t,
+__attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("gcApply") void gcApply(const GcMatrix &, int16_t,
                                                                        int16_t, int16_t, GcVector &)
 {
     __asm__ volatile(
@@ -1208,14 +1208,12 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear)
 // subroutine (gc_rot): (y, w) from (fy, fz) by alpha, then (x, z) from
 // (fx, w) by beta. *out holds the work (no stack frame): sa, ca at bytes
 // 0..3, sb, cb at 8..11, f at 12..17, each read before it is overwritten.
-extern "C" uint8_t fx_gc_exact(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
-                               bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG);
-
 // Naked: the body below is the whole function (its own prologue,
 // epilogue and ret); a real C++ definition, so that the symbol is
 // visible to the linker under LTO too (symbols defined in top-level
 // assembly are not).
-extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t fx_gc_exact(GcResult &, GcMode, int16_t, int16_t, int16_t, bangle_t, bangle_t, bangle_t, int16_t)
+// (gcCompensateExact: its symbol is fx_gc_exact, compensation.h.)
+__attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fx_gc_exact") uint8_t gcCompensateExact(GcResult &, GcMode, int16_t, int16_t, int16_t, bangle_t, bangle_t, bangle_t, int16_t)
 {
     __asm__ volatile(
         "push r10\n\t"
@@ -1442,10 +1440,10 @@ static inline uint8_t finish(GcResult &out, int16_t lsbPerG, uint8_t flags)
 // before it is overwritten; linear then overwrites the rest.
 static_assert(sizeof(GcMatrix) <= offsetof(GcResult, flags),
               "fx_gc_paper builds the matrix in the GcResult before out->flags");
-__attribute__((naked, used, externally_visible, noinline)) uint8_t compensatePaperAsm(
+__attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fx_gc_paper") uint8_t compensatePaperAsm(
     GcResult &, GcMode, int16_t, int16_t, int16_t, bangle_t, bangle_t, bangle_t, int16_t)
     __asm__("fx_gc_paper");
-__attribute__((naked, used, externally_visible, noinline)) uint8_t compensatePaperAsm(
+__attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fx_gc_paper") uint8_t compensatePaperAsm(
     GcResult &, GcMode, int16_t, int16_t, int16_t, bangle_t, bangle_t, bangle_t, int16_t)
 {
     __asm__ volatile(
@@ -1571,7 +1569,7 @@ static uint8_t compensatePaper(GcResult &out, GcMode mode, int16_t ax, int16_t a
 // epilogue and ret); a real C++ definition, so that the symbol is
 // visible to the linker under LTO too (symbols defined in top-level
 // assembly are not).
-__attribute__((naked, used, externally_visible, noinline)) uint8_t gcCompensate(GcResult &, GcMode, int16_t, int16_t, int16_t, bangle_t, bangle_t, bangle_t, int16_t)
+__attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("gcCompensate") uint8_t gcCompensate(GcResult &, GcMode, int16_t, int16_t, int16_t, bangle_t, bangle_t, bangle_t, int16_t)
 {
     __asm__ volatile(
         "cpi  r22, 1\n\t"   // GcMode::Exact
@@ -1580,14 +1578,19 @@ __attribute__((naked, used, externally_visible, noinline)) uint8_t gcCompensate(
         "1:\n\t"
         "jmp  fx_gc_paper\n\t");
 }
+
 #else
+uint8_t gcCompensateExact(GcResult &out, GcMode, int16_t ax, int16_t ay, int16_t az, bangle_t alpha,
+                          bangle_t beta, bangle_t, int16_t lsbPerG)
+{
+    levelExact(out.sum, ax, ay, az, alpha, beta);
+    return finish(out, lsbPerG, 0);
+}
+
 uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                      bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
 {
-    if (mode == GcMode::Exact) {
-        levelExact(out.sum, ax, ay, az, alpha, beta);
-        return finish(out, lsbPerG, 0);
-    }
+    if (mode == GcMode::Exact) return gcCompensateExact(out, mode, ax, ay, az, alpha, beta, mu, lsbPerG);
     return compensatePaper(out, mode, ax, ay, az, alpha, beta, mu, lsbPerG);
 }
 #endif
@@ -1604,7 +1607,7 @@ uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t
 // epilogue and ret); a real C++ definition, so that the symbol is
 // visible to the linker under LTO too (symbols defined in top-level
 // assembly are not).
-__attribute__((naked, used, externally_visible, noinline)) uint8_t gcLinearBody(int16_t, int16_t, int16_t, bangle_t, bangle_t, int16_t, GcVector &)
+__attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("gcLinearBody") uint8_t gcLinearBody(int16_t, int16_t, int16_t, bangle_t, bangle_t, int16_t, GcVector &)
 {
     __asm__ volatile(
         "push r2\n\t"

@@ -153,6 +153,19 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear);
 uint8_t gcCompensate(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
                      bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG);
 
+// Exact mode alone: gcCompensate(out, GcMode::Exact, ...) bit for bit,
+// whatever mode and mu say (neither is read). A caller that never asks for
+// Paper mode calls this instead of gcCompensate and so links without the
+// paper model's code (about 2 KB of flash). gcCompensate's arguments:
+// on the AVR it is the Exact-mode assembly itself (fx_gc_exact), which
+// gcCompensate reaches by a jump with every argument in its register.
+uint8_t gcCompensateExact(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
+                          bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG)
+#ifdef __AVR__
+    __asm__("fx_gc_exact")
+#endif
+    ;
+
 // Exact mode in sensor axes: linear_body = f - g (-sin pitch,
 // sin roll cos pitch, cos roll cos pitch) with roll = alpha, pitch = -beta,
 // i.e. f - g (sin beta, sin alpha cos beta, cos alpha cos beta). Counts.

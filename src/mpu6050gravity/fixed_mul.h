@@ -28,11 +28,24 @@
 #define FX_FLASH
 #endif
 
+// A naked assembly routine (FX_OWN_TEXT) or a flash table (FX_OWN_FLASH) in
+// a section of its own: `used` keeps each one through LTO, which would
+// otherwise put them all in one section; in its own, the linker
+// (--gc-sections) drops one that nothing calls or reads (e.g. the paper
+// model in a sketch that only uses Exact mode).
+#ifdef __AVR__
+#define FX_OWN_TEXT(name) __attribute__((section(".text." name)))
+#define FX_OWN_FLASH(name) __attribute__((section(".progmem.data." name)))
+#else
+#define FX_OWN_TEXT(name)
+#define FX_OWN_FLASH(name)
+#endif
+
 // The tables of fixed_point.cpp (see there), in flash on the AVR: the
 // quarter-wave sin table (130 entries) and the 1/sqrt start table (25).
 // Plain names (C linkage): assembly code reads them too.
-extern "C" const uint16_t fx_sin_table[130] FX_FLASH;
-extern "C" const uint16_t fx_rsqrt_table[25] FX_FLASH;
+extern "C" const uint16_t fx_sin_table[130] FX_OWN_FLASH("fx_sin_table");
+extern "C" const uint16_t fx_rsqrt_table[25] FX_OWN_FLASH("fx_rsqrt_table");
 
 // Entries k and k + 1 of a table, entry k in the low half: one 4-byte
 // LPM Z+ run on the AVR (little-endian).

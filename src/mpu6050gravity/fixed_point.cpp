@@ -26,7 +26,7 @@
 // the table by its symbol, which link-time optimisation (the Arduino IDE
 // builds with -flto) cannot see, so without them LTO drops or renames it
 // and the link fails with "undefined reference to fx_sin_table".
-extern "C" __attribute__((used, externally_visible)) const uint16_t fx_sin_table[130] PROGMEM = {
+extern "C" __attribute__((used, externally_visible)) const uint16_t fx_sin_table[130] FX_OWN_FLASH("fx_sin_table") = {
     0, 402, 804, 1206, 1608, 2009, 2411, 2811, 3212, 3612, 4011, 4410,
     4808, 5206, 5602, 5998, 6393, 6787, 7180, 7571, 7962, 8352, 8740, 9127,
     9512, 9896, 10279, 10660, 11039, 11417, 11793, 12167, 12540, 12910, 13279, 13646,
@@ -48,7 +48,7 @@ extern "C" __attribute__((used, externally_visible)) const uint16_t fx_sin_table
 // 1.5 * (1.5e-3)^2 = 3.4e-6. Read by fxRsqrt (fixed_scalar.cpp; declared
 // in fixed_mul.h); the compensation's column normalisation has its own
 // table (gc_rsqrt_quad, compensation.cpp) and does not use this one.
-extern "C" __attribute__((used, externally_visible)) const uint16_t fx_rsqrt_table[25] PROGMEM = {
+extern "C" __attribute__((used, externally_visible)) const uint16_t fx_rsqrt_table[25] FX_OWN_FLASH("fx_rsqrt_table") = {
     32767, 29020, 25849, 23121, 20742, 18643, 16773, 15093, 13573, 12189, 10923, 9757,
     8681, 7682, 6752, 5883, 5069, 4305, 3585, 2905, 2262, 1653, 1075, 524,
     0,
@@ -100,7 +100,7 @@ extern "C" __attribute__((used, externally_visible)) const uint16_t fx_rsqrt_tab
 // cos < 0 when bits 7 and 6 differ). Clobbers r0, r18..r27, r30, r31 only
 // (no register saves: about 90 cycles with the call); r1 is zero on return.
 // Not callable from C.
-extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_sincos_r()
+extern "C" __attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fx_sincos_r") void fx_sincos_r()
 {
     __asm__ volatile(
         "mov  r19, r25\n\t"        // quadrant q in bits 7..6
@@ -132,7 +132,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) void fx_si
 // epilogue and ret); a real C++ definition, so that the symbol is
 // visible to the linker under LTO too (symbols defined in top-level
 // assembly are not).
-__attribute__((naked, used, externally_visible, noinline)) uint8_t fxSinCosMag(bangle_t, uint16_t &, uint16_t &)
+__attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fxSinCosMag") uint8_t fxSinCosMag(bangle_t, uint16_t &, uint16_t &)
 {
     __asm__ volatile(
         "push r28\n\t"

@@ -100,10 +100,19 @@ bool isBusError(MpuStatus st)
 
 }  // namespace
 
-MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo)
+MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo, PaperSetup paper)
 {
     sensor_ = config.sensor;
-    mode_ = config.mode;
+    // Paper mode (any mode but Exact, as gcCompensate reads it) through the
+    // hook; without one (begin()) it is not linked: Exact it is, the
+    // default configuration's mode anyway.
+    compensate_ = &gcCompensateExact;
+    linearBody_ = nullptr;
+    mode_ = GcMode::Exact;
+    if (paper && config.mode != GcMode::Exact) {
+        mode_ = config.mode;
+        paper(*this);
+    }
     muFromYaw_ = config.muFromYaw;
     fifo_ = config.useFifo ? fifo : nullptr;
     fifoFramesPerRead_ = config.fifoFramesPerRead;
@@ -598,6 +607,12 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
     return true;
 }
 
+void MPU6050Gravity::paperSetup(MPU6050Gravity &self)
+{
+    self.compensate_ = &gcCompensate;
+    self.linearBody_ = &gcLinearBody;
+}
+
 void MPU6050Gravity::processSample(const Mpu6050Raw &raw)
 {
     ++processed_;
@@ -621,9 +636,11 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     const bangle_t yaw = (bangle_t)(estimator_.yaw() + yawOffset_);
     const bangle_t mu = muFromYaw_ ? yaw : (bangle_t)0;
     // One call: it takes the mu = 0 path of the paper's model and the
-    // two-rotation form of the exact levelling by itself.
-    const uint8_t gf = gcCompensate(comp_, mode_, acc[0], acc[1], acc[2], alpha, beta, mu,
-                                    (int16_t)lsbPerG_);
+    // two-rotation form of the exact levelling by itself. Through a pointer
+    // (gcCompensateExact unless Paper mode was asked for), so that a sketch
+    // that never asks for Paper mode does not link the paper model.
+    const uint8_t gf = compensate_(comp_, mode_, acc[0], acc[1], acc[2], alpha, beta, mu,
+                                   (int16_t)lsbPerG_);
     if (gf & GC_CLAMPED) flags |= MG_CLAMPED;
     if (gf & (GC_SATURATED | GC_BAD_SCALE)) flags |= MG_SATURATED;
 
@@ -639,7 +656,7 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
         feedLinear_[2] = comp_.linear.z;
     } else {
         GcVector body;
-        gcLinearBody(acc[0], acc[1], acc[2], alpha, beta, (int16_t)lsbPerG_, body);
+        linearBody_(acc[0], acc[1], acc[2], alpha, beta, (int16_t)lsbPerG_, body);
         feedLinear_[0] = body.x;
         feedLinear_[1] = body.y;
         feedLinear_[2] = body.z;

@@ -208,7 +208,8 @@ public:
     // bytes copied with the program's initialised data, instead of by about
     // a kilobyte of constructor code.
     constexpr MPU6050Gravity()
-        : sensor_(), mode_(GcMode::Exact), muFromYaw_(false), fifo_(nullptr), fifoStatus_(MpuStatus::Ok),
+        : sensor_(), mode_(GcMode::Exact), muFromYaw_(false), fifo_(nullptr),
+          compensate_(&gcCompensateExact), linearBody_(nullptr), fifoStatus_(MpuStatus::Ok),
           fifoFramesPerRead_(4), clock_us_(nullptr), device_(), estimator_(), integrator_(), comp_(),
           feedLinear_(), haveFeed_(false), lsbPerG_(16384), accelShift_(14), period_us_(1000),
           processed_(0), t_ms_(0), t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), gap_us_(3000),
@@ -229,10 +230,14 @@ public:
     // BadArgument when an estimator setting is out of range.
     //
     // begin() takes the defaults and links only what they use: not the
-    // FIFO mode's code (about 1.4 KB of flash), which begin(config) brings
-    // in for config.useFifo.
-    MpuStatus begin() { return beginWith(PipelineConfig(), nullptr); }
-    MpuStatus begin(const PipelineConfig &config) { return beginWith(config, &MPU6050Gravity::fifoHook); }
+    // FIFO mode's code (about 1.4 KB of flash) nor the paper model's
+    // (GcMode::Paper, about 2.3 KB), which begin(config) brings in for
+    // config.useFifo and config.mode.
+    MpuStatus begin() { return beginWith(PipelineConfig(), nullptr, nullptr); }
+    MpuStatus begin(const PipelineConfig &config)
+    {
+        return beginWith(config, &MPU6050Gravity::fifoHook, &MPU6050Gravity::paperSetup);
+    }
 
     // Process the newest sample if one has arrived: true when result() is
     // new: a sample was processed, or (with a clock) no sample arrived for a
@@ -310,7 +315,16 @@ private:
     enum FifoOp : uint8_t { FifoStart = 0, FifoStep = 1 };
     typedef bool (*FifoHook)(MPU6050Gravity &self, FifoOp op, uint32_t now);
     static bool fifoHook(MPU6050Gravity &self, FifoOp op, uint32_t now);
-    MpuStatus beginWith(const PipelineConfig &config, FifoHook fifo);
+    // Paper mode, reached only through the hook begin(config) passes: it
+    // sets compensate_ to gcCompensate and linearBody_ to gcLinearBody (the
+    // estimator's feed in Paper mode).
+    typedef uint8_t (*Compensate)(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
+                                  bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG);
+    typedef uint8_t (*LinearBody)(int16_t ax, int16_t ay, int16_t az, bangle_t alpha, bangle_t beta,
+                                  int16_t lsbPerG, GcVector &out);
+    typedef void (*PaperSetup)(MPU6050Gravity &self);
+    static void paperSetup(MPU6050Gravity &self);
+    MpuStatus beginWith(const PipelineConfig &config, FifoHook fifo, PaperSetup paper);
     MpuStatus startSampling();
     MpuStatus fifoStart();
     bool fifoUpdate(uint32_t now);
@@ -322,6 +336,8 @@ private:
     GcMode mode_;
     bool muFromYaw_;
     FifoHook fifo_;           // nullptr: AutoRead mode
+    Compensate compensate_;   // gcCompensateExact; gcCompensate in Paper mode
+    LinearBody linearBody_;   // Paper mode only
     MpuStatus fifoStatus_;    // what the last FifoStart returned
     uint8_t fifoFramesPerRead_;
     uint32_t (*clock_us_)();

@@ -9,7 +9,7 @@
 // compensation in both modes with angles over the full circle (so clamping
 // and flags are covered), and sin/cos, 1/sqrt and atan2 directly; the
 // matrix path (gcComputeMatrix + gcApply, which gcCompensate does not take
-// in Exact mode), gcLinearBody, the projections and every sin/cos entry
+// in Exact mode), gcCompensateExact, gcLinearBody, the projections and every sin/cos entry
 // point; last, gcApply on the extreme matrices (every element +-1.0) with
 // extreme inputs, where the assembly accumulator must carry 17 bits.
 #include <stdint.h>
@@ -86,6 +86,12 @@ int main()
         const int16_t g = (int16_t)(2048 << (i & 3));
         gcCompensate(r, (i & 1) ? GcMode::Exact : GcMode::Paper, ax, ay, az, a, b, m, g);
         result((i & 1) ? 'E' : 'P', i, r);
+        if (i & 1) {
+            // The Exact-only entry point (line 'X'): the same bits as 'E'.
+            GcResult x;
+            gcCompensateExact(x, GcMode::Paper, ax, ay, az, a, b, m, g);   // mode, mu not read
+            result('X', i, x);
+        }
         q15l_t s, c;
         fxSinCosQ15(a, s, c);
         int8_t sh;

@@ -211,7 +211,7 @@ int main()
     {
         Rng rng(4242);
         double worst = 0, worstBody = 0, worstMatrix = 0, worstPaths = 0;
-        int flagged = 0;
+        int flagged = 0, exactEntryDiffers = 0;
         char where[160] = "";
         for (int i = 0; i < 20000; ++i) {
             const int16_t ax = rng.i16(), ay = rng.i16(), az = rng.i16();
@@ -220,6 +220,15 @@ int main()
             const bangle_t beta = (bangle_t)(-pitch);
             GcResult res;
             flagged |= gcCompensate(res, GcMode::Exact, ax, ay, az, roll, beta, rng.i16(), 16384);
+            // The Exact-only entry point: the same bits.
+            GcResult only;
+            const uint8_t onlyFlags =
+                gcCompensateExact(only, GcMode::Paper, ax, ay, az, roll, beta, 1234, 16384);   // mode, mu not read
+            if (onlyFlags != res.flags || only.flags != res.flags || only.sum.x != res.sum.x ||
+                only.sum.y != res.sum.y || only.sum.z != res.sum.z || only.linear.x != res.linear.x ||
+                only.linear.y != res.linear.y || only.linear.z != res.linear.z) {
+                ++exactEntryDiffers;
+            }
             double ref[3];
             exactRef(ax, ay, az, bangleRad(roll), bangleRad(pitch), ref);
             const double e = maxErr(res.sum, ref);
@@ -258,6 +267,8 @@ int main()
         check("random_exact_paths_within_2_counts", worstPaths <= 2.0,
               "gcComputeMatrix + gcApply and gcCompensate differ by up to %.0f counts", worstPaths);
         check("random_exact_never_flagged", flagged == 0, "flags 0x%02x", flagged);
+        check("random_exact_entry_equals_gcCompensate", exactEntryDiffers == 0,
+              "%d of 20000 results differ", exactEntryDiffers);
         check("random_linear_body_vs_reference", worstBody <= 2.0, "worst %.3f counts (limit 2)", worstBody);
     }
 

@@ -39,6 +39,12 @@ def main():
           and n_ext == 12,
           "%d random compensations, %d fixed-point rows, %d vector rows, %d matrix-path rows, "
           "%d extreme-matrix rows" % (n_rand, n_fx, n_vec, n_mat, n_ext))
+    # gcCompensateExact ('X') against gcCompensate in Exact mode ('E'), on the AVR.
+    ex = dict((l.split()[1], l.split()[1:]) for l in avr_lines if l[:2] == "E ")
+    xs = [l.split()[1:] for l in avr_lines if l[:2] == "X "]
+    diff = [x for x in xs if ex.get(x[0]) != x]
+    check("exact_entry_equals_gcCompensate", len(xs) >= 5000 and not diff,
+          "%d rows, %d differ: %s" % (len(xs), len(diff), diff[:2]))
     first = next((i for i, (a, b) in enumerate(zip(avr_lines, host_lines)) if a != b), None)
     why = "identical"
     if first is not None:
