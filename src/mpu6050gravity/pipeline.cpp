@@ -2,6 +2,7 @@
 #include "pipeline.h"
 
 #include <avr/interrupt.h>
+#include <avr/pgmspace.h>
 #include <string.h>
 
 // Arduino's micros() (wiring.c, always linked in a sketch: its init() lives
@@ -49,15 +50,14 @@ uint16_t lsbPerG(MpuAccelRange r)
     return (uint16_t)(16384u >> ((uint8_t)r >> 3));
 }
 
+// GYRO_CONFIG.FS_SEL: 131, 65.5, 32.8, 16.4 LSB per deg/s (PS 6.1), x10.
+// A table in flash indexed by FS_SEL: a switch on the range's bit patterns
+// (0x00, 0x08, 0x10, 0x18) became a 17-entry lookup table in RAM.
+const uint16_t kGyroLsbX10[4] PROGMEM = {1310, 655, 328, 164};
+
 uint16_t gyroLsbX10(MpuGyroRange r)
 {
-    // GYRO_CONFIG.FS_SEL: 131, 65.5, 32.8, 16.4 LSB per deg/s (PS 6.1).
-    switch (r) {
-    case MpuGyroRange::Dps250: return 1310;
-    case MpuGyroRange::Dps500: return 655;
-    case MpuGyroRange::Dps1000: return 328;
-    default: return 164;
-    }
+    return pgm_read_word(&kGyroLsbX10[((uint8_t)r >> 3) & 3u]);
 }
 
 // High 32 bits of a * b from four 16 x 16 products (the MUL instruction:
@@ -102,6 +102,15 @@ bool isBusError(MpuStatus st)
 
 MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo, PaperSetup paper)
 {
+    // The settings used after the first call, read before it: for begin()
+    // the compiler then still knows them (the defaults) and leaves out what
+    // they rule out (the EEPROM load, the FIFO checks); after a call it
+    // would have to read them again.
+    const bool useStored = config.useStoredCalibration;
+    const uint16_t eepromAddress = config.eepromAddress;
+    const uint16_t calibrationSamples = config.calibrationSamples;
+    const bool calibrateAccel = config.calibrateAccel;
+    EstimatorSettings es = config.estimator;
     sensor_ = config.sensor;
     // Paper mode (any mode but Exact, as gcCompensate reads it) through the
     // hook; without one (begin()) it is not linked: Exact it is, the
@@ -138,13 +147,13 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
 
     Mpu6050Calibration cal;
     bool haveCal = false;
-    if (config.useStoredCalibration && loadCalibration(config.eepromAddress) == StoreStatus::Ok) {
+    if (useStored && loadCalibration(eepromAddress) == StoreStatus::Ok) {
         haveCal = true;
     }
-    if (!haveCal && config.calibrationSamples) {
-        st = device_.calibrate(config.calibrationSamples, cal, MpuAxis::ZPlus);
+    if (!haveCal && calibrationSamples) {
+        st = device_.calibrate(calibrationSamples, cal, MpuAxis::ZPlus);
         if (st != MpuStatus::Ok) return st;
-        if (!config.calibrateAccel) {
+        if (!calibrateAccel) {
             cal.accelOffset[0] = cal.accelOffset[1] = cal.accelOffset[2] = 0;
             device_.setCalibration(cal);
         }
@@ -160,7 +169,6 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     gap_us_ = (uint32_t)kGapPeriods * period_us_;
     polledLost_us_ = (uint32_t)kPolledLostPeriods * period_us_;
     twoPeriods_us_ = 2u * period_us_;
-    EstimatorSettings es = config.estimator;
     es.samplePeriod_us = period_us_;
     es.accelLsbPerG = lsbPerG_;
     es.gyroLsbPerDps_x10 = gyroLsbX10(device_.gyroRange());
