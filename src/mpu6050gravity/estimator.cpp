@@ -1274,18 +1274,22 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
         err.shift < 20) {
         return EstStatus::BadArgument;
     }
-    rateGain_ = rate;
     // Twice k: roll and pitch are corrected on alternate samples (update()).
+    const uint8_t errShift = (uint8_t)(err.shift - 1);
+    const uint8_t rollErrShift = (uint8_t)(err.shift - 5);   // the roll error is in Q10
+#ifndef __AVR__
+    rateGain_ = rate;
     errGain_ = err;
-    errGain_.shift = (uint8_t)(err.shift - 1);
+    errGain_.shift = errShift;
     rollErrGain_ = err;
-    rollErrGain_.shift = (uint8_t)(err.shift - 5);   // the roll error is in Q10
+    rollErrGain_.shift = rollErrShift;
+#endif
     // The assembly step's gains (estimator.h): err.shift >= 20 makes the
     // tilt-error shifts at least 19 and 15; the rate shift is 1..62.
     rateMant_ = rate.mant;
     errMant_ = err.mant;
-    errS2_ = (uint8_t)(errGain_.shift - 16);
-    rollErrS2_ = (uint8_t)(rollErrGain_.shift - 16);
+    errS2_ = (uint8_t)(errShift - 16);
+    rollErrS2_ = (uint8_t)(rollErrShift - 16);
     rateS2_ = (uint8_t)(rate.shift - 16);   // 0 or "negative" (0xF1..0xFF): the wide form
 
     const uint32_t perMs = s.samplePeriod_us;   // samples = ms * 1000 / T

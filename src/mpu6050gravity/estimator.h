@@ -81,7 +81,11 @@ public:
     // constexpr: a global estimator (or one inside a global MPU6050Gravity)
     // is initialised at load time, without constructor code.
     constexpr AngleEstimator()
-        : rateGain_{0, 16}, errGain_{0, 16}, rollErrGain_{0, 16}, roll_(0), pitch_(0), yaw_(0),
+        :
+#ifndef __AVR__
+          rateGain_{0, 16}, errGain_{0, 16}, rollErrGain_{0, 16},
+#endif
+          roll_(0), pitch_(0), yaw_(0),
           rateMant_(0), rateS2_(0), errS2_(1), rollErrS2_(0), phase_(0), errMant_(0),
           rejectCounts_(0), stillAccel_(0), rejectSamples_(0), holdSamples_(0), rejectCount_(0),
           holdCount_(0), stillGyro_(0), stillSamples_(0), stillCount_(0), biasShift_(0), biasAxis_(0),
@@ -142,10 +146,13 @@ private:
     uint8_t updateC(const int16_t a[3], const int16_t g[3], const int32_t *lin) __attribute__((noinline));
     uint8_t initStep(const int16_t a[3]) __attribute__((noinline));
 
-    // Settings, converted (set-up and the C form of the step).
+    // Settings, converted, for the C form of the step (the host's; the
+    // assembly's own forms of them follow: no RAM for these on the AVR).
+#ifndef __AVR__
     FxGain rateGain_;        // Q10 counts per sample -> binary-angle-32 units
     FxGain errGain_;         // 2k, k = T / (tau + T), from a Q14-count tilt error
     FxGain rollErrGain_;     // the same for a Q10-count error
+#endif
 
     // Everything update() reads per sample, in this order: the assembly
     // step of estimator.cpp reaches it through one pointer (&roll_) at

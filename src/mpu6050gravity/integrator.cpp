@@ -395,6 +395,13 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     if (still) {
         for (uint8_t i = 0; i < 3; ++i) vel_[i] = 0;
         flags |= INT_ZERO_VELOCITY;
+#ifndef __AVR__
+        // (On the AVR fx_int_axes above takes these gains whenever the
+        // position gain has the small-shift form: every sample period of
+        // 15 us and up, so every MPU-6050 rate. What is left (a shorter
+        // period from a caller of its own, or the zero gains before
+        // begin()) takes velStep(), which gives the same bits as this form:
+        // left out there, about 250 bytes of flash.)
     } else if (velShift1_ >= 8 && velShift1_ <= 15) {
         // Gain shift 9..16 (0.5 to 64 um/s per count: 1 and 2 ms at +-2 g
         // and the usual rates): with M = mant 2^(16 - shift) = velHi_ 2^16 +
@@ -406,6 +413,7 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
             const int32_t dv = fxMulSU(acc[i], hi) + ((fxMulSU(acc[i], lo) + 32768L) >> 16);
             vel_[i] = addSat(vel_[i], dv, flags);
         }
+#endif
     } else {
         for (uint8_t i = 0; i < 3; ++i) vel_[i] = addSat(vel_[i], velStep(acc[i]), flags);
     }
