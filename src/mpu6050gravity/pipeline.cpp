@@ -3,6 +3,7 @@
 
 #include <avr/interrupt.h>
 #include <avr/pgmspace.h>
+#include <stddef.h>
 #include <string.h>
 
 // Arduino's micros() (wiring.c, always linked in a sketch: its init() lives
@@ -351,35 +352,30 @@ bool MPU6050Gravity::update()
         if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
         now = lastSample_us_;   // restored: tryRestore() took the time after its bus traffic
     }
+    Mpu6050Raw s;
     if (fifo_) {
         if (fifo_(*this, FifoStep, now)) return true;
         if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
-        if (!haveClock_) return false;
-        if (state_ == PipelineState::Polled) {
-            if (now - lastSample_us_ >= polledLost_us_) enterLost(now);
-        } else if (now - lastSample_us_ >= gap_us_ &&
-                   now - lastProbe_us_ >= period_us_) {
-            probe(now);
+    } else {
+        const MpuStatus st = device_.pollSample(s);
+        if (st == MpuStatus::Ok) {
+            if (state_ == PipelineState::Polled) state_ = PipelineState::Running;   // the pulse is back
+            return takeSample(s, now, false);
         }
-        return heldResult(now, state_ == PipelineState::Lost ? MG_SENSOR_ERROR : 0);
+        if (st != MpuStatus::NoData) {
+            if (st == MpuStatus::Timeout) ++faults_.timeouts;
+            busError(now);
+            return heldResult(now, MG_SENSOR_ERROR);
+        }
     }
-    Mpu6050Raw s;
-    const MpuStatus st = device_.pollSample(s);
-    if (st == MpuStatus::Ok) {
-        if (state_ == PipelineState::Polled) state_ = PipelineState::Running;   // the pulse is back
-        return takeSample(s, now, false);
-    }
-    if (st != MpuStatus::NoData) {
-        if (st == MpuStatus::Timeout) ++faults_.timeouts;
-        busError(now);
-        return heldResult(now, MG_SENSOR_ERROR);
-    }
+    // Nothing new: the time-based rules, the same in both modes but for the
+    // INT_STATUS poll (FIFO mode polls FIFO_COUNT in fifoUpdate() instead).
     if (!haveClock_) return false;
     const uint32_t quiet = now - lastSample_us_;
     if (state_ == PipelineState::Polled) {
         if (quiet >= polledLost_us_) {
             enterLost(now);
-        } else if (!device_.readPending() && now - lastProbe_us_ >= period_us_ / 4u) {
+        } else if (!fifo_ && !device_.readPending() && now - lastProbe_us_ >= period_us_ / 4u) {
             lastProbe_us_ = now;
             const MpuStatus ps = device_.readSampleIfReady(s);
             if (ps == MpuStatus::Ok) {
@@ -698,18 +694,34 @@ const MotionResult &MPU6050Gravity::result()
     // No division (about 650 cycles each): lsbPerG is 2^(14 - AFS_SEL)
     // (PS 6.2), mm from um by a multiply-shift.
     const uint8_t sh = accelShift_;
-    r.xSum_mg = countsToMg(comp_.sum.x, sh);
-    r.ySum_mg = countsToMg(comp_.sum.y, sh);
-    r.zSum_mg = countsToMg(comp_.sum.z, sh);
-    r.linX_mg = countsToMg(integrator_.accelWorld(0), sh);
-    r.linY_mg = countsToMg(integrator_.accelWorld(1), sh);
-    r.linZ_mg = countsToMg(integrator_.accelWorld(2), sh);
-    r.velX_mm_s = umToMm(integrator_.velocity_um_s(0));
-    r.velY_mm_s = umToMm(integrator_.velocity_um_s(1));
-    r.velZ_mm_s = umToMm(integrator_.velocity_um_s(2));
-    r.posX_mm = umToMm(integrator_.position_um(0));
-    r.posY_mm = umToMm(integrator_.position_um(1));
-    r.posZ_mm = umToMm(integrator_.position_um(2));
+    // The compensation's and the integrator's values axis by axis, in a
+    // loop: four call sites instead of twelve (each loads and stores four
+    // bytes around its call). MotionResult and GcVector hold each X, Y, Z
+    // as consecutive int32 (checked here).
+    static_assert(offsetof(MotionResult, ySum_mg) == offsetof(MotionResult, xSum_mg) + 4 &&
+                      offsetof(MotionResult, zSum_mg) == offsetof(MotionResult, xSum_mg) + 8 &&
+                      offsetof(GcVector, y) == 4 && offsetof(GcVector, z) == 8 &&
+                      offsetof(MotionResult, linY_mg) == offsetof(MotionResult, linX_mg) + 4 &&
+                      offsetof(MotionResult, linZ_mg) == offsetof(MotionResult, linX_mg) + 8 &&
+                      offsetof(MotionResult, velY_mm_s) == offsetof(MotionResult, velX_mm_s) + 4 &&
+                      offsetof(MotionResult, velZ_mm_s) == offsetof(MotionResult, velX_mm_s) + 8 &&
+                      offsetof(MotionResult, posY_mm) == offsetof(MotionResult, posX_mm) + 4 &&
+                      offsetof(MotionResult, posZ_mm) == offsetof(MotionResult, posX_mm) + 8,
+                  "MotionResult and GcVector: X, Y, Z side by side");
+    uint8_t *const base = reinterpret_cast<uint8_t *>(&r);
+    const uint8_t *const sum = reinterpret_cast<const uint8_t *>(&comp_.sum);
+    for (uint8_t i = 0; i < 3; ++i) {
+        int32_t counts;
+        memcpy(&counts, sum + 4u * i, 4);
+        const int32_t mg = countsToMg(counts, sh);
+        memcpy(base + offsetof(MotionResult, xSum_mg) + 4u * i, &mg, 4);
+        const int32_t lin = countsToMg(integrator_.accelWorld(i), sh);
+        const int32_t vel = umToMm(integrator_.velocity_um_s(i));
+        const int32_t pos = umToMm(integrator_.position_um(i));
+        memcpy(base + offsetof(MotionResult, linX_mg) + 4u * i, &lin, 4);
+        memcpy(base + offsetof(MotionResult, velX_mm_s) + 4u * i, &vel, 4);
+        memcpy(base + offsetof(MotionResult, posX_mm) + 4u * i, &pos, 4);
+    }
     r.flags = pendingFlags_;
     pendingFlags_ = 0;
     return r;

@@ -302,7 +302,8 @@ private:
     bool takeSample(const Mpu6050Raw &s, uint32_t now, bool polled);
     bool heldResult(uint32_t now, uint16_t flags);
     void advanceTime();
-    void busError(uint32_t now);
+    // A failure path: one copy, not one inlined into every caller.
+    void busError(uint32_t now) __attribute__((noinline));
     void enterLost(uint32_t now);
     void tryRestore(uint32_t now);
     void probe(uint32_t now);
