@@ -1245,22 +1245,6 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
 #endif
 
 
-AngleEstimator::AngleEstimator()
-    : roll_(0), pitch_(0), yaw_(0), rateMant_(0), rateS2_(0), errS2_(1), rollErrS2_(0), phase_(0), errMant_(0),
-      rejectCounts_(0), stillAccel_(0), rejectSamples_(0), holdSamples_(0), rejectCount_(0), holdCount_(0),
-      stillGyro_(0), stillSamples_(0), stillCount_(0), biasShift_(0), biasAxis_(0), flags_(EST_INITIALISING)
-{
-    rateGain_.mant = 0;
-    rateGain_.shift = 16;
-    errGain_ = rollErrGain_ = rateGain_;
-    for (uint8_t i = 0; i < 3; ++i) {
-        bias_q16_[i] = 0;
-        biasStep_[i].whole = 0;
-        biasStep_[i].frac = 0;
-        biasStep_[i].acc = 0;
-    }
-}
-
 EstStatus AngleEstimator::begin(const EstimatorSettings &s)
 {
     if (s.samplePeriod_us == 0 || s.samplePeriod_us > 256000UL || s.accelLsbPerG == 0 ||
@@ -1290,18 +1274,22 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
         err.shift < 20) {
         return EstStatus::BadArgument;
     }
-    rateGain_ = rate;
     // Twice k: roll and pitch are corrected on alternate samples (update()).
+    const uint8_t errShift = (uint8_t)(err.shift - 1);
+    const uint8_t rollErrShift = (uint8_t)(err.shift - 5);   // the roll error is in Q10
+#ifndef __AVR__
+    rateGain_ = rate;
     errGain_ = err;
-    errGain_.shift = (uint8_t)(err.shift - 1);
+    errGain_.shift = errShift;
     rollErrGain_ = err;
-    rollErrGain_.shift = (uint8_t)(err.shift - 5);   // the roll error is in Q10
+    rollErrGain_.shift = rollErrShift;
+#endif
     // The assembly step's gains (estimator.h): err.shift >= 20 makes the
     // tilt-error shifts at least 19 and 15; the rate shift is 1..62.
     rateMant_ = rate.mant;
     errMant_ = err.mant;
-    errS2_ = (uint8_t)(errGain_.shift - 16);
-    rollErrS2_ = (uint8_t)(rollErrGain_.shift - 16);
+    errS2_ = (uint8_t)(errShift - 16);
+    rollErrS2_ = (uint8_t)(rollErrShift - 16);
     rateS2_ = (uint8_t)(rate.shift - 16);   // 0 or "negative" (0xF1..0xFF): the wide form
 
     const uint32_t perMs = s.samplePeriod_us;   // samples = ms * 1000 / T

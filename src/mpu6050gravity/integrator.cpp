@@ -56,19 +56,6 @@ int32_t divRound1000(int32_t v)
 
 }  // namespace
 
-MotionIntegrator::MotionIntegrator() : flags_(0)
-{
-    velGain_.mant = 0;
-    velGain_.shift = 16;
-    posGain_ = velGain_;
-    velShift1_ = 15;
-    velHi_ = 0;
-    velLo_ = 0;
-    posMode_ = POS_GENERAL;
-    posShift2_ = 0;
-    reset();
-}
-
 IntStatus MotionIntegrator::begin(uint32_t period_us, uint16_t lsbPerG)
 {
     if (period_us == 0 || period_us > 256000UL || lsbPerG == 0) return IntStatus::BadArgument;
@@ -616,6 +603,13 @@ uint8_t MotionIntegrator::steps(bool still, uint8_t flags)
     if (still) {
         for (uint8_t i = 0; i < 3; ++i) vel_[i] = 0;
         flags |= INT_ZERO_VELOCITY;
+#ifndef __AVR__
+        // (On the AVR fx_int_axes above takes these gains whenever the
+        // position gain has the small-shift form: every sample period of
+        // 15 us and up, so every MPU-6050 rate. What is left (a shorter
+        // period from a caller of its own, or the zero gains before
+        // begin()) takes velStep(), which gives the same bits as this form:
+        // left out there, about 250 bytes of flash.)
     } else if (velShift1_ >= 8 && velShift1_ <= 15) {
         // Gain shift 9..16 (0.5 to 64 um/s per count: 1 and 2 ms at +-2 g
         // and the usual rates): with M = mant 2^(16 - shift) = velHi_ 2^16 +
@@ -628,6 +622,7 @@ uint8_t MotionIntegrator::steps(bool still, uint8_t flags)
             const int32_t dv = fxMulSU(a, hi) + ((fxMulSU(a, lo) + 32768L) >> 16);
             vel_[i] = addSat(vel_[i], dv, flags);
         }
+#endif
     } else {
         for (uint8_t i = 0; i < 3; ++i) vel_[i] = addSat(vel_[i], velStep((int16_t)accWorld_[i]), flags);
     }

@@ -2,6 +2,8 @@
 #include "pipeline.h"
 
 #include <avr/interrupt.h>
+#include <avr/pgmspace.h>
+#include <stddef.h>
 #include <string.h>
 
 // Arduino's micros() (wiring.c, always linked in a sketch: its init() lives
@@ -49,15 +51,14 @@ uint16_t lsbPerG(MpuAccelRange r)
     return (uint16_t)(16384u >> ((uint8_t)r >> 3));
 }
 
+// GYRO_CONFIG.FS_SEL: 131, 65.5, 32.8, 16.4 LSB per deg/s (PS 6.1), x10.
+// A table in flash indexed by FS_SEL: a switch on the range's bit patterns
+// (0x00, 0x08, 0x10, 0x18) became a 17-entry lookup table in RAM.
+const uint16_t kGyroLsbX10[4] PROGMEM = {1310, 655, 328, 164};
+
 uint16_t gyroLsbX10(MpuGyroRange r)
 {
-    // GYRO_CONFIG.FS_SEL: 131, 65.5, 32.8, 16.4 LSB per deg/s (PS 6.1).
-    switch (r) {
-    case MpuGyroRange::Dps250: return 1310;
-    case MpuGyroRange::Dps500: return 655;
-    case MpuGyroRange::Dps1000: return 328;
-    default: return 164;
-    }
+    return pgm_read_word(&kGyroLsbX10[((uint8_t)r >> 3) & 3u]);
 }
 
 // High 32 bits of a * b from four 16 x 16 products (the MUL instruction:
@@ -100,28 +101,28 @@ bool isBusError(MpuStatus st)
 
 }  // namespace
 
-MPU6050Gravity::MPU6050Gravity()
-    : mode_(GcMode::Exact), muFromYaw_(false), fifo_(nullptr), fifoStatus_(MpuStatus::Ok), fifoFramesPerRead_(4),
-      clock_us_(nullptr), haveFeed_(false), lsbPerG_(16384), accelShift_(14), period_us_(1000), processed_(0), t_ms_(0),
-      t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), gap_us_(3000), polledLost_us_(10000),
-      twoPeriods_us_(2000), pendingFlags_(MG_INITIALISING), lastDropped_(0),
-      state_(PipelineState::Idle),
-      haveClock_(false), noiseSeen_(false), noiseCount_(0), errorRun_(0), repeatRun_(0),
-      skipRun_(0), healthCount_(0), lostCalls_(0), skipCalls_(0), restartPending_(false), pendingSeen_(false),
-      yawOffset_(0), droppedBase_(0), lastSample_us_(0), lastSlot_us_(0), lastProbe_us_(0),
-      warmStart_us_(0), fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0)
+MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo, PaperSetup paper)
 {
-    memset(&faults_, 0, sizeof faults_);
-    prev_ = Mpu6050Raw();
-    feedLinear_[0] = feedLinear_[1] = feedLinear_[2] = 0;
-    comp_ = GcResult();
-    result_ = MotionResult();
-}
-
-MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo)
-{
+    // The settings used after the first call, read before it: for begin()
+    // the compiler then still knows them (the defaults) and leaves out what
+    // they rule out (the EEPROM load, the FIFO checks); after a call it
+    // would have to read them again.
+    const bool useStored = config.useStoredCalibration;
+    const uint16_t eepromAddress = config.eepromAddress;
+    const uint16_t calibrationSamples = config.calibrationSamples;
+    const bool calibrateAccel = config.calibrateAccel;
+    EstimatorSettings es = config.estimator;
     sensor_ = config.sensor;
-    mode_ = config.mode;
+    // Paper mode (any mode but Exact, as gcCompensate reads it) through the
+    // hook; without one (begin()) it is not linked: Exact it is, the
+    // default configuration's mode anyway.
+    compensate_ = &gcCompensateExact;
+    linearBody_ = nullptr;
+    mode_ = GcMode::Exact;
+    if (paper && config.mode != GcMode::Exact) {
+        mode_ = config.mode;
+        paper(*this);
+    }
     muFromYaw_ = config.muFromYaw;
     fifo_ = config.useFifo ? fifo : nullptr;
     fifoFramesPerRead_ = config.fifoFramesPerRead;
@@ -147,13 +148,13 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo)
 
     Mpu6050Calibration cal;
     bool haveCal = false;
-    if (config.useStoredCalibration && loadCalibration(config.eepromAddress) == StoreStatus::Ok) {
+    if (useStored && loadCalibration(eepromAddress) == StoreStatus::Ok) {
         haveCal = true;
     }
-    if (!haveCal && config.calibrationSamples) {
-        st = device_.calibrate(config.calibrationSamples, cal, MpuAxis::ZPlus);
+    if (!haveCal && calibrationSamples) {
+        st = device_.calibrate(calibrationSamples, cal, MpuAxis::ZPlus);
         if (st != MpuStatus::Ok) return st;
-        if (!config.calibrateAccel) {
+        if (!calibrateAccel) {
             cal.accelOffset[0] = cal.accelOffset[1] = cal.accelOffset[2] = 0;
             device_.setCalibration(cal);
         }
@@ -169,7 +170,6 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo)
     gap_us_ = (uint32_t)kGapPeriods * period_us_;
     polledLost_us_ = (uint32_t)kPolledLostPeriods * period_us_;
     twoPeriods_us_ = 2u * period_us_;
-    EstimatorSettings es = config.estimator;
     es.samplePeriod_us = period_us_;
     es.accelLsbPerG = lsbPerG_;
     es.gyroLsbPerDps_x10 = gyroLsbX10(device_.gyroRange());
@@ -352,35 +352,30 @@ bool MPU6050Gravity::update()
         if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
         now = lastSample_us_;   // restored: tryRestore() took the time after its bus traffic
     }
+    Mpu6050Raw s;
     if (fifo_) {
         if (fifo_(*this, FifoStep, now)) return true;
         if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
-        if (!haveClock_) return false;
-        if (state_ == PipelineState::Polled) {
-            if (now - lastSample_us_ >= polledLost_us_) enterLost(now);
-        } else if (now - lastSample_us_ >= gap_us_ &&
-                   now - lastProbe_us_ >= period_us_) {
-            probe(now);
+    } else {
+        const MpuStatus st = device_.pollSample(s);
+        if (st == MpuStatus::Ok) {
+            if (state_ == PipelineState::Polled) state_ = PipelineState::Running;   // the pulse is back
+            return takeSample(s, now, false);
         }
-        return heldResult(now, state_ == PipelineState::Lost ? MG_SENSOR_ERROR : 0);
+        if (st != MpuStatus::NoData) {
+            if (st == MpuStatus::Timeout) ++faults_.timeouts;
+            busError(now);
+            return heldResult(now, MG_SENSOR_ERROR);
+        }
     }
-    Mpu6050Raw s;
-    const MpuStatus st = device_.pollSample(s);
-    if (st == MpuStatus::Ok) {
-        if (state_ == PipelineState::Polled) state_ = PipelineState::Running;   // the pulse is back
-        return takeSample(s, now, false);
-    }
-    if (st != MpuStatus::NoData) {
-        if (st == MpuStatus::Timeout) ++faults_.timeouts;
-        busError(now);
-        return heldResult(now, MG_SENSOR_ERROR);
-    }
+    // Nothing new: the time-based rules, the same in both modes but for the
+    // INT_STATUS poll (FIFO mode polls FIFO_COUNT in fifoUpdate() instead).
     if (!haveClock_) return false;
     const uint32_t quiet = now - lastSample_us_;
     if (state_ == PipelineState::Polled) {
         if (quiet >= polledLost_us_) {
             enterLost(now);
-        } else if (!device_.readPending() && now - lastProbe_us_ >= period_us_ / 4u) {
+        } else if (!fifo_ && !device_.readPending() && now - lastProbe_us_ >= period_us_ / 4u) {
             lastProbe_us_ = now;
             const MpuStatus ps = device_.readSampleIfReady(s);
             if (ps == MpuStatus::Ok) {
@@ -616,6 +611,12 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
     return true;
 }
 
+void MPU6050Gravity::paperSetup(MPU6050Gravity &self)
+{
+    self.compensate_ = &gcCompensate;
+    self.linearBody_ = &gcLinearBody;
+}
+
 void MPU6050Gravity::processSample(const Mpu6050Raw &raw)
 {
     ++processed_;
@@ -639,9 +640,11 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     const bangle_t yaw = (bangle_t)(estimator_.yaw() + yawOffset_);
     const bangle_t mu = muFromYaw_ ? yaw : (bangle_t)0;
     // One call: it takes the mu = 0 path of the paper's model and the
-    // two-rotation form of the exact levelling by itself.
-    const uint8_t gf = gcCompensate(comp_, mode_, acc[0], acc[1], acc[2], alpha, beta, mu,
-                                    (int16_t)lsbPerG_);
+    // two-rotation form of the exact levelling by itself. Through a pointer
+    // (gcCompensateExact unless Paper mode was asked for), so that a sketch
+    // that never asks for Paper mode does not link the paper model.
+    const uint8_t gf = compensate_(comp_, mode_, acc[0], acc[1], acc[2], alpha, beta, mu,
+                                   (int16_t)lsbPerG_);
     if (gf & GC_CLAMPED) flags |= MG_CLAMPED;
     if (gf & (GC_SATURATED | GC_BAD_SCALE)) flags |= MG_SATURATED;
 
@@ -657,7 +660,7 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
         feedLinear_[2] = comp_.linear.z;
     } else {
         GcVector body;
-        gcLinearBody(acc[0], acc[1], acc[2], alpha, beta, (int16_t)lsbPerG_, body);
+        linearBody_(acc[0], acc[1], acc[2], alpha, beta, (int16_t)lsbPerG_, body);
         feedLinear_[0] = body.x;
         feedLinear_[1] = body.y;
         feedLinear_[2] = body.z;
@@ -691,18 +694,34 @@ const MotionResult &MPU6050Gravity::result()
     // No division (about 650 cycles each): lsbPerG is 2^(14 - AFS_SEL)
     // (PS 6.2), mm from um by a multiply-shift.
     const uint8_t sh = accelShift_;
-    r.xSum_mg = countsToMg(comp_.sum.x, sh);
-    r.ySum_mg = countsToMg(comp_.sum.y, sh);
-    r.zSum_mg = countsToMg(comp_.sum.z, sh);
-    r.linX_mg = countsToMg(integrator_.accelWorld(0), sh);
-    r.linY_mg = countsToMg(integrator_.accelWorld(1), sh);
-    r.linZ_mg = countsToMg(integrator_.accelWorld(2), sh);
-    r.velX_mm_s = umToMm(integrator_.velocity_um_s(0));
-    r.velY_mm_s = umToMm(integrator_.velocity_um_s(1));
-    r.velZ_mm_s = umToMm(integrator_.velocity_um_s(2));
-    r.posX_mm = umToMm(integrator_.position_um(0));
-    r.posY_mm = umToMm(integrator_.position_um(1));
-    r.posZ_mm = umToMm(integrator_.position_um(2));
+    // The compensation's and the integrator's values axis by axis, in a
+    // loop: four call sites instead of twelve (each loads and stores four
+    // bytes around its call). MotionResult and GcVector hold each X, Y, Z
+    // as consecutive int32 (checked here).
+    static_assert(offsetof(MotionResult, ySum_mg) == offsetof(MotionResult, xSum_mg) + 4 &&
+                      offsetof(MotionResult, zSum_mg) == offsetof(MotionResult, xSum_mg) + 8 &&
+                      offsetof(GcVector, y) == 4 && offsetof(GcVector, z) == 8 &&
+                      offsetof(MotionResult, linY_mg) == offsetof(MotionResult, linX_mg) + 4 &&
+                      offsetof(MotionResult, linZ_mg) == offsetof(MotionResult, linX_mg) + 8 &&
+                      offsetof(MotionResult, velY_mm_s) == offsetof(MotionResult, velX_mm_s) + 4 &&
+                      offsetof(MotionResult, velZ_mm_s) == offsetof(MotionResult, velX_mm_s) + 8 &&
+                      offsetof(MotionResult, posY_mm) == offsetof(MotionResult, posX_mm) + 4 &&
+                      offsetof(MotionResult, posZ_mm) == offsetof(MotionResult, posX_mm) + 8,
+                  "MotionResult and GcVector: X, Y, Z side by side");
+    uint8_t *const base = reinterpret_cast<uint8_t *>(&r);
+    const uint8_t *const sum = reinterpret_cast<const uint8_t *>(&comp_.sum);
+    for (uint8_t i = 0; i < 3; ++i) {
+        int32_t counts;
+        memcpy(&counts, sum + 4u * i, 4);
+        const int32_t mg = countsToMg(counts, sh);
+        memcpy(base + offsetof(MotionResult, xSum_mg) + 4u * i, &mg, 4);
+        const int32_t lin = countsToMg(integrator_.accelWorld(i), sh);
+        const int32_t vel = umToMm(integrator_.velocity_um_s(i));
+        const int32_t pos = umToMm(integrator_.position_um(i));
+        memcpy(base + offsetof(MotionResult, linX_mg) + 4u * i, &lin, 4);
+        memcpy(base + offsetof(MotionResult, velX_mm_s) + 4u * i, &vel, 4);
+        memcpy(base + offsetof(MotionResult, posX_mm) + 4u * i, &pos, 4);
+    }
     r.flags = pendingFlags_;
     pendingFlags_ = 0;
     return r;

@@ -204,7 +204,23 @@ struct PipelineConfig {
 
 class MPU6050Gravity {
 public:
-    MPU6050Gravity();
+    // constexpr: a global MPU6050Gravity is initialised at load time, its
+    // bytes copied with the program's initialised data, instead of by about
+    // a kilobyte of constructor code.
+    constexpr MPU6050Gravity()
+        : sensor_(), mode_(GcMode::Exact), muFromYaw_(false), fifo_(nullptr),
+          compensate_(&gcCompensateExact), linearBody_(nullptr), fifoStatus_(MpuStatus::Ok),
+          fifoFramesPerRead_(4), clock_us_(nullptr), device_(), estimator_(), integrator_(), comp_(),
+          feedLinear_(), haveFeed_(false), lsbPerG_(16384), accelShift_(14), period_us_(1000),
+          processed_(0), t_ms_(0), t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), gap_us_(3000),
+          polledLost_us_(10000), twoPeriods_us_(2000), pendingFlags_(MG_INITIALISING), lastDropped_(0),
+          result_(), faults_(), state_(PipelineState::Idle), haveClock_(false), noiseSeen_(false),
+          noiseCount_(0), errorRun_(0), repeatRun_(0), skipRun_(0), healthCount_(0), lostCalls_(0),
+          skipCalls_(0), restartPending_(false), pendingSeen_(false), yawOffset_(0), droppedBase_(0),
+          lastSample_us_(0), lastSlot_us_(0), lastProbe_us_(0), warmStart_us_(0), prev_(),
+          fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0)
+    {
+    }
 
     // Bring the sensor up (MPU6050Device::begin), calibrate it at rest (or
     // load the stored calibration), set up the estimator and integrator, and
@@ -214,10 +230,14 @@ public:
     // BadArgument when an estimator setting is out of range.
     //
     // begin() takes the defaults and links only what they use: not the
-    // FIFO mode's code (about 1.4 KB of flash), which begin(config) brings
-    // in for config.useFifo.
-    MpuStatus begin() { return beginWith(PipelineConfig(), nullptr); }
-    MpuStatus begin(const PipelineConfig &config) { return beginWith(config, &MPU6050Gravity::fifoHook); }
+    // FIFO mode's code (about 1.4 KB of flash) nor the paper model's
+    // (GcMode::Paper, about 2.3 KB), which begin(config) brings in for
+    // config.useFifo and config.mode.
+    MpuStatus begin() { return beginWith(PipelineConfig(), nullptr, nullptr); }
+    MpuStatus begin(const PipelineConfig &config)
+    {
+        return beginWith(config, &MPU6050Gravity::fifoHook, &MPU6050Gravity::paperSetup);
+    }
 
     // Process the newest sample if one has arrived: true when result() is
     // new: a sample was processed, or (with a clock) no sample arrived for a
@@ -282,7 +302,8 @@ private:
     bool takeSample(const Mpu6050Raw &s, uint32_t now, bool polled);
     bool heldResult(uint32_t now, uint16_t flags);
     void advanceTime();
-    void busError(uint32_t now);
+    // A failure path: one copy, not one inlined into every caller.
+    void busError(uint32_t now) __attribute__((noinline));
     void enterLost(uint32_t now);
     void tryRestore(uint32_t now);
     void probe(uint32_t now);
@@ -295,7 +316,16 @@ private:
     enum FifoOp : uint8_t { FifoStart = 0, FifoStep = 1 };
     typedef bool (*FifoHook)(MPU6050Gravity &self, FifoOp op, uint32_t now);
     static bool fifoHook(MPU6050Gravity &self, FifoOp op, uint32_t now);
-    MpuStatus beginWith(const PipelineConfig &config, FifoHook fifo);
+    // Paper mode, reached only through the hook begin(config) passes: it
+    // sets compensate_ to gcCompensate and linearBody_ to gcLinearBody (the
+    // estimator's feed in Paper mode).
+    typedef uint8_t (*Compensate)(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
+                                  bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG);
+    typedef uint8_t (*LinearBody)(int16_t ax, int16_t ay, int16_t az, bangle_t alpha, bangle_t beta,
+                                  int16_t lsbPerG, GcVector &out);
+    typedef void (*PaperSetup)(MPU6050Gravity &self);
+    static void paperSetup(MPU6050Gravity &self);
+    MpuStatus beginWith(const PipelineConfig &config, FifoHook fifo, PaperSetup paper);
     MpuStatus startSampling();
     MpuStatus fifoStart();
     bool fifoUpdate(uint32_t now);
@@ -307,6 +337,8 @@ private:
     GcMode mode_;
     bool muFromYaw_;
     FifoHook fifo_;           // nullptr: AutoRead mode
+    Compensate compensate_;   // gcCompensateExact; gcCompensate in Paper mode
+    LinearBody linearBody_;   // Paper mode only
     MpuStatus fifoStatus_;    // what the last FifoStart returned
     uint8_t fifoFramesPerRead_;
     uint32_t (*clock_us_)();
