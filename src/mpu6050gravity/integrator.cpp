@@ -604,7 +604,7 @@ uint8_t MotionIntegrator::steps(bool still, uint8_t flags)
         for (uint8_t i = 0; i < 3; ++i) vel_[i] = 0;
         flags |= INT_ZERO_VELOCITY;
 #ifndef __AVR__
-        // (On the AVR fx_int_axes above takes these gains whenever the
+        // (On the AVR fx_int_update above takes these gains whenever the
         // position gain has the small-shift form: every sample period of
         // 15 us and up, so every MPU-6050 rate. What is left (a shorter
         // period from a caller of its own, or the zero gains before
