@@ -623,6 +623,18 @@ void MPU6050Gravity::processSample(const Mpu6050Raw &raw)
     process(raw);
 }
 
+// Paper mode's feed for the next estimate: the exact gravity-free
+// acceleration in sensor axes. Out of line, so that process() in Exact mode
+// keeps its values in registers.
+void MPU6050Gravity::paperFeed(const int16_t acc[3], bangle_t alpha, bangle_t beta)
+{
+    GcVector body;
+    linearBody_(acc[0], acc[1], acc[2], alpha, beta, (int16_t)lsbPerG_, body);
+    feedLinear_[0] = body.x;
+    feedLinear_[1] = body.y;
+    feedLinear_[2] = body.z;
+}
+
 void MPU6050Gravity::process(const Mpu6050Raw &raw)
 {
     int16_t acc[3], gyr[3];
@@ -631,8 +643,17 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     // A reading at full scale is a clipped one (PS 6.2: 16-bit ADCs).
     if (fullScale(raw.ax) || fullScale(raw.ay) || fullScale(raw.az)) flags |= MG_SATURATED;
 
-    // 2. Estimate, fed with the previous sample's gravity-free acceleration.
-    flags |= estFlags(estimator_.update(acc, gyr, haveFeed_ ? feedLinear_ : nullptr));
+    // 2. Estimate, fed with the previous sample's gravity-free acceleration:
+    // in Exact mode the compensation's own linear (still in comp_ until step
+    // 3 replaces it: no copy), in Paper mode the exact one in sensor axes
+    // (the model's own residual would look like acceleration at two-axis
+    // tilts), which paperFeed() keeps in feedLinear_.
+    static_assert(sizeof(GcVector) == 12 && offsetof(GcVector, y) == 4 && offsetof(GcVector, z) == 8,
+                  "a GcVector is read as int32_t[3]");
+    const bool exact = mode_ == GcMode::Exact;
+    const int32_t *feed = nullptr;
+    if (haveFeed_) feed = exact ? &comp_.linear.x : feedLinear_;
+    flags |= estFlags(estimator_.update(acc, gyr, feed));
 
     // 3. Compensation with alpha = roll, beta = -pitch (compensation.h).
     const bangle_t alpha = estimator_.alpha();
@@ -647,32 +668,12 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
                                    (int16_t)lsbPerG_);
     if (gf & GC_CLAMPED) flags |= MG_CLAMPED;
     if (gf & (GC_SATURATED | GC_BAD_SCALE)) flags |= MG_SATURATED;
-
-    // The feed for the next estimate: the exact gravity-free acceleration
-    // (in Paper mode the model's own residual would look like acceleration
-    // at two-axis tilts, so the exact one is taken in sensor axes). In
-    // Exact mode it is also what the integrator takes: one copy serves.
-    const int32_t *lin = feedLinear_;
-    int32_t level[3];
-    if (mode_ == GcMode::Exact) {
-        feedLinear_[0] = comp_.linear.x;
-        feedLinear_[1] = comp_.linear.y;
-        feedLinear_[2] = comp_.linear.z;
-    } else {
-        GcVector body;
-        linearBody_(acc[0], acc[1], acc[2], alpha, beta, (int16_t)lsbPerG_, body);
-        feedLinear_[0] = body.x;
-        feedLinear_[1] = body.y;
-        feedLinear_[2] = body.z;
-        level[0] = comp_.linear.x;
-        level[1] = comp_.linear.y;
-        level[2] = comp_.linear.z;
-        lin = level;
-    }
+    if (!exact) paperFeed(acc, alpha, beta);
     haveFeed_ = (flags & MG_INITIALISING) == 0;
 
-    // 4. Velocity and displacement in world axes.
-    if (integrator_.update(lin, yaw, estimator_.still()) & INT_SATURATED) {
+    // 4. Velocity and displacement in world axes, from the levelled linear
+    // acceleration of either mode.
+    if (integrator_.update(&comp_.linear.x, yaw, estimator_.still()) & INT_SATURATED) {
         flags |= MG_SATURATED;
     }
 

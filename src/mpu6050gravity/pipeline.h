@@ -299,6 +299,7 @@ public:
 
 private:
     void process(const Mpu6050Raw &s);
+    void paperFeed(const int16_t acc[3], bangle_t alpha, bangle_t beta) __attribute__((noinline));
     bool takeSample(const Mpu6050Raw &s, uint32_t now, bool polled);
     bool heldResult(uint32_t now, uint16_t flags);
     void advanceTime();
@@ -346,7 +347,7 @@ private:
     AngleEstimator estimator_;
     MotionIntegrator integrator_;
     GcResult comp_;
-    int32_t feedLinear_[3];   // gravity-free acceleration fed to the next estimate
+    int32_t feedLinear_[3];   // Paper mode: gravity-free acceleration (sensor axes) fed to the next estimate
     bool haveFeed_;
     uint16_t lsbPerG_;
     uint8_t accelShift_;      // log2(lsbPerG_): 14 - AFS_SEL
