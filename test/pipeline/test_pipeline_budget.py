@@ -25,7 +25,7 @@ ELFS = [os.path.join(BUILD, "firmware", "bench_pipeline.elf"),
 
 TARGET = {"pipeline": 4000}
 GUARD = {
-    "pipeline": 4160,         # measured 4,138
+    "pipeline": 4070,         # measured 4,046
     "pipeline_paper": 5460,   # measured 5,428
 }
 TARGET_RATIO = 5.0
