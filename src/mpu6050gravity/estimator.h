@@ -41,6 +41,7 @@
 #define MPU6050GRAVITY_ESTIMATOR_H
 
 #include <stdint.h>
+#include <string.h>
 #include "fixed_point.h"
 #include "fixed_wide.h"
 
@@ -123,9 +124,9 @@ public:
     // The estimate. Binary angles (65536 per turn, fixed_point.h) and
     // centi-degrees (rounded): roll -18000..18000, pitch -9000..9000, yaw
     // -18000..18000.
-    bangle_t roll() const { return (bangle_t)(roll_ >> 16); }
-    bangle_t pitch() const { return (bangle_t)(pitch_ >> 16); }
-    bangle_t yaw() const { return (bangle_t)(yaw_ >> 16); }
+    bangle_t roll() const { return upperHalf(roll_); }
+    bangle_t pitch() const { return upperHalf(pitch_); }
+    bangle_t yaw() const { return upperHalf(yaw_); }
     int16_t roll_cdeg() const { return fxAngleToCentideg(roll()); }
     int16_t pitch_cdeg() const { return fxAngleToCentideg(pitch()); }
     int16_t yaw_cdeg() const { return fxAngleToCentideg(yaw()); }
@@ -141,6 +142,19 @@ public:
     bool still() const { return (flags_ & EST_STILL) != 0; }
 
 private:
+    // The upper 16 bits of an angle: on the AVR (little-endian) two byte
+    // loads; avr-gcc loads all four bytes for v >> 16 (about 4 cycles more
+    // for each angle the pipeline reads per sample).
+    static bangle_t upperHalf(const uint32_t &v)
+    {
+#ifdef __AVR__
+        bangle_t h;
+        memcpy(&h, reinterpret_cast<const uint8_t *>(&v) + 2, sizeof h);
+        return h;
+#else
+        return (bangle_t)(v >> 16);
+#endif
+    }
     void splitBias();
     void stepC(struct EstKinIO &io, const int16_t g[3]);
     uint8_t updateC(const int16_t a[3], const int16_t g[3], const int32_t *lin) __attribute__((noinline));
