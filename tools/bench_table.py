@@ -29,13 +29,11 @@ ROWS = [
 ]
 
 
-def main():
-    if not os.path.exists(PATH):
-        sys.exit("bench_table.py: no %s: run make bench first" % os.path.relpath(PATH, ROOT))
-    with open(PATH) as f:
-        data = {r["stage"]: r for r in csv.DictReader(f)}
-    print("| stage | what | max cycles | max us at 16 MHz | mean cycles | float / fixed (max) |")
-    print("|---|---|---|---|---|---|")
+def table(data):
+    """The table's lines from the rows of build/bench.csv (stage -> dict with
+    max_cycles and mean_cycles as the CSV holds them)."""
+    lines = ["| stage | what | max cycles | max us at 16 MHz | mean cycles | float / fixed (max) |",
+             "|---|---|---|---|---|---|"]
     for name, what, base in ROWS:
         r = data.get(name)
         if r is None:
@@ -44,8 +42,18 @@ def main():
         ratio = ""
         if base and base in data:
             ratio = "%.1f" % (float(data[base]["max_cycles"]) / mx)
-        print("| `%s` | %s | %d | %.0f | %.0f | %s |" % (name, what, mx, mx / 16.0,
-                                                     float(r["mean_cycles"]), ratio))
+        lines.append("| `%s` | %s | %d | %.0f | %.0f | %s |" % (name, what, mx, mx / 16.0,
+                                                             float(r["mean_cycles"]), ratio))
+    return lines
+
+
+def main():
+    if not os.path.exists(PATH):
+        sys.exit("bench_table.py: no %s: run make bench first" % os.path.relpath(PATH, ROOT))
+    with open(PATH) as f:
+        data = {r["stage"]: r for r in csv.DictReader(f)}
+    for line in table(data):
+        print(line)
     print()
     for name, what in (("flash_bytes", "flash of the smallest pipeline sketch (UNO, with the core and Serial)"),
                        ("ram_bytes", "static RAM of the same sketch"),
@@ -55,4 +63,5 @@ def main():
             print("- %s: %d bytes" % (what, float(data[name]["max_cycles"])))
 
 
-main()
+if __name__ == "__main__":
+    main()

@@ -79,4 +79,5 @@ def main():
         print("%-34s %8d %10.1f %10d" % (name, lo, mean, hi))
 
 
-main()
+if __name__ == "__main__":
+    main()

@@ -25,8 +25,8 @@ ELFS = [os.path.join(BUILD, "firmware", "bench_pipeline.elf"),
 
 TARGET = {"pipeline": 4000}
 GUARD = {
-    "pipeline": 4070,         # measured 4,046
-    "pipeline_paper": 5460,   # measured 5,428
+    "pipeline": 4050,         # measured 4,030
+    "pipeline_paper": 5440,   # measured 5,417
 }
 TARGET_RATIO = 5.0
 
