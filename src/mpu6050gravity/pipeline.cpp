@@ -620,6 +620,9 @@ void MPU6050Gravity::paperSetup(MPU6050Gravity &self)
 void MPU6050Gravity::processSample(const Mpu6050Raw &raw)
 {
     ++processed_;
+    // A reading at full scale is a clipped one (PS 6.2: 16-bit ADCs). Here,
+    // not in process(): takeSample() has already set such samples aside.
+    if (fullScale(raw.ax) || fullScale(raw.ay) || fullScale(raw.az)) pendingFlags_ |= MG_SATURATED;
     process(raw);
 }
 
@@ -640,8 +643,6 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     int16_t acc[3], gyr[3];
     device_.correctAxes(raw, acc, gyr);   // same ranges as the calibration: begin() set both
     uint16_t flags = 0;
-    // A reading at full scale is a clipped one (PS 6.2: 16-bit ADCs).
-    if (fullScale(raw.ax) || fullScale(raw.ay) || fullScale(raw.az)) flags |= MG_SATURATED;
 
     // 2. Estimate, fed with the previous sample's gravity-free acceleration:
     // in Exact mode the compensation's own linear (still in comp_ until step

@@ -298,6 +298,8 @@ public:
     static MPU6050Gravity *active_;
 
 private:
+    // One sample through the chain; the caller has screened it for full
+    // scale (takeSample() sets such samples aside, processSample() flags them).
     void process(const Mpu6050Raw &s);
     void paperFeed(const int16_t acc[3], bangle_t alpha, bangle_t beta) __attribute__((noinline));
     bool takeSample(const Mpu6050Raw &s, uint32_t now, bool polled);
