@@ -55,7 +55,8 @@ static inline __attribute__((always_inline)) int32_t fxShrVar(int32_t v, uint8_t
 }
 
 // round(a * m / 2^(16 + s2)), halves up, for any int32 a, uint16 m and s2 in
-// [1, 16]: fxMulGain(a, {m, 16 + s2}), the same bits. On the AVR one
+// [1, 31]: fxMulGain(a, {m, 16 + s2}), the same bits (beyond 16 the bit
+// steps after the byte move just take longer). On the AVR one
 // assembly block: the 48-bit product by eight unsigned MULs (only its bytes
 // 1..5 are kept: byte 0 cannot carry into the result) and the sign
 // correction, then a byte move when s2 >= 8,

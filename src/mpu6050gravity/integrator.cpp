@@ -66,30 +66,30 @@ IntStatus MotionIntegrator::begin(uint32_t period_us, uint16_t lsbPerG)
     fxGainFromRatio((uint64_t)980665UL * period_us, (uint32_t)lsbPerG * 100000UL, 0, v);
     // dx [um] = v [um/s] * T_us / 1e6.
     fxGainFromRatio(period_us, 1000000UL, 0, p);
-    velGain_ = v;
-    posGain_ = p;
     if (v.shift > 32) {   // below 2^-32 um/s per count: not reachable from valid settings
         v.mant = 0;
         v.shift = 16;
     }
     velGain_ = v;
+    posGain_ = p;
     velShift1_ = v.shift ? (uint8_t)(v.shift - 1) : 0xFF;
-    {
-        // M = mant 2^(16 - shift) for the byte-aligned step (velStep).
-        const uint32_t m = v.shift >= 9 && v.shift <= 16 ? (uint32_t)v.mant << (16 - v.shift) : 0;
+    if (v.shift <= 16) {
+        // M = mant 2^(16 - shift) for the byte-aligned step: acc * M fits
+        // in two 16x16-bit products (M < 2^32, velHi_ <= 65535).
+        const uint32_t m = (uint32_t)v.mant << (16 - v.shift);
         velHi_ = (uint16_t)(m >> 16);
         velLo_ = (uint16_t)m;
-    }
-    // The per-sample position step's fast form needs 17 <= shift <= 32
-    // (T of 125 us .. 256 ms gives 28 .. 20); anything else takes
-    // fxMulGain itself.
-    if (p.shift > 16 && p.shift <= 32) {
-        posMode_ = POS_SHIFT_SMALL;
-        posShift2_ = (uint8_t)(p.shift - 16);
+        velMode_ = VEL_ALIGNED;
     } else {
-        posMode_ = POS_GENERAL;
-        posShift2_ = 0;
+        // Below 0.5 um/s per count (e.g. 125 us at +-2 g: shift 19): the
+        // product, its high half, and the rounding shift by shift - 16.
+        velHi_ = (uint16_t)(v.shift - 16);
+        velLo_ = v.mant;
+        velMode_ = VEL_SHIFT;
     }
+    // T / 1e6 for T of 1 us .. 256 ms lies in [2^-20, 2^-1): shift 17..35,
+    // so the position step is always fxMulGainShr's, with s2 = 1..19.
+    posShift2_ = (uint8_t)(p.shift - 16);
     reset();
     return IntStatus::Ok;
 }
@@ -100,6 +100,7 @@ void MotionIntegrator::reset()
     flags_ = 0;
 }
 
+#ifndef __AVR__
 inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t acc) const
 {
     // round(acc * mant / 2^shift), halves up, for any shift: the exact
@@ -111,10 +112,11 @@ inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t 
     const int32_t u = fxShrVar(p, velShift1_);
     return (u >> 1) + (u & 1);
 }
+#endif
 
 #ifdef __AVR__
 // fx_int_update: MotionIntegrator::update() on the AVR, in two parts (their
-// C forms below are the twins).
+// C forms below, the host's, are the twins), for every gain begin() sets.
 //
 // The turn: lin[0..2] saturated to int16 (INT_SATURATED), X and Y turned by
 // the heading with |sin|, |cos| from fx_sincos_r (fixed_point.cpp, the same
@@ -126,28 +128,30 @@ inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t 
 // after the call (MULS/MULSU take r16..r23 only), sy r21:r20, cy r23:r22;
 // the sums in r27..r24 and r5..r2; r30 scratch.
 //
-// The axes, when fast != 0 (velocity shift 9..16, position shift 17..32:
-// every sample period from 0.5 to 60 ms at the usual ranges): velocity and
-// position of the three axes in one loop, the same arithmetic and bits as
-// the C loops of steps() (velocity from the two products of the
-// byte-aligned gain, saturating add; then, when the velocity is not zero,
-// fxMulGainShr's rounding product and another saturating add), every value
-// in registers. Registers: Z vel_ then pos_, X accWorld_, r23:r22 the
-// count, r21:r20 velHi_, r19:r18 velLo_, r17:r16 the position gain's
-// mantissa, r14 its shift - 16 (1..16), r12 still (read only), r24 flags,
-// r25 scratch, r15 zero, r13 the axis count, r2-r5 the product, r6-r9 the
-// velocity or position, r10-r11 a partial product.
+// The axes: velocity and position of the three axes in one loop, the same
+// arithmetic and bits as the C loops of steps() (velocity: in VEL_ALIGNED
+// mode from the two products of the byte-aligned gain, in VEL_SHIFT mode
+// the product, its high half and a rounding shift (velStep); saturating
+// add; then, when the velocity is not zero, fxMulGainShr's rounding product
+// and another saturating add), every value in registers. Registers: Z vel_
+// then pos_, X accWorld_, r23:r22 the count, r21:r20 velHi_, r19:r18
+// velLo_, r17:r16 the position gain's mantissa, r14 its shift - 16 (1..19),
+// r12 still | velMode_ (read only: 0 the aligned step, bit 0 still, else
+// the shift step), r24 flags, r25 scratch, r15 zero, r13 the axis count,
+// r2-r5 the product, r6-r9 the velocity or position, r10-r11 a partial
+// product.
 //
 // gains: &posGain_, the other members at the fixed offsets below
-// (static_assert in update()); still: nonzero sets each velocity to zero
-// and leaves the position. Returns the INT_SATURATED flag. One call with one
+// (static_assert in update()); still: 1 sets each velocity to zero and
+// leaves the position, 0 steps both. Returns the INT_SATURATED flag. One call with one
 // set of register saves: the C form of the turn cost about 560 cycles, the
 // C loops about 700; here about 240 and 570.
-extern "C" uint8_t fx_int_update(const int32_t *lin, bangle_t yaw, FxGain *gains, uint8_t still, uint8_t fast)
+extern "C" uint8_t fx_int_update(const int32_t *lin, bangle_t yaw, FxGain *gains, uint8_t still)
     __attribute__((naked, used, externally_visible, noinline));
 // Offsets from posGain_ of the members fx_int_update reads (velLo_ follows
 // velHi_).
-static const uint8_t IT_HI_OFFSET = 4, IT_S2_OFFSET = 9, IT_VEL_OFFSET = 10, IT_ACC_OFFSET = 34;
+static const uint8_t IT_HI_OFFSET = 4, IT_MODE_OFFSET = 8, IT_S2_OFFSET = 9, IT_VEL_OFFSET = 10,
+                     IT_ACC_OFFSET = 34;
 
 // v = Z+OFF (int32) saturated to int16 into r19:r18 (r21..r18 and r26 used).
 #define IT_SAT16(OFF)                                                           \
@@ -226,7 +230,7 @@ static const uint8_t IT_HI_OFFSET = 4, IT_S2_OFFSET = 9, IT_VEL_OFFSET = 10, IT_
     "std  Y+" #OFF "+2, r27\n\t"                                              \
     "std  Y+" #OFF "+3, r27\n\t"
 
-extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t, uint8_t)
+extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t)
 {
     asm volatile(
         "push r2\n\t"
@@ -248,7 +252,6 @@ extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t, u
         "push r28\n\t"
         "push r29\n\t"
         "mov  r8, r18\n\t"             // still
-        "mov  r9, r16\n\t"             // fast
         "movw r30, r24\n\t"
         "movw r28, r20\n\t"
         "adiw r28, %[acc]\n\t"        // Y = accWorld_
@@ -311,13 +314,7 @@ extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t, u
         "adc  r26, r4\n\t"
         "adc  r27, r5\n\t"
         IT_ROUND_STORE(4)
-        // The axes, when the gains suit them (fast != 0): their registers
-        // from the object (Y back at the gains).
-        "tst  r9\n\t"
-        "brne 50f\n\t"
-        "mov  r24, r7\n\t"
-        "rjmp 59f\n"
-        "50:\n\t"
+        // The axes: their registers from the object (Y back at the gains).
         "sbiw r28, %[acc]\n\t"
         "ldd  r16, Y+0\n\t"            // m = posGain_.mant
         "ldd  r17, Y+1\n\t"
@@ -326,7 +323,8 @@ extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t, u
         "ldd  r18, Y+%[hi]+2\n\t"      // velLo_
         "ldd  r19, Y+%[hi]+3\n\t"
         "ldd  r14, Y+%[s2]\n\t"        // posShift2_
-        "mov  r12, r8\n\t"             // still
+        "ldd  r12, Y+%[mode]\n\t"      // velMode_ | still
+        "or   r12, r8\n\t"
         "movw r30, r28\n\t"
         "adiw r30, %[vel]\n\t"         // Z = vel_ (then pos_)
         "movw r26, r28\n\t"
@@ -341,6 +339,8 @@ extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t, u
         "adiw r26, 2\n\t"            // int32 elements in int16 range
         "tst  r12\n\t"
         "breq 10f\n\t"
+        "sbrs r12, 0\n\t"
+        "rjmp 20f\n\t"
         // Still: velocity zero; the position keeps its value.
         "std  Z+0, r15\n\t"
         "std  Z+1, r15\n\t"
@@ -390,6 +390,7 @@ extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t, u
         "adc  r5, r25\n\t"
         // v = vel + dv, saturating (V: the sign of the wrapped sum is the
         // wrong one; the limit is t t t t^0x80 with t its sign byte).
+        "30:\n\t"
         "ldd  r6, Z+0\n\t"
         "ldd  r7, Z+1\n\t"
         "ldd  r8, Z+2\n\t"
@@ -517,7 +518,6 @@ extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t, u
         "breq 41f\n\t"
         "rjmp 1b\n"
         "41:\n\t"
-        "59:\n\t"
         "clr  r1\n\t"
         "pop  r29\n\t"
         "pop  r28\n\t"
@@ -537,10 +537,42 @@ extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t, u
         "pop  r4\n\t"
         "pop  r3\n\t"
         "pop  r2\n\t"
-        "ret\n\t"
+        "ret\n"
+        // VEL_SHIFT: dv = round(a m / 2^(16 + k)), m = velLo_, k = velHi_
+        // (1..16): p = a m (|p| < 2^31), t = floor(p / 2^16) its high half
+        // (r5:r4, |t| < 2^15), shifted k bits; the last bit shifted out
+        // added back (nested floors, as velStep), sign-extended into r5..r2.
+        "20:\n\t"
+        "mul  r22, r18\n\t"
+        "movw r2, r0\n\t"
+        "mulsu r23, r19\n\t"
+        "movw r4, r0\n\t"
+        "mul  r22, r19\n\t"
+        "add  r3, r0\n\t"
+        "adc  r4, r1\n\t"
+        "adc  r5, r15\n\t"
+        "mulsu r23, r18\n\t"
+        "sbc  r5, r15\n\t"
+        "add  r3, r0\n\t"
+        "adc  r4, r1\n\t"
+        "adc  r5, r15\n\t"
+        "mov  r25, r20\n"
+        "21:\n\t"
+        "asr  r5\n\t"
+        "ror  r4\n\t"
+        "dec  r25\n\t"               // DEC leaves C
+        "brne 21b\n\t"
+        "movw r2, r4\n\t"
+        "adc  r2, r15\n\t"
+        "adc  r3, r15\n\t"
+        "mov  r4, r3\n\t"
+        "lsl  r4\n\t"
+        "sbc  r4, r4\n\t"
+        "mov  r5, r4\n\t"
+        "rjmp 30b\n\t"
         :
         : [sat] "n"(INT_SATURATED), [acc] "n"(IT_ACC_OFFSET),
-          [hi] "n"(IT_HI_OFFSET), [s2] "n"(IT_S2_OFFSET),
+          [hi] "n"(IT_HI_OFFSET), [mode] "n"(IT_MODE_OFFSET), [s2] "n"(IT_S2_OFFSET),
           [vel] "n"(IT_VEL_OFFSET));
 }
 #undef IT_SAT16
@@ -556,17 +588,15 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     static_assert(offsetof(MotionIntegrator, accWorld_) - offsetof(MotionIntegrator, posGain_) == IT_ACC_OFFSET &&
                   offsetof(MotionIntegrator, velHi_) - offsetof(MotionIntegrator, posGain_) == IT_HI_OFFSET &&
                   offsetof(MotionIntegrator, velLo_) == offsetof(MotionIntegrator, velHi_) + 2 &&
+                  offsetof(MotionIntegrator, velMode_) - offsetof(MotionIntegrator, posGain_) == IT_MODE_OFFSET &&
                   offsetof(MotionIntegrator, posShift2_) - offsetof(MotionIntegrator, posGain_) == IT_S2_OFFSET &&
                   offsetof(MotionIntegrator, vel_) - offsetof(MotionIntegrator, posGain_) == IT_VEL_OFFSET &&
                   offsetof(FxGain, mant) == 0,
                   "fx_int_update reads the members at these offsets from posGain_");
-    const bool fast = velShift1_ >= 8 && velShift1_ <= 15 && posMode_ == POS_SHIFT_SMALL;
-    uint8_t flags = fx_int_update(lin, yaw, &posGain_, still ? 1u : 0u, fast ? 1u : 0u);
-    if (fast) {
-        if (still) flags |= INT_ZERO_VELOCITY;
-        flags_ = flags;
-        return flags;
-    }
+    uint8_t flags = fx_int_update(lin, yaw, &posGain_, still ? 1u : 0u);
+    if (still) flags |= INT_ZERO_VELOCITY;
+    flags_ = flags;
+    return flags;
 #else
     uint8_t flags = 0;
     // The horizontal components as 16-bit counts (+-2 g at the +-2 g range,
@@ -586,13 +616,14 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
     accWorld_[0] = q14ToCountsSat(fxMulSS(lx, cy) - fxMulSS(ly, sy), flags);
     accWorld_[1] = q14ToCountsSat(fxMulSS(lx, sy) + fxMulSS(ly, cy), flags);
     accWorld_[2] = lz;
-#endif
     return steps(still, flags);
+#endif
 }
 
-// The velocity and position steps in C: the host's form of fx_int_update's and
-// the AVR's for the gains it does not take. Out of line, so that update()'s
-// assembly path needs no stack frame.
+#ifndef __AVR__
+// The velocity and position steps in C: the host's form of fx_int_update's
+// (which takes every gain begin() sets, so the AVR needs no C form). Out of
+// line, as it was on the AVR, so that update() needs no stack frame.
 uint8_t MotionIntegrator::steps(bool still, uint8_t flags)
 {
     // Velocity, then position (semi-implicit Euler: the position takes the
@@ -603,13 +634,6 @@ uint8_t MotionIntegrator::steps(bool still, uint8_t flags)
     if (still) {
         for (uint8_t i = 0; i < 3; ++i) vel_[i] = 0;
         flags |= INT_ZERO_VELOCITY;
-#ifndef __AVR__
-        // (On the AVR fx_int_update above takes these gains whenever the
-        // position gain has the small-shift form: every sample period of
-        // 15 us and up, so every MPU-6050 rate. What is left (a shorter
-        // period from a caller of its own, or the zero gains before
-        // begin()) takes velStep(), which gives the same bits as this form:
-        // left out there, about 250 bytes of flash.)
     } else if (velShift1_ >= 8 && velShift1_ <= 15) {
         // Gain shift 9..16 (0.5 to 64 um/s per count: 1 and 2 ms at +-2 g
         // and the usual rates): with M = mant 2^(16 - shift) = velHi_ 2^16 +
@@ -622,25 +646,23 @@ uint8_t MotionIntegrator::steps(bool still, uint8_t flags)
             const int32_t dv = fxMulSU(a, hi) + ((fxMulSU(a, lo) + 32768L) >> 16);
             vel_[i] = addSat(vel_[i], dv, flags);
         }
-#endif
     } else {
+        // Every other shift (0..8, 17..32) by the general rounding of
+        // velStep: the AVR's aligned form for 0..8 and its shift form for
+        // 17..32 must give these bits (test_integrator_identity.py).
         for (uint8_t i = 0; i < 3; ++i) vel_[i] = addSat(vel_[i], velStep((int16_t)accWorld_[i]), flags);
     }
-    if (posMode_ == POS_SHIFT_SMALL) {
-        // Gain shift 17..32, which every valid period gives (125 us ..
-        // 256 ms: 28 .. 17): fxMulGainShr, one assembly block on the AVR.
-        const uint16_t m = posGain_.mant;
-        const uint8_t s2 = posShift2_;
-        for (uint8_t i = 0; i < 3; ++i) {
-            const int32_t v = vel_[i];
-            if (v != 0) pos_[i] = addSat(pos_[i], fxMulGainShr(v, m, s2), flags);
-        }
-    } else {
-        for (uint8_t i = 0; i < 3; ++i) pos_[i] = addSat(pos_[i], fxMulGain(vel_[i], posGain_), flags);
+    // Position gain shift 17..35 (begin()): fxMulGainShr with s2 = 1..19.
+    const uint16_t m = posGain_.mant;
+    const uint8_t s2 = posShift2_;
+    for (uint8_t i = 0; i < 3; ++i) {
+        const int32_t v = vel_[i];
+        if (v != 0) pos_[i] = addSat(pos_[i], fxMulGainShr(v, m, s2), flags);
     }
     flags_ = flags;
     return flags;
 }
+#endif
 
 int32_t MotionIntegrator::velocity_mm_s(uint8_t axis) const
 {

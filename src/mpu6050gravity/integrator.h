@@ -38,8 +38,8 @@ class MotionIntegrator {
 public:
     // constexpr: initialised at load time when global (no constructor code).
     constexpr MotionIntegrator()
-        : velGain_{0, 16}, posGain_{0, 16}, velShift1_(15), velHi_(0), velLo_(0), posMode_(POS_GENERAL),
-          posShift2_(0), vel_(), pos_(), accWorld_(), flags_(0)
+        : velGain_{0, 16}, posGain_{0, 16}, velShift1_(15), velHi_(0), velLo_(0), velMode_(VEL_ALIGNED),
+          posShift2_(1), vel_(), pos_(), accWorld_(), flags_(0)
     {
     }
 
@@ -70,15 +70,23 @@ public:
 private:
     FxGain velGain_;   // counts per sample -> um/s
     FxGain posGain_;   // um/s per sample -> um
-    // Per-sample forms of the gains, from begin().
-    static const uint8_t POS_GENERAL = 0;      // position step by fxMulGain
-    static const uint8_t POS_SHIFT_SMALL = 1;  // posGain_.shift in 17..32
+    // Per-sample forms of the gains, from begin(). Velocity, by its shift:
+    // 0..16 (VEL_ALIGNED): velHi_, velLo_ = the halves of mant 2^(16 -
+    // shift) (velHi_ up to 65535 at shift 0); 17..32 (VEL_SHIFT): velLo_ =
+    // mant, velHi_ = shift - 16. Position: its shift is 17..35 for every
+    // valid period (posShift2_ = shift - 16, 1..19).
+    static const uint8_t VEL_ALIGNED = 0;
+    static const uint8_t VEL_SHIFT = 2;   // bit 1: bit 0 is the still flag in fx_int_update
     uint8_t velShift1_;   // velGain_.shift - 1 (0xFF: shift 0)
-    uint16_t velHi_, velLo_;   // mant 2^(16 - shift) in halves, for shift 9..16
-    uint8_t posMode_;
-    uint8_t posShift2_;   // posGain_.shift - 16
+    uint16_t velHi_, velLo_;
+    uint8_t velMode_;
+    uint8_t posShift2_;
+#ifndef __AVR__
+    // The C form of the velocity and position steps (the AVR's is
+    // fx_int_update, integrator.cpp).
     int32_t velStep(int16_t acc) const;
     uint8_t steps(bool still, uint8_t flags) __attribute__((noinline));
+#endif
     int32_t vel_[3];
     int32_t pos_[3];
     int32_t accWorld_[3];

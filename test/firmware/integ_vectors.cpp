@@ -7,7 +7,15 @@
 // accelerations (to +-2^20 counts, beyond int16 as well) in two runs of
 // 1,024 steps, turning heading, and rare still samples, long enough that velocity and position
 // saturate at both signs; every 8th step and every step with a flag is
-// printed: "s period step vx vy vz px py pz flags".
+// printed: "s period step vx vy vz px py pz flags". Each run starts with a
+// line "c period lsbPerG"; period 0 is a run before begin() (the zero
+// gains).
+//
+// The settings take every form of the gains the AVR's assembly has
+// (integrator.h): velocity shift 9..16 (1, 2, 20 ms at 16384), 1..8
+// (256 ms at 16384 and 2048, 2048 us at 1), 0 (the clamped gain of 256 ms
+// at 1), 17..32 (125 us at 16384: 19; 1 us at 42949: 28, the largest
+// begin() can give), and position shift 17..32 and 33..35 (1 and 7 us).
 #include <stdint.h>
 #include "mpu6050gravity/integrator.h"
 
@@ -42,10 +50,16 @@ int main()
 #ifdef __AVR__
     fw_uart_begin(1000000);
 #endif
-    static const uint32_t kPeriods[] = {125u, 1000u, 2000u, 20000u, 256000u};
+    static const uint32_t kPeriods[] = {0u, 125u, 1000u, 2000u, 20000u, 256000u, 256000u, 2048u, 256000u, 1u, 7u};
+    static const uint16_t kLsb[] = {0u, 16384u, 16384u, 16384u, 16384u, 16384u, 2048u, 1u, 1u, 42949u, 16384u};
+    static_assert(sizeof kPeriods / sizeof kPeriods[0] == sizeof kLsb / sizeof kLsb[0], "one scale a period");
     MotionIntegrator m;
     for (uint8_t k = 0; k < sizeof kPeriods / sizeof kPeriods[0]; ++k) {
-        if (m.begin(kPeriods[k], 16384u) != IntStatus::Ok) {
+        outC('c');
+        sp((int32_t)kPeriods[k]);
+        sp(kLsb[k]);
+        outC('\n');
+        if (kPeriods[k] != 0 && m.begin(kPeriods[k], kLsb[k]) != IntStatus::Ok) {
             outC('?');
             outC('\n');
             continue;
