@@ -1256,7 +1256,7 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
     // = T_us * 2^22 / (36e6 * lsb_x10) = T_us * 2^14 / (140625 * lsb_x10),
     // since 36e6 = 2^8 * 140625.
     FxGain rate;
-    if (!fxGainFromRatio(s.samplePeriod_us, 140625UL * s.gyroLsbPerDps_x10, -14, rate)) {
+    if (!fxGainFromRatio(0, s.samplePeriod_us, 140625UL * s.gyroLsbPerDps_x10, -14, rate)) {
         return EstStatus::BadArgument;
     }
     // Blend gain k = T / (tau + T) (the discrete first-order filter whose
@@ -1266,11 +1266,13 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
     //   gain = T 2^32 / ((tau + T) 2 pi 2^14 lsbPerG)
     //        = T 113 2^18 / ((tau + T) 71 * 10 lsbPerG)
     // with 2 pi = 710 / 113 (relative error 8.5e-8). In two steps, so that
-    // every operand fits 32 bits ((tau + T) 71 < 2^32 for tau <= 60 s).
+    // every operand fits 32 bits ((tau + T) 71 < 2^32 for tau <= 60 s); the
+    // 2^18 as extraShift -18 (the same quotient bits, one shift apart: no
+    // 64-bit product).
     FxGain g1, err;
     const uint32_t tauT = (uint32_t)s.timeConstant_ms * 1000UL + s.samplePeriod_us;
-    fxGainFromRatio((uint64_t)s.samplePeriod_us * 113u * 262144u, tauT * 71u, 0, g1);
-    if (!fxGainFromRatio(g1.mant, (uint32_t)s.accelLsbPerG * 10u, (int8_t)g1.shift, err) ||
+    fxGainFromRatio(0, s.samplePeriod_us * 113u, tauT * 71u, -18, g1);
+    if (!fxGainFromRatio(0, g1.mant, (uint32_t)s.accelLsbPerG * 10u, (int8_t)g1.shift, err) ||
         err.shift < 20) {
         return EstStatus::BadArgument;
     }

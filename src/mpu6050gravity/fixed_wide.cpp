@@ -106,45 +106,90 @@ int32_t fxMulGain16(int16_t a, FxGain g)
     return (u >> 1) + (u & 1);
 }
 
-bool fxGainFromRatio(uint64_t num, uint32_t den, int8_t extraShift, FxGain &out)
+bool fxGainFromRatio(uint32_t numHi, uint32_t numLo, uint32_t den, int8_t extraShift, FxGain &out)
 {
     out.mant = 0;
     out.shift = 16;
-    if (num == 0 || den == 0) return den != 0;
+    if ((numHi | numLo) == 0 || den == 0) return den != 0;
 
     // Restoring binary division, one quotient bit per step, from the bit of
-    // weight 2^63 downwards, until 17 significant bits (16 + one to round).
-    // rem < den always; `carry` holds the 33rd bit of rem << 1.
+    // weight 2^63 downwards: rem:numHi:numLo shifts left as one 96-bit
+    // register, so step n brings down the bit of weight 2^(64 - n) (zeros
+    // once past bit 0). rem < den always; the bit shifted out of rem is the
+    // 33rd bit of rem << 1. Until bits holds 17 significant bits (16 + one
+    // to round): bit 16 set, the first 1 having come at step n - 16, of
+    // weight 2^top with top = 80 - n.
+    uint32_t bits;
+    uint8_t n;
+#ifdef __AVR__
+    // The loop in registers: in C, avr-gcc keeps the 96-bit shift and the
+    // quotient in memory (about 0.3 KB and four times the cycles).
+    uint32_t rem;
+    __asm__("clr  %A[r]\n\t"
+            "clr  %B[r]\n\t"
+            "movw %C[r], %A[r]\n\t"
+            "movw %A[q], %A[r]\n\t"
+            "movw %C[q], %A[r]\n\t"
+            "clr  %[n]\n"
+            "1:\n\t"
+            "inc  %[n]\n\t"
+            "lsl  %A[q]\n\t"          // bits < 2^17: three bytes
+            "rol  %B[q]\n\t"
+            "rol  %C[q]\n\t"
+            "lsl  %A[lo]\n\t"
+            "rol  %B[lo]\n\t"
+            "rol  %C[lo]\n\t"
+            "rol  %D[lo]\n\t"
+            "rol  %A[hi]\n\t"
+            "rol  %B[hi]\n\t"
+            "rol  %C[hi]\n\t"
+            "rol  %D[hi]\n\t"
+            "rol  %A[r]\n\t"
+            "rol  %B[r]\n\t"
+            "rol  %C[r]\n\t"
+            "rol  %D[r]\n\t"
+            "brcs 2f\n\t"             // the 33rd bit: rem << 1 >= den
+            "cp   %A[r], %A[d]\n\t"
+            "cpc  %B[r], %B[d]\n\t"
+            "cpc  %C[r], %C[d]\n\t"
+            "cpc  %D[r], %D[d]\n\t"
+            "brcs 3f\n"
+            "2:\n\t"
+            "sub  %A[r], %A[d]\n\t"
+            "sbc  %B[r], %B[d]\n\t"
+            "sbc  %C[r], %C[d]\n\t"
+            "sbc  %D[r], %D[d]\n\t"
+            "ori  %A[q], 1\n"
+            "3:\n\t"
+            "tst  %C[q]\n\t"
+            "breq 1b\n\t"
+            : [q] "=&d"(bits), [r] "=&r"(rem), [n] "=&r"(n), [hi] "+r"(numHi), [lo] "+r"(numLo)
+            : [d] "r"(den));
+#else
     uint32_t rem = 0;
-    int16_t weight = 63;         // weight of the next quotient bit: 2^weight
-    int16_t top = 0;             // weight of the first 1 bit
-    uint32_t bits = 0;           // significant bits collected
-    uint8_t collected = 0;
-    while (collected < 17) {
+    bits = 0;
+    n = 0;
+    do {
+        ++n;
         const bool carry = (rem & 0x80000000UL) != 0;
-        rem <<= 1;
-        if (weight >= 0) rem |= (uint32_t)(num >> weight) & 1u;
-        uint8_t qbit = 0;
+        rem = (rem << 1) | (numHi >> 31);
+        numHi = (numHi << 1) | (numLo >> 31);
+        numLo <<= 1;
+        bits <<= 1;
         if (carry || rem >= den) {
             rem -= den;
-            qbit = 1;
+            bits |= 1u;
         }
-        if (collected == 0 && qbit) top = weight;
-        if (collected > 0 || qbit) {
-            bits = (bits << 1) | qbit;
-            ++collected;
-        }
-        --weight;
-        if (weight < -112) break;          // cannot happen for num > 0
-    }
+    } while (bits < 0x10000UL);   // num > 0: at most 64 + 32 + 17 steps
+#endif
     // bits: 17 bits from 2^top down to 2^(top-16). Round to 16 bits.
     uint32_t mant = (bits + 1u) >> 1;
+    // value = mant * 2^(top - 15) / 2^extraShift = mant / 2^shift.
+    int16_t shift = (int16_t)(extraShift + n - 65);   // 15 - top + extraShift
     if (mant > 0xFFFFu) {                  // rounded up to 2^16: renormalise
         mant >>= 1;
-        ++top;
+        --shift;
     }
-    // value = mant * 2^(top - 15) / 2^extraShift = mant / 2^shift.
-    const int16_t shift = (int16_t)(15 - top + extraShift);
     if (shift < 0) {
         out.mant = 0xFFFFu;
         out.shift = 0;

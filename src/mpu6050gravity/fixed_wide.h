@@ -197,13 +197,23 @@ static inline __attribute__((always_inline)) uint8_t fxSinCosMagInline(uint16_t 
 // the per-sample form of a rotation by a Q14 sine or cosine.
 int32_t fxMulQ14(int32_t a, int16_t b);
 
-// The gain num / den for a 64-bit num and a 32-bit den (den > 0), normalised to a
-// mantissa in [32768, 65535]: mant = round(num * 2^shift / den). For set-up
-// code (a bit-by-bit division: a few thousand cycles on the AVR). The gain
-// is num / den / 2^extraShift (extraShift may be negative: a multiplication
-// by 2^-extraShift). Returns true with {0, 16} for num == 0 (gain zero) and
-// for gains below 2^-47; false for den == 0 and for a gain of 2^16 or more
-// (shift would be negative), which is clamped to {65535, 0}.
-bool fxGainFromRatio(uint64_t num, uint32_t den, int8_t extraShift, FxGain &out);
+// The gain num / den for a 64-bit num = numHi 2^32 + numLo and a 32-bit den
+// (den > 0), normalised to a mantissa in [32768, 65535]: mant = round(num *
+// 2^shift / den). For set-up code (a bit-by-bit division: a few thousand
+// cycles on the AVR). The gain is num / den / 2^extraShift (extraShift may
+// be negative: a multiplication by 2^-extraShift). Returns true with {0, 16}
+// for num == 0 (gain zero) and for gains below 2^-47; false for den == 0 and
+// for a gain of 2^16 or more (shift would be negative), which is clamped to
+// {65535, 0}. The numerator comes in 32-bit halves: on the AVR a uint64_t
+// shift or compare is a libgcc call (about 0.5 KB of them for this one
+// function), a product that needs no more than 32 bits wants none.
+bool fxGainFromRatio(uint32_t numHi, uint32_t numLo, uint32_t den, int8_t extraShift, FxGain &out);
+
+// The same for a uint64_t numerator (taking its halves needs no libgcc
+// call).
+static inline bool fxGainFromRatio(uint64_t num, uint32_t den, int8_t extraShift, FxGain &out)
+{
+    return fxGainFromRatio((uint32_t)(num >> 32), (uint32_t)num, den, extraShift, out);
+}
 
 #endif

@@ -63,9 +63,14 @@ IntStatus MotionIntegrator::begin(uint32_t period_us, uint16_t lsbPerG)
     //           = counts * 980665 * T_us / (lsbPerG * 100000).
     // (standard gravity, 9.80665 m/s^2: the MPU-6050's g is the standard one.)
     FxGain v, p;
-    fxGainFromRatio((uint64_t)980665UL * period_us, (uint32_t)lsbPerG * 100000UL, 0, v);
+    // The numerator (up to 2^38) in 32-bit halves without a 64-bit product
+    // (a libgcc call on the AVR): 980665 = 3830 * 2^8 + 185, and T * 3830 <
+    // 2^30, T * 185 < 2^26 for T <= 256000.
+    const uint32_t a = period_us * 3830u, b = period_us * 185u;
+    const uint32_t numLo = (a << 8) + b;
+    fxGainFromRatio((a >> 24) + (numLo < b ? 1u : 0u), numLo, (uint32_t)lsbPerG * 100000UL, 0, v);
     // dx [um] = v [um/s] * T_us / 1e6.
-    fxGainFromRatio(period_us, 1000000UL, 0, p);
+    fxGainFromRatio(0, period_us, 1000000UL, 0, p);
     if (v.shift > 32) {   // below 2^-32 um/s per count: not reachable from valid settings
         v.mant = 0;
         v.shift = 16;

@@ -83,6 +83,35 @@ int main()
         sp(g.shift);
         outC('\n');
     }
+    // Gains from the numerators the library's begin() functions form in
+    // 32-bit halves (integrator: 980665 T, the product from 3830 T and
+    // 185 T; estimator: T 113 with extraShift -18), over the whole period
+    // range in steps of 1,021 us and its ends: "h T hiV loV scale..." rows
+    // of mantissa and shift.
+    for (uint32_t t = 1; t <= 256000u; t = t == 256000u ? 256001u : (t + 1021u > 256000u ? 256000u : t + 1021u)) {
+        static const uint16_t kLsb[4] = {16384u, 8192u, 4096u, 2048u};
+        const uint32_t a = t * 3830u, b = t * 185u;
+        const uint32_t numLo = (a << 8) + b;
+        const uint32_t numHi = (a >> 24) + (numLo < b ? 1u : 0u);
+        outC('h');
+        sp((int32_t)t);
+        FxGain g;
+        for (uint8_t j = 0; j < 4; ++j) {
+            fxGainFromRatio(numHi, numLo, (uint32_t)kLsb[j] * 100000UL, 0, g);
+            sp(g.mant);
+            sp(g.shift);
+        }
+        fxGainFromRatio(0, t, 1000000UL, 0, g);
+        sp(g.mant);
+        sp(g.shift);
+        sp(fxGainFromRatio(0, t, 140625UL * 1310u, -14, g));
+        sp(g.mant);
+        sp(g.shift);
+        fxGainFromRatio(0, t * 113u, (500000UL + t) * 71u, -18, g);
+        sp(g.mant);
+        sp(g.shift);
+        outC('\n');
+    }
     // Estimator and integrator on a wandering stream.
     EstimatorSettings es;
     es.samplePeriod_us = 2000;

@@ -38,6 +38,65 @@ static int32_t refRound(__int128 p, int s)
     return (int32_t)r;
 }
 
+// fxGainFromRatio as it was with a uint64_t numerator (one bit of num
+// brought down per step by a 64-bit shift): the reference the 32-bit form
+// must equal bit for bit.
+static bool refGainFromRatio(uint64_t num, uint32_t den, int8_t extraShift, FxGain &out)
+{
+    out.mant = 0;
+    out.shift = 16;
+    if (num == 0 || den == 0) return den != 0;
+    uint32_t rem = 0;
+    int16_t weight = 63;
+    int16_t top = 0;
+    uint32_t bits = 0;
+    uint8_t collected = 0;
+    while (collected < 17) {
+        const bool carry = (rem & 0x80000000UL) != 0;
+        rem <<= 1;
+        if (weight >= 0) rem |= (uint32_t)(num >> weight) & 1u;
+        uint8_t qbit = 0;
+        if (carry || rem >= den) {
+            rem -= den;
+            qbit = 1;
+        }
+        if (collected == 0 && qbit) top = weight;
+        if (collected > 0 || qbit) {
+            bits = (bits << 1) | qbit;
+            ++collected;
+        }
+        --weight;
+        if (weight < -112) break;
+    }
+    uint32_t mant = (bits + 1u) >> 1;
+    if (mant > 0xFFFFu) {
+        mant >>= 1;
+        ++top;
+    }
+    const int16_t shift = (int16_t)(15 - top + extraShift);
+    if (shift < 0) {
+        out.mant = 0xFFFFu;
+        out.shift = 0;
+        return false;
+    }
+    if (shift > 62) return true;
+    out.mant = (uint16_t)mant;
+    out.shift = (uint8_t)shift;
+    return true;
+}
+
+// The 32-bit form (numerator in halves) against the reference; counts a
+// mismatch in bad.
+static void sameGain(uint64_t refNum, uint32_t refDen, int8_t refExtra, uint32_t numHi, uint32_t numLo,
+                     uint32_t den, int8_t extra, long &bad, FxGain *got = nullptr)
+{
+    FxGain a, b;
+    const bool okA = refGainFromRatio(refNum, refDen, refExtra, a);
+    const bool okB = fxGainFromRatio(numHi, numLo, den, extra, b);
+    if (okA != okB || a.mant != b.mant || a.shift != b.shift) ++bad;
+    if (got) *got = b;
+}
+
 int main()
 {
     // fxMulGain / fxMulGainInline: every shift, random and edge operands.
@@ -141,5 +200,64 @@ int main()
     FxGain g;
     check("fxGainFromRatio: zero numerator is the gain 0", fxGainFromRatio(0, 7, 0, g) && g.mant == 0, "");
     check("fxGainFromRatio: zero denominator refused", !fxGainFromRatio(5, 0, 0, g), "");
+
+    // The 32-bit form equals the uint64_t one it replaced: random ratios
+    // over every numerator width and shift, then every input the callers
+    // pass (estimator.cpp, integrator.cpp), with their numerators formed as
+    // they form them.
+    bad = 0;
+    for (int k = 0; k < 1000000; ++k) {
+        const uint64_t num = ((uint64_t)rnd() << 32 | rnd()) >> (rnd() % 64);
+        const uint32_t den = rnd() >> (rnd() % 32);
+        const int8_t extra = (int8_t)((int)(rnd() % 256) - 128);
+        sameGain(num, den, extra, (uint32_t)(num >> 32), (uint32_t)num, den, extra, bad);
+    }
+    check("fxGainFromRatio in halves equals the 64-bit form", bad == 0, "%lld mismatches", bad);
+    // MotionIntegrator::begin(): every period at every accelerometer scale
+    // (and the extremes of lsbPerG), velocity and position gains.
+    static const uint16_t kAccel[] = {16384, 8192, 4096, 2048, 1, 42949, 42950, 65535};
+    bad = 0;
+    long badPos = 0;
+    for (uint32_t t = 1; t <= 256000; ++t) {
+        const uint32_t a = t * 3830u, b = t * 185u;
+        const uint32_t numLo = (a << 8) + b;
+        const uint32_t numHi = (a >> 24) + (numLo < b ? 1u : 0u);
+        for (uint16_t lsb : kAccel) {
+            const uint32_t den = (uint32_t)lsb * 100000UL;
+            sameGain((uint64_t)980665UL * t, den, 0, numHi, numLo, den, 0, bad);
+        }
+        sameGain(t, 1000000UL, 0, 0, t, 1000000UL, 0, badPos);
+    }
+    check("integrator velocity gains of every period and scale unchanged", bad == 0, "%lld mismatches", bad);
+    check("integrator position gains of every period unchanged", badPos == 0, "%lld mismatches", badPos);
+    // AngleEstimator::begin(): the rate gain at every gyro scale, the blend
+    // gain T 2^18 113 / ((tau + T) 71) as T 113 with extraShift -18, and the
+    // error gain from it at every accelerometer scale, for every period at
+    // the shortest, default and longest tau and for every tau at the
+    // shortest, default and longest period.
+    static const uint16_t kGyro[] = {1310, 655, 328, 164};
+    long badRate = 0, badBlend = 0, badErr = 0;
+    for (uint32_t k = 0; k < 3 * 256000u + 3 * 59991u; ++k) {
+        static const uint16_t kTau[] = {10, 500, 60000};
+        static const uint32_t kT[] = {1, 1000, 256000};
+        const bool byT = k < 3 * 256000u;
+        const uint32_t t = byT ? k / 3 + 1 : kT[(k - 3 * 256000u) % 3];
+        const uint32_t tau = byT ? kTau[k % 3] : 10 + (k - 3 * 256000u) / 3;
+        if (byT && k % 3 == 0) {
+            for (uint16_t gl : kGyro) sameGain(t, 140625UL * gl, -14, 0, t, 140625UL * gl, -14, badRate);
+        }
+        const uint32_t tauT = tau * 1000UL + t;
+        FxGain g1;
+        sameGain((uint64_t)t * 113u * 262144u, tauT * 71u, 0, 0, t * 113u, tauT * 71u, -18, badBlend, &g1);
+        for (int j = 0; j < 4; ++j) {
+            const uint32_t den = (uint32_t)kAccel[j] * 10u;
+            sameGain(g1.mant, den, (int8_t)g1.shift, 0, g1.mant, den, (int8_t)g1.shift, badErr);
+        }
+    }
+    check("estimator rate gains of every period and gyro scale unchanged", badRate == 0, "%lld mismatches",
+          badRate);
+    check("estimator blend gains (T 113 with extraShift -18) unchanged", badBlend == 0, "%lld mismatches",
+          badBlend);
+    check("estimator error gains unchanged", badErr == 0, "%lld mismatches", badErr);
     return g_failed ? 1 : 0;
 }
