@@ -110,7 +110,8 @@ bool fxGainFromRatio(uint32_t numHi, uint32_t numLo, uint32_t den, int8_t extraS
 {
     out.mant = 0;
     out.shift = 16;
-    if ((numHi | numLo) == 0 || den == 0) return den != 0;
+    if (den == 0) return false;
+    if ((numHi | numLo) == 0) return true;
 
     // Restoring binary division, one quotient bit per step, from the bit of
     // weight 2^63 downwards: rem:numHi:numLo shifts left as one 96-bit
@@ -118,7 +119,8 @@ bool fxGainFromRatio(uint32_t numHi, uint32_t numLo, uint32_t den, int8_t extraS
     // once past bit 0). rem < den always; the bit shifted out of rem is the
     // 33rd bit of rem << 1. Until bits holds 17 significant bits (16 + one
     // to round): bit 16 set, the first 1 having come at step n - 16, of
-    // weight 2^top with top = 80 - n.
+    // weight 2^top with top = 80 - n. Then round to 16 bits: mant =
+    // (bits + 1) >> 1, renormalised (2^15, top + 1) when that reaches 2^16.
     uint32_t bits;
     uint8_t n;
 #ifdef __AVR__
@@ -163,6 +165,17 @@ bool fxGainFromRatio(uint32_t numHi, uint32_t numLo, uint32_t den, int8_t extraS
             "3:\n\t"
             "tst  %C[q]\n\t"
             "breq 1b\n\t"
+            "subi %A[q], 0xFF\n\t"     // + 1
+            "sbci %B[q], 0xFF\n\t"
+            "sbci %C[q], 0xFF\n\t"
+            "lsr  %C[q]\n\t"
+            "ror  %B[q]\n\t"
+            "ror  %A[q]\n\t"
+            "sbrs %C[q], 0\n\t"        // 2^16 only from 2^17 - 1
+            "rjmp 4f\n\t"
+            "ldi  %B[q], 0x80\n\t"
+            "dec  %[n]\n"
+            "4:\n\t"
             : [q] "=&d"(bits), [r] "=&r"(rem), [n] "=&r"(n), [hi] "+r"(numHi), [lo] "+r"(numLo)
             : [d] "r"(den));
 #else
@@ -181,22 +194,23 @@ bool fxGainFromRatio(uint32_t numHi, uint32_t numLo, uint32_t den, int8_t extraS
             bits |= 1u;
         }
     } while (bits < 0x10000UL);   // num > 0: at most 64 + 32 + 17 steps
-#endif
-    // bits: 17 bits from 2^top down to 2^(top-16). Round to 16 bits.
-    uint32_t mant = (bits + 1u) >> 1;
-    // value = mant * 2^(top - 15) / 2^extraShift = mant / 2^shift.
-    int16_t shift = (int16_t)(extraShift + n - 65);   // 15 - top + extraShift
-    if (mant > 0xFFFFu) {                  // rounded up to 2^16: renormalise
-        mant >>= 1;
-        --shift;
+    uint32_t m = (bits + 1u) >> 1;
+    if (m > 0xFFFFu) {
+        m >>= 1;
+        --n;
     }
+    bits = m;
+#endif
+    // value = mant * 2^(top - 15) / 2^extraShift = mant / 2^shift.
+    const uint16_t mant = (uint16_t)bits;
+    const int16_t shift = (int16_t)(extraShift + n - 65);   // 15 - top + extraShift
     if (shift < 0) {
         out.mant = 0xFFFFu;
         out.shift = 0;
         return false;
     }
     if (shift > 62) return true;           // below 2^-47: the gain is 0
-    out.mant = (uint16_t)mant;
+    out.mant = mant;
     out.shift = (uint8_t)shift;
     return true;
 }

@@ -112,6 +112,37 @@ int main()
         sp(g.shift);
         outC('\n');
     }
+    // The division's edges: 17 leading ones (rounded up to 2^16 and
+    // renormalised), a den with its top bit set (the 33rd bit of rem << 1),
+    // gains clamped above and flushed to zero below: "k ok mant shift".
+    {
+        static const uint32_t kEdge[][4] = {
+            // numHi, numLo, den, extraShift + 128
+            {0u, 0x1FFFFu, 1u, 148u},
+            {0x1FFFFu << 8, 0u, 1u, 190u},
+            {0xFFFFFFFFu, 0xFFFFFFFFu, 1u, 190u},
+            {0x1FFFFu, 0x80000000u, 3u, 190u},
+            {0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu, 128u},
+            {0x80000000u, 0u, 0x80000001u, 128u},
+            {0u, 1u, 0xFFFFFFFFu, 128u},
+            {0u, 1u, 0xFFFFFFFFu, 144u},
+            {0u, 1u, 0xFFFFFFFFu, 143u},
+            {0u, 0x10000u, 1u, 128u},
+            {0u, 0xFFFFu, 1u, 128u},
+            {0u, 0xFFFFu, 0u, 128u},
+            {0u, 0u, 7u, 128u},
+        };
+        for (uint8_t i = 0; i < sizeof kEdge / sizeof kEdge[0]; ++i) {
+            FxGain g;
+            const bool ok = fxGainFromRatio(kEdge[i][0], kEdge[i][1], kEdge[i][2],
+                                            (int8_t)((int16_t)kEdge[i][3] - 128), g);
+            outC('k');
+            sp(ok);
+            sp(g.mant);
+            sp(g.shift);
+            outC('\n');
+        }
+    }
     // Estimator and integrator on a wandering stream.
     EstimatorSettings es;
     es.samplePeriod_us = 2000;

@@ -212,6 +212,24 @@ int main()
         const int8_t extra = (int8_t)((int)(rnd() % 256) - 128);
         sameGain(num, den, extra, (uint32_t)(num >> 32), (uint32_t)num, den, extra, bad);
     }
+    // The edges: 17 leading ones (rounded up to 2^16), a den with its top
+    // bit set, the clamp above and the flush to zero below.
+    static const uint64_t kEdgeNum[] = {0x1FFFFu, 0x1FFFFull << 40, ~0ull, 0x1FFFF80000000ull, ~0ull,
+                                        1ull << 63, 1, 1, 1, 0x10000u, 0xFFFFu, 0xFFFFu, 0};
+    static const uint32_t kEdgeDen[] = {1, 1, 1, 3, 0xFFFFFFFFu, 0x80000001u, 0xFFFFFFFFu, 0xFFFFFFFFu,
+                                        0xFFFFFFFFu, 1, 1, 0, 7};
+    static const int8_t kEdgeExtra[] = {20, 62, 62, 62, 0, 0, 0, 16, 15, 0, 0, 0, 0};
+    for (int k = 0; k < 13; ++k) {
+        const uint64_t num = kEdgeNum[k];
+        sameGain(num, kEdgeDen[k], kEdgeExtra[k], (uint32_t)(num >> 32), (uint32_t)num, kEdgeDen[k],
+                 kEdgeExtra[k], bad);
+    }
+    {
+        FxGain e;
+        fxGainFromRatio(0, 0x1FFFFu, 1, 20, e);
+        check("fxGainFromRatio: 17 leading ones round up to 2^16, renormalised",
+              e.mant == 0x8000u && e.shift == 18, "mant %lld shift %lld", e.mant, e.shift);
+    }
     check("fxGainFromRatio in halves equals the 64-bit form", bad == 0, "%lld mismatches", bad);
     // MotionIntegrator::begin(): every period at every accelerometer scale
     // (and the extremes of lsbPerG), velocity and position gains.

@@ -18,9 +18,9 @@ rc2, host, err2 = testlib.run([os.path.join(testlib.BUILD, "host-filter", "filte
 check("filter identity: host run", rc2 == 0, "rc=%d %s" % (rc2, err2[-200:]))
 al, hl = avr.splitlines(), host.splitlines()
 check("filter identity: AVR output complete", al[-1:] == ["done"], "last line %r" % al[-1:])
-counts = {k: sum(1 for l in al if l[:1] == k) for k in "mge"}
-check("filter identity: all inputs covered", counts["m"] == 3000 and counts["g"] == 1000 and counts["e"] == 6000,
-      "%s" % counts)
+counts = {k: sum(1 for l in al if l[:1] == k) for k in "mgehk"}
+check("filter identity: all inputs covered", counts["m"] == 3000 and counts["g"] == 1000 and counts["e"] == 6000
+      and counts["h"] == 252 and counts["k"] == 13, "%s" % counts)
 first = next((i for i, (a, b) in enumerate(zip(al, hl)) if a != b), None)
 why = "identical" if first is None else "line %d: AVR %r host %r" % (first + 1, al[first], hl[first])
 if first is None and len(al) != len(hl):
