@@ -204,9 +204,10 @@ int32_t fxMulQ14(int32_t a, int16_t b);
 // be negative: a multiplication by 2^-extraShift). Returns true with {0, 16}
 // for num == 0 (gain zero) and for gains below 2^-47; false for den == 0 and
 // for a gain of 2^16 or more (shift would be negative), which is clamped to
-// {65535, 0}. The numerator comes in 32-bit halves: on the AVR a uint64_t
-// shift or compare is a libgcc call (about 0.5 KB of them for this one
-// function), a product that needs no more than 32 bits wants none.
+// {65535, 0}. The numerator comes in 32-bit halves: on the AVR uint64_t
+// shifts, compares and products are libgcc calls (__lshrdi3, __cmpdi2,
+// __umulsidi3: about 0.2 KB), and callers can form their numerators from
+// 32-bit products.
 bool fxGainFromRatio(uint32_t numHi, uint32_t numLo, uint32_t den, int8_t extraShift, FxGain &out);
 
 // The same for a uint64_t numerator (taking its halves needs no libgcc
