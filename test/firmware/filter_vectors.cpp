@@ -83,6 +83,66 @@ int main()
         sp(g.shift);
         outC('\n');
     }
+    // Gains from the numerators the library's begin() functions form in
+    // 32-bit halves (integrator: 980665 T, the product from 3830 T and
+    // 185 T; estimator: T 113 with extraShift -18), over the whole period
+    // range in steps of 1,021 us and its ends: "h T hiV loV scale..." rows
+    // of mantissa and shift.
+    for (uint32_t t = 1; t <= 256000u; t = t == 256000u ? 256001u : (t + 1021u > 256000u ? 256000u : t + 1021u)) {
+        static const uint16_t kLsb[4] = {16384u, 8192u, 4096u, 2048u};
+        const uint32_t a = t * 3830u, b = t * 185u;
+        const uint32_t numLo = (a << 8) + b;
+        const uint32_t numHi = (a >> 24) + (numLo < b ? 1u : 0u);
+        outC('h');
+        sp((int32_t)t);
+        FxGain g;
+        for (uint8_t j = 0; j < 4; ++j) {
+            fxGainFromRatio(numHi, numLo, (uint32_t)kLsb[j] * 100000UL, 0, g);
+            sp(g.mant);
+            sp(g.shift);
+        }
+        fxGainFromRatio(0, t, 1000000UL, 0, g);
+        sp(g.mant);
+        sp(g.shift);
+        sp(fxGainFromRatio(0, t, 140625UL * 1310u, -14, g));
+        sp(g.mant);
+        sp(g.shift);
+        fxGainFromRatio(0, t * 113u, (500000UL + t) * 71u, -18, g);
+        sp(g.mant);
+        sp(g.shift);
+        outC('\n');
+    }
+    // The division's edges: 17 leading ones (rounded up to 2^16 and
+    // renormalised), a den with its top bit set (the 33rd bit of rem << 1),
+    // gains clamped above and flushed to zero below: "k ok mant shift".
+    {
+        static const uint32_t kEdge[][4] = {
+            // numHi, numLo, den, extraShift + 128
+            {0u, 0x1FFFFu, 1u, 148u},
+            {0x1FFFFu << 8, 0u, 1u, 190u},
+            {0xFFFFFFFFu, 0xFFFFFFFFu, 1u, 190u},
+            {0x1FFFFu, 0x80000000u, 3u, 190u},
+            {0xFFFFFFFFu, 0xFFFFFFFFu, 0xFFFFFFFFu, 128u},
+            {0x80000000u, 0u, 0x80000001u, 128u},
+            {0u, 1u, 0xFFFFFFFFu, 128u},
+            {0u, 1u, 0xFFFFFFFFu, 144u},
+            {0u, 1u, 0xFFFFFFFFu, 143u},
+            {0u, 0x10000u, 1u, 128u},
+            {0u, 0xFFFFu, 1u, 128u},
+            {0u, 0xFFFFu, 0u, 128u},
+            {0u, 0u, 7u, 128u},
+        };
+        for (uint8_t i = 0; i < sizeof kEdge / sizeof kEdge[0]; ++i) {
+            FxGain g;
+            const bool ok = fxGainFromRatio(kEdge[i][0], kEdge[i][1], kEdge[i][2],
+                                            (int8_t)((int16_t)kEdge[i][3] - 128), g);
+            outC('k');
+            sp(ok);
+            sp(g.mant);
+            sp(g.shift);
+            outC('\n');
+        }
+    }
     // Estimator and integrator on a wandering stream.
     EstimatorSettings es;
     es.samplePeriod_us = 2000;
