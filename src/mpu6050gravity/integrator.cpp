@@ -148,15 +148,16 @@ inline __attribute__((always_inline)) int32_t MotionIntegrator::velStep(int16_t 
 //
 // gains: &posGain_, the other members at the fixed offsets below
 // (static_assert in update()); still: 1 sets each velocity to zero and
-// leaves the position, 0 steps both. Returns the INT_SATURATED flag. One call with one
-// set of register saves: the C form of the turn cost about 560 cycles, the
-// C loops about 700; here about 240 and 570.
+// leaves the position, 0 steps both. Returns the flags (INT_SATURATED,
+// INT_ZERO_VELOCITY) and stores them in flags_, so update() is a jump. One
+// call with one set of register saves: the C form of the turn cost about
+// 560 cycles, the C loops about 700; here about 240 and 570.
 extern "C" uint8_t fx_int_update(const int32_t *lin, bangle_t yaw, FxGain *gains, uint8_t still)
     __attribute__((naked, used, externally_visible, noinline));
-// Offsets from posGain_ of the members fx_int_update reads (velLo_ follows
+// Offsets from posGain_ of the members fx_int_update uses (velLo_ follows
 // velHi_).
 static const uint8_t IT_HI_OFFSET = 4, IT_MODE_OFFSET = 8, IT_S2_OFFSET = 9, IT_VEL_OFFSET = 10,
-                     IT_ACC_OFFSET = 34;
+                     IT_ACC_OFFSET = 34, IT_FLAGS_OFFSET = 46;
 
 // v = Z+OFF (int32) saturated to int16 into r19:r18 (r21..r18 and r26 used).
 #define IT_SAT16(OFF)                                                           \
@@ -522,7 +523,12 @@ extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t)
         "dec  r13\n\t"
         "breq 41f\n\t"
         "rjmp 1b\n"
+        // The flags: INT_ZERO_VELOCITY when still (bit 0 of r12), into
+        // flags_ too, so that update() is a jump here.
         "41:\n\t"
+        "sbrc r12, 0\n\t"
+        "ori  r24, %[zero]\n\t"
+        "std  Y+%[flags], r24\n\t"
         "clr  r1\n\t"
         "pop  r29\n\t"
         "pop  r28\n\t"
@@ -578,7 +584,7 @@ extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t)
         :
         : [sat] "n"(INT_SATURATED), [acc] "n"(IT_ACC_OFFSET),
           [hi] "n"(IT_HI_OFFSET), [mode] "n"(IT_MODE_OFFSET), [s2] "n"(IT_S2_OFFSET),
-          [vel] "n"(IT_VEL_OFFSET));
+          [vel] "n"(IT_VEL_OFFSET), [flags] "n"(IT_FLAGS_OFFSET), [zero] "n"(INT_ZERO_VELOCITY));
 }
 #undef IT_SAT16
 #undef IT_MULSS
@@ -598,10 +604,9 @@ uint8_t MotionIntegrator::update(const int32_t lin[3], bangle_t yaw, bool still)
                   offsetof(MotionIntegrator, vel_) - offsetof(MotionIntegrator, posGain_) == IT_VEL_OFFSET &&
                   offsetof(FxGain, mant) == 0,
                   "fx_int_update reads the members at these offsets from posGain_");
-    uint8_t flags = fx_int_update(lin, yaw, &posGain_, still ? 1u : 0u);
-    if (still) flags |= INT_ZERO_VELOCITY;
-    flags_ = flags;
-    return flags;
+    static_assert(offsetof(MotionIntegrator, flags_) - offsetof(MotionIntegrator, posGain_) == IT_FLAGS_OFFSET,
+                  "fx_int_update stores flags_ at this offset from posGain_");
+    return fx_int_update(lin, yaw, &posGain_, still ? 1u : 0u);
 #else
     uint8_t flags = 0;
     // The horizontal components as 16-bit counts (+-2 g at the +-2 g range,

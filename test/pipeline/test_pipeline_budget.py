@@ -7,10 +7,9 @@ build/firmware/bench_filter.elf).
 
 TARGET: the project's budget, 4,000 cycles worst case in exact mode (a
 quarter of a 1 kHz sample period), and the float pipeline at least 5 times
-slower. GUARD: what the code must not get worse than; the cycle target is
-not met yet, so the guard sits just above today's worst case and the gap is
-printed on every run. Paper mode has no target of its own: its guard only
-catches a regression."""
+slower. GUARD: what the code must not get worse than: the target itself for
+exact mode (met: 3,987 measured), just above today's worst case for paper
+mode, which has no target of its own (a regression fails)."""
 import os
 import sys
 
@@ -25,8 +24,8 @@ ELFS = [os.path.join(BUILD, "firmware", "bench_pipeline.elf"),
 
 TARGET = {"pipeline": 4000}
 GUARD = {
-    "pipeline": 4050,         # measured 4,030
-    "pipeline_paper": 5440,   # measured 5,417
+    "pipeline": 4000,         # the target; measured 3,987
+    "pipeline_paper": 5400,   # measured 5,374
 }
 TARGET_RATIO = 5.0
 
