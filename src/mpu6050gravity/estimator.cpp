@@ -311,6 +311,28 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
     "ldi  r25, 0x80\n" \
     "5:\n\t"
 
+// EK_RATE_QUIET(LO, HI): EK_RATE, the rate stored at Y+LO, Y+HI, and the
+// stillness test while it is in registers: r3 (quiet) cleared when
+// |rate| >= stillGyro_ (r5:r4); skipped once r3 is clear.
+#define EK_RATE_QUIET(LO, HI)                                                   \
+    EK_RATE                                                                   \
+    "std  Y+" LO ", r24\n\t"                                                  \
+    "std  Y+" HI ", r25\n\t"                                                  \
+    "tst  r3\n\t"                                                             \
+    "breq 7f\n\t"                                                             \
+    "movw r18, r24\n\t"                                                       \
+    "sbrs r19, 7\n\t"                                                         \
+    "rjmp 6f\n\t"                                                             \
+    "neg  r19\n\t"                                                            \
+    "neg  r18\n\t"                                                            \
+    "sbc  r19, r1\n"                                                          \
+    "6:\n\t"                                                                  \
+    "cp   r18, r4\n\t"                                                        \
+    "cpc  r19, r5\n\t"                                                        \
+    "brlo 7f\n\t"                                                             \
+    "clr  r3\n"                                                               \
+    "7:\n\t"
+
 // EK_GAIN: a = r25..r22 x m = r21:r20 (EK_MUL32), round(bytes 5..2 /
 // 2^s2), halves up, s2 = r19 >= 1: the shift leaves the last bit out in C,
 // which is added back (fxMulGainShr: floor(t / 2^s2) + bit s2 - 1 of t);
@@ -589,57 +611,9 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "ldd  r4, Z+36\n\t"              // stillGyro_
         "ldd  r5, Z+37\n\t"
         "adiw r30, 57\n\t"               // Z = biasStep_
-        EK_RATE
-        "std  Y+0, r24\n\t"
-        "std  Y+1, r25\n\t"
-        "tst  r3\n\t"                    // |w| >= stillGyro_: not quiet
-        "breq 7f\n\t"
-        "movw r18, r24\n\t"
-        "sbrs r19, 7\n\t"
-        "rjmp 6f\n\t"
-        "neg  r19\n\t"
-        "neg  r18\n\t"
-        "sbc  r19, r1\n"
-        "6:\n\t"
-        "cp   r18, r4\n\t"
-        "cpc  r19, r5\n\t"
-        "brlo 7f\n\t"
-        "clr  r3\n"
-        "7:\n\t"
-        EK_RATE
-        "std  Y+2, r24\n\t"
-        "std  Y+3, r25\n\t"
-        "tst  r3\n\t"                    // |w| >= stillGyro_: not quiet
-        "breq 7f\n\t"
-        "movw r18, r24\n\t"
-        "sbrs r19, 7\n\t"
-        "rjmp 6f\n\t"
-        "neg  r19\n\t"
-        "neg  r18\n\t"
-        "sbc  r19, r1\n"
-        "6:\n\t"
-        "cp   r18, r4\n\t"
-        "cpc  r19, r5\n\t"
-        "brlo 7f\n\t"
-        "clr  r3\n"
-        "7:\n\t"
-        EK_RATE
-        "std  Y+4, r24\n\t"
-        "std  Y+5, r25\n\t"
-        "tst  r3\n\t"                    // |w| >= stillGyro_: not quiet
-        "breq 7f\n\t"
-        "movw r18, r24\n\t"
-        "sbrs r19, 7\n\t"
-        "rjmp 6f\n\t"
-        "neg  r19\n\t"
-        "neg  r18\n\t"
-        "sbc  r19, r1\n"
-        "6:\n\t"
-        "cp   r18, r4\n\t"
-        "cpc  r19, r5\n\t"
-        "brlo 7f\n\t"
-        "clr  r3\n"
-        "7:\n\t"
+        EK_RATE_QUIET("0", "1")
+        EK_RATE_QUIET("2", "3")
+        EK_RATE_QUIET("4", "5")
         "std  Y+24, r3\n\t"              // quiet: acceleration and the three rates
         "movw r30, r16\n\t"
         "ldd  r24, Z+2\n\t"              // roll, 16-bit binary angle

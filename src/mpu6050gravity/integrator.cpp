@@ -180,6 +180,23 @@ static const uint8_t IT_HI_OFFSET = 4, IT_MODE_OFFSET = 8, IT_S2_OFFSET = 9, IT_
     "ldi  r19, 0x80\n"                                                        \
     "1:\n\t"
 
+// r5..r2 = a lo: the count a (r23:r22, signed) times velLo_ (r19:r18,
+// unsigned); r15 zero. MULSU leaves the sign of its product in C.
+#define IT_MUL_ALO                                                              \
+    "mul  r22, r18\n\t"                                                       \
+    "movw r2, r0\n\t"                                                         \
+    "mulsu r23, r19\n\t"                                                      \
+    "movw r4, r0\n\t"                                                         \
+    "mul  r22, r19\n\t"                                                       \
+    "add  r3, r0\n\t"                                                         \
+    "adc  r4, r1\n\t"                                                         \
+    "adc  r5, r15\n\t"                                                        \
+    "mulsu r23, r18\n\t"                                                      \
+    "sbc  r5, r15\n\t"                                                        \
+    "add  r3, r0\n\t"                                                         \
+    "adc  r4, r1\n\t"                                                         \
+    "adc  r5, r15\n\t"
+
 // P3:P2:P1:P0 = (AH:AL) (BH:BL), both signed (P0, P2 even: MOVW); r6 zero.
 // MULSU leaves the sign of its 16-bit product in C: the SBC extends it.
 #define IT_MULSS(AL, AH, BL, BH, P0, P1, P2, P3)                                \
@@ -355,19 +372,7 @@ extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t)
         "rjmp 40f\n"
         "10:\n\t"
         // r11:r10 = floor((a lo + 2^15) / 2^16), a signed, lo unsigned.
-        "mul  r22, r18\n\t"
-        "movw r2, r0\n\t"
-        "mulsu r23, r19\n\t"
-        "movw r4, r0\n\t"
-        "mul  r22, r19\n\t"
-        "add  r3, r0\n\t"
-        "adc  r4, r1\n\t"
-        "adc  r5, r15\n\t"
-        "mulsu r23, r18\n\t"
-        "sbc  r5, r15\n\t"
-        "add  r3, r0\n\t"
-        "adc  r4, r1\n\t"
-        "adc  r5, r15\n\t"
+        IT_MUL_ALO
         "ldi  r25, 0x80\n\t"
         "add  r3, r25\n\t"
         "adc  r4, r15\n\t"
@@ -554,19 +559,7 @@ extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t)
         // (r5:r4, |t| < 2^15), shifted k bits; the last bit shifted out
         // added back (nested floors, as velStep), sign-extended into r5..r2.
         "20:\n\t"
-        "mul  r22, r18\n\t"
-        "movw r2, r0\n\t"
-        "mulsu r23, r19\n\t"
-        "movw r4, r0\n\t"
-        "mul  r22, r19\n\t"
-        "add  r3, r0\n\t"
-        "adc  r4, r1\n\t"
-        "adc  r5, r15\n\t"
-        "mulsu r23, r18\n\t"
-        "sbc  r5, r15\n\t"
-        "add  r3, r0\n\t"
-        "adc  r4, r1\n\t"
-        "adc  r5, r15\n\t"
+        IT_MUL_ALO
         "mov  r25, r20\n"
         "21:\n\t"
         "asr  r5\n\t"
@@ -588,6 +581,7 @@ extern "C" uint8_t fx_int_update(const int32_t *, bangle_t, FxGain *, uint8_t)
 }
 #undef IT_SAT16
 #undef IT_MULSS
+#undef IT_MUL_ALO
 #undef IT_ROUND_STORE
 #endif
 
