@@ -15,9 +15,8 @@ import sys
 
 HERE = os.path.dirname(__file__)
 sys.path.insert(0, os.path.join(HERE, "..", "lib"))
-sys.path.insert(0, os.path.join(HERE, "..", "bench"))
 from testlib import check, finish, BUILD  # noqa: E402
-import bench  # noqa: E402
+import budget  # noqa: E402
 
 ELF = os.path.join(BUILD, "firmware", "bench_filter.elf")
 
@@ -32,24 +31,8 @@ GUARD = {
 
 
 def main():
-    try:
-        rows = bench.bench([ELF], tmpdir=os.path.join(BUILD, "test-tmp", "filter-budget"))
-    except bench.BenchError as e:
-        check("filter_bench_runs", False, str(e))
-        finish()
-    by = {r[0]: r for r in rows}
-    for name in ("estimate", "estimate_still", "estimate_float"):
-        check("stage_%s_measured" % name, name in by and by[name][4] >= 1000,
-              "samples: %s" % (by[name][4] if name in by else "none"))
-    for name, limit in GUARD.items():
-        if name not in by:
-            continue
-        mx = by[name][3]
-        gap = mx - TARGET[name]
-        print("# %s: worst case %d cycles, target %d (%s)"
-              % (name, mx, TARGET[name], "met" if gap <= 0 else "not met: %d cycles over" % gap))
-        check("%s_max_le_%d_cycles" % (name, limit), mx <= limit,
-              "worst case %d cycles (mean %.0f), guard %d" % (mx, by[name][2], limit))
+    by = budget.stages([ELF], "filter-budget", ("estimate", "estimate_still", "estimate_float"), "filter")
+    budget.guards(by, GUARD, TARGET)
     # The fixed-point filter must stay well ahead of the float baseline
     # (avr-libc float, atan2 per sample) it replaces.
     if "estimate" in by and "estimate_float" in by:

@@ -15,9 +15,8 @@ import sys
 
 HERE = os.path.dirname(__file__)
 sys.path.insert(0, os.path.join(HERE, "..", "lib"))
-sys.path.insert(0, os.path.join(HERE, "..", "bench"))
 from testlib import check, finish, BUILD  # noqa: E402
-import bench  # noqa: E402
+import budget  # noqa: E402
 
 ELFS = [os.path.join(BUILD, "firmware", "bench_pipeline.elf"),
         os.path.join(BUILD, "firmware", "bench_filter.elf")]
@@ -31,27 +30,8 @@ TARGET_RATIO = 5.0
 
 
 def main():
-    try:
-        rows = bench.bench(ELFS, tmpdir=os.path.join(BUILD, "test-tmp", "pipeline-budget"))
-    except bench.BenchError as e:
-        check("pipeline_bench_runs", False, str(e))
-        finish()
-    by = {r[0]: r for r in rows}
-    for name in ("pipeline", "pipeline_paper", "pipeline_float"):
-        check("stage_%s_measured" % name, name in by and by[name][4] >= 1000,
-              "samples: %s" % (by[name][4] if name in by else "none"))
-    for name, limit in GUARD.items():
-        if name not in by:
-            continue
-        mx = by[name][3]
-        if name in TARGET:
-            gap = mx - TARGET[name]
-            print("# %s: worst case %d cycles, target %d (%s)"
-                  % (name, mx, TARGET[name], "met" if gap <= 0 else "not met: %d cycles over" % gap))
-        else:
-            print("# %s: worst case %d cycles" % (name, mx))
-        check("%s_max_le_%d_cycles" % (name, limit), mx <= limit,
-              "worst case %d cycles (mean %.0f), guard %d" % (mx, by[name][2], limit))
+    by = budget.stages(ELFS, "pipeline-budget", ("pipeline", "pipeline_paper", "pipeline_float"), "pipeline")
+    budget.guards(by, GUARD, TARGET)
     if "pipeline" in by and "pipeline_float" in by:
         ratio = by["pipeline_float"][3] / float(by["pipeline"][3])
         print("# pipeline_float / pipeline (worst cases): %.2f, target %.1f" % (ratio, TARGET_RATIO))
