@@ -20,6 +20,7 @@ ROWS = [
     ("compensate_paper", "equations (28)-(30), any mu", "compensate_paper_float"),
     ("compensate_paper_mu0", "equations (28)-(30), mu = 0 (the pipeline's case)", "compensate_paper_float"),
     ("compensate_exact", "exact levelling Ry(pitch) Rx(roll) f - g", None),
+    ("compensate_tilt", "the same from the estimator's sines and cosines (the pipeline's step)", None),
     ("integrate", "velocity and position (MotionIntegrator::update)", None),
     ("pipeline", "everything per sample, exact mode (MPU6050Gravity::processSample)", "pipeline_float"),
     ("pipeline_paper", "everything per sample, paper mode", "pipeline_float"),

@@ -1267,6 +1267,29 @@ __attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fx_gc_ex
         "sbrc r0, 7\n\t"
         "ori  r24, 0x08\n\t"
         "mov  r11, r24\n\t"
+        "call fx_gc_level\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "pop  r15\n\t"
+        "pop  r14\n\t"
+        "pop  r13\n\t"
+        "pop  r12\n\t"
+        "pop  r11\n\t"
+        "pop  r10\n\t"
+        "ret\n\t");
+}
+
+
+// fx_gc_level: the levelling itself, for fx_gc_exact and fx_gc_tilt (no
+// register saves: r10..r21, r24..r27, Z are clobbered). In: Y = out with f
+// at Y+12..17 and the magnitudes (sa, ca) at Y+0..3, (sb, cb) at Y+8..11
+// (Q15, 0..32768), their signs in bits 0..3 of r11, lsbPerG in r9:r8. Out:
+// *out written, the flags in r24, r1 = 0.
+extern "C" __attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fx_gc_level") void fx_gc_level()
+{
+    __asm__ volatile(
         "clr  r10\n\t"
         "ldd  r16, Y+12\n\t"           // fx
         "ldd  r17, Y+13\n\t"
@@ -1314,16 +1337,6 @@ __attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fx_gc_ex
         "std  Y+24, r18\n\t"           // out->flags
         "mov  r24, r18\n\t"
         "clr  r1\n\t"
-        "pop  r29\n\t"
-        "pop  r28\n\t"
-        "pop  r17\n\t"
-        "pop  r16\n\t"
-        "pop  r15\n\t"
-        "pop  r14\n\t"
-        "pop  r13\n\t"
-        "pop  r12\n\t"
-        "pop  r11\n\t"
-        "pop  r10\n\t"
         "ret\n"
         // gc_rot: one rotation. u = r19:r18, v = r21:r20 (if bit 7 of r11:
         // v is h of 2 h + l, l in T), Z = (s, c) magnitudes with signs in
@@ -1371,6 +1384,86 @@ __attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fx_gc_ex
         "ret\n\t");
 }
 
+// gcCompensateTilt in assembly: out r25:r24, ax r23:r22, ay r21:r20, az
+// r19:r18, &tilt r17:r16, lsbPerG r15:r14. The Q14 sines and cosines become
+// fx_gc_level's Q15 magnitudes (2 |v|: 16384 -> 32768) and sign bits, with
+// sb = -sin pitch and cb = cos pitch (beta = -pitch).
+// GC_TILT_MAG(IN, OUT, BIT): the value at Z+IN (r25:r24 after the load
+// when IN is empty: already there) -> its magnitude at Y+OUT, bit BIT of
+// r11 set if negative. r1 = 0.
+#define GC_TILT_MAG(OUT, BIT)                                                   \
+    "sbrs r25, 7\n\t"                                                        \
+    "rjmp 1f\n\t"                                                            \
+    "set\n\t"                                                                \
+    "bld  r11, " BIT "\n\t"                                                  \
+    "neg  r25\n\t"                                                           \
+    "neg  r24\n\t"                                                           \
+    "sbc  r25, r1\n"                                                          \
+    "1:\n\t"                                                                 \
+    "lsl  r24\n\t"                                                           \
+    "rol  r25\n\t"                                                           \
+    "std  Y+" OUT ", r24\n\t"                                                \
+    "std  Y+" OUT "+1, r25\n\t"
+__attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fx_gc_tilt") uint8_t gcCompensateTilt(GcResult &, int16_t, int16_t, int16_t, const FxTilt &, int16_t)
+{
+    static_assert(sizeof(FxTilt) == 8 && offsetof(FxTilt, cosRoll) == 2 && offsetof(FxTilt, sinPitch) == 4 &&
+                      offsetof(FxTilt, cosPitch) == 6,
+                  "fx_gc_tilt reads FxTilt at these offsets");
+    __asm__ volatile(
+        "push r8\n\t"
+        "push r9\n\t"
+        "push r10\n\t"
+        "push r11\n\t"
+        "push r12\n\t"
+        "push r13\n\t"
+        "push r14\n\t"
+        "push r15\n\t"
+        "push r16\n\t"
+        "push r17\n\t"
+        "push r28\n\t"
+        "push r29\n\t"
+        "movw r28, r24\n\t"            // Y = out
+        "std  Y+12, r22\n\t"           // f = (ax, ay, az)
+        "std  Y+13, r23\n\t"
+        "std  Y+14, r20\n\t"
+        "std  Y+15, r21\n\t"
+        "std  Y+16, r18\n\t"
+        "std  Y+17, r19\n\t"
+        "movw r8, r14\n\t"             // lsbPerG
+        "movw r30, r16\n\t"            // Z = tilt
+        "clr  r11\n\t"                 // sign bits
+        "ldd  r24, Z+0\n\t"            // sa = sin roll
+        "ldd  r25, Z+1\n\t"
+        GC_TILT_MAG("0", "0")
+        "ldd  r24, Z+2\n\t"            // ca = cos roll
+        "ldd  r25, Z+3\n\t"
+        GC_TILT_MAG("2", "1")
+        "ldd  r24, Z+4\n\t"            // sb = -sin pitch
+        "ldd  r25, Z+5\n\t"
+        "com  r25\n\t"
+        "neg  r24\n\t"
+        "sbci r25, 0xFF\n\t"
+        GC_TILT_MAG("8", "2")
+        "ldd  r24, Z+6\n\t"            // cb = cos pitch
+        "ldd  r25, Z+7\n\t"
+        GC_TILT_MAG("10", "3")
+        "call fx_gc_level\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "pop  r17\n\t"
+        "pop  r16\n\t"
+        "pop  r15\n\t"
+        "pop  r14\n\t"
+        "pop  r13\n\t"
+        "pop  r12\n\t"
+        "pop  r11\n\t"
+        "pop  r10\n\t"
+        "pop  r9\n\t"
+        "pop  r8\n\t"
+        "ret\n\t");
+}
+#undef GC_TILT_MAG
+
 #else
 // a * (+-m) for an int16 a and a Q15 magnitude m in [0, 32768] with its
 // sign: exact, |result| <= 2^30.
@@ -1389,13 +1482,11 @@ static int32_t roundQ15(uint32_t v)
     return (int32_t)(int16_t)(uint16_t)(v >> 16) * 2 + (uint8_t)((uint8_t)(v >> 8) >> 7);
 }
 
-static void levelExact(GcVector &out, int16_t fx, int16_t fy, int16_t fz, bangle_t alpha,
-                       bangle_t beta)
+// The levelling from the magnitudes (Q15, 0..32768) and signs of sa, ca,
+// sb, cb (fx_gc_level on the AVR).
+static void levelMags(GcVector &out, int16_t fx, int16_t fy, int16_t fz, uint16_t sa, uint16_t ca, uint16_t sb,
+                      uint16_t cb, bool nsa, bool nca, bool nsb, bool ncb)
 {
-    uint16_t sa, ca, sb, cb;
-    const uint8_t ga = fxSinCosMag(alpha, sa, ca);
-    const uint8_t gb = fxSinCosMag(beta, sb, cb);
-    const bool nsa = sinNeg(ga), nca = cosNeg(ga), nsb = sinNeg(gb), ncb = cosNeg(gb);
     // Rx: y = ca fy - sa fz, w = sa fy + ca fz.
     out.y = roundQ15((uint32_t)mulSigned(fy, ca, nca) - (uint32_t)mulSigned(fz, sa, nsa));
     const int32_t w17 = roundQ15((uint32_t)mulSigned(fy, sa, nsa) + (uint32_t)mulSigned(fz, ca, nca));
@@ -1409,6 +1500,21 @@ static void levelExact(GcVector &out, int16_t fx, int16_t fy, int16_t fz, bangle
     // Ry: x = cb fx - sb w, z = sb fx + cb w.
     out.x = roundQ15((uint32_t)mulSigned(fx, cb, ncb) - sbw);
     out.z = roundQ15((uint32_t)mulSigned(fx, sb, nsb) + cbw);
+}
+
+static void levelExact(GcVector &out, int16_t fx, int16_t fy, int16_t fz, bangle_t alpha,
+                       bangle_t beta)
+{
+    uint16_t sa, ca, sb, cb;
+    const uint8_t ga = fxSinCosMag(alpha, sa, ca);
+    const uint8_t gb = fxSinCosMag(beta, sb, cb);
+    levelMags(out, fx, fy, fz, sa, ca, sb, cb, sinNeg(ga), cosNeg(ga), sinNeg(gb), cosNeg(gb));
+}
+
+// A Q14 sine or cosine as fx_gc_level's Q15 magnitude: 2 |v|.
+static uint16_t magQ15(q14_t v)
+{
+    return (uint16_t)((uint16_t)(v < 0 ? -(int32_t)v : v) * 2u);
 }
 #endif
 
@@ -1584,6 +1690,15 @@ uint8_t gcCompensateExact(GcResult &out, GcMode, int16_t ax, int16_t ay, int16_t
                           bangle_t beta, bangle_t, int16_t lsbPerG)
 {
     levelExact(out.sum, ax, ay, az, alpha, beta);
+    return finish(out, lsbPerG, 0);
+}
+
+uint8_t gcCompensateTilt(GcResult &out, int16_t ax, int16_t ay, int16_t az, const FxTilt &tilt, int16_t lsbPerG)
+{
+    // beta = -pitch: sin beta = -sin pitch, cos beta = cos pitch.
+    const q14_t sb = (q14_t)-tilt.sinPitch;
+    levelMags(out.sum, ax, ay, az, magQ15(tilt.sinRoll), magQ15(tilt.cosRoll), magQ15(sb), magQ15(tilt.cosPitch),
+              tilt.sinRoll < 0, tilt.cosRoll < 0, sb < 0, tilt.cosPitch < 0);
     return finish(out, lsbPerG, 0);
 }
 

@@ -166,6 +166,16 @@ uint8_t gcCompensateExact(GcResult &out, GcMode mode, int16_t ax, int16_t ay, in
 #endif
     ;
 
+// Exact mode from the sines and cosines of the tilt instead of the angles
+// (roll = alpha, pitch = -beta; Q14, e.g. AngleEstimator::tilt(), which has
+// them from its own step): gcCompensateExact without its two sin/cos.
+// The Q14 values carry one bit less than the Q15 ones gcCompensateExact
+// computes: within a count of gcCompensateExact(roll, -pitch) for a reading
+// near 1 g at +-2 g, within 5 over the full int16 range (4 measured,
+// test/host/test_compensation.cpp). Never flags but GC_BAD_SCALE.
+// AVR assembly: about 560 cycles (make bench: compensate_tilt).
+uint8_t gcCompensateTilt(GcResult &out, int16_t ax, int16_t ay, int16_t az, const FxTilt &tilt, int16_t lsbPerG);
+
 // Exact mode in sensor axes: linear_body = f - g (-sin pitch,
 // sin roll cos pitch, cos roll cos pitch) with roll = alpha, pitch = -beta,
 // i.e. f - g (sin beta, sin alpha cos beta, cos alpha cos beta). Counts.

@@ -58,10 +58,8 @@ const q14_t kCos80 = 2845;
 const bangle_t GIMBAL_LIMIT = 15474;
 
 
-#ifndef __AVR__
-// The C form's helpers (the AVR runs the assembly step).
-
 // sec(|pitch|) in Q12 from the table: |a| in [0, 16384] (binary angle).
+// Both targets: refreshTrig() uses it (and the C step on the host).
 uint16_t secQ12(bangle_t pitch)
 {
     const uint16_t u = (uint16_t)(pitch < 0 ? -(int32_t)pitch : pitch);   // 0..16384
@@ -79,18 +77,33 @@ uint16_t secQ12(bangle_t pitch)
     return (uint16_t)(s0 + fxMulHi8((uint16_t)(s1 - s0), (uint8_t)((uint8_t)u << 2)));
 }
 
-int32_t absSat(int32_t v) { return v < 0 ? (v == INT32_MIN ? INT32_MAX : -v) : v; }
-
-// sin and cos in Q14 from one table walk (fxSinCosMagInline), rounded as
-// fxSinQ14/fxCosQ14 round: (Q15 + 1) >> 1. On the magnitude m <= 32768 in
-// 16 bits: (m + 1) >> 1 for a positive value and -(m >> 1) for a negative
-// one (floor((1 - m) / 2) = -floor(m / 2)), the same bits as the signed
-// 32-bit form and a third of its cycles.
+// sin and cos in Q14 from one table walk, rounded as fxSinQ14/fxCosQ14
+// round: (Q15 + 1) >> 1. On the magnitude m <= 32768 in 16 bits: (m + 1)
+// >> 1 for a positive value and -(m >> 1) for a negative one (floor((1 -
+// m) / 2) = -floor(m / 2)), the same bits as the signed 32-bit form and a
+// third of its cycles.
 inline __attribute__((always_inline)) q14_t q14FromMag(uint16_t m, bool negative)
 {
     return negative ? (q14_t)-(int16_t)(m >> 1) : (q14_t)((uint16_t)(m + 1u) >> 1);
 }
 
+// The same through the callable walk (fxSinCosMag): initFromAccel(), both
+// targets (the per-sample step has its own, inline).
+void sinCosQ14Walk(bangle_t a, q14_t &s, q14_t &c)
+{
+    uint16_t sm, cm;
+    const uint8_t neg = fxSinCosMag(a, sm, cm);
+    s = q14FromMag(sm, (neg & FX_SIN_NEGATIVE) != 0);
+    c = q14FromMag(cm, (neg & FX_COS_NEGATIVE) != 0);
+}
+
+#ifndef __AVR__
+// The C form's helpers (the AVR runs the assembly step).
+
+int32_t absSat(int32_t v) { return v < 0 ? (v == INT32_MIN ? INT32_MAX : -v) : v; }
+
+// sinCosQ14Walk with the inline table walk (fxSinCosMagInline): the same
+// bits.
 void sinCosQ14(bangle_t a, q14_t &s, q14_t &c)
 {
     uint16_t sm, cm;
@@ -135,15 +148,12 @@ int32_t scaleSetting(uint32_t value, uint32_t lsb, uint32_t divisor)
 
 }  // namespace
 
-// The values the steps of one update() share: the body rates, the
-// trigonometry of the estimate, flags, the arguments. The C form keeps it
-// on its stack; the assembly step too, at these offsets (AVR; checked in
-// update()): w 0, sr 6, cr 8, sp 10, cp 12, sec 14, flags 16, use 17, a 18,
-// lin 20, g 22, quietAccel 24.
+// The values the steps of one update() share: the body rates, flags, the
+// arguments. The C form keeps it on its stack; the assembly step too, at
+// these offsets (AVR; checked in update()): w 0, flags 6, use 7, a 8,
+// lin 10, g 12, quietAccel 14.
 struct EstKinIO {
     int16_t w[3];              // body rates p, q, r, counts, bias removed
-    q14_t sr, cr, sp, cp;      // sin, cos of roll and pitch, Q14
-    uint16_t sec;              // sec(pitch), Q12, clamped at 85 deg
     uint8_t flags;             // EST_GYRO_SATURATED, EST_GIMBAL (pitch before the step)
     uint8_t use;               // 1 = correct the tilt from the accelerometer
     const int16_t *a;          // in: update()'s arguments
@@ -156,14 +166,10 @@ struct EstKinIO {
 namespace {
 
 // The C form (the host's; est_step is its assembly twin): see the
-// comments of the assembly for the formulas.
-void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
+// comments of the assembly for the formulas. sr, cr, sp: Q14; sec: Q12.
+void kinematicsC(uint32_t *state, const int16_t w[3], q14_t sr, q14_t cr, q14_t sp, uint16_t sec,
+                 FxGain rateGain)
 {
-    sinCosQ14((bangle_t)(state[0] >> 16), io.sr, io.cr);
-    const bangle_t p16 = (bangle_t)(state[1] >> 16);
-    sinCosQ14(p16, io.sp, io.cp);   // cp >= 0: |pitch| <= 90 deg
-    io.sec = secQ12(p16);           // sec(pitch) in Q12, clamped at 85 deg
-    const int16_t *w = io.w;
     // Euler-angle kinematics of R = Rz(yaw) Ry(pitch) Rx(roll):
     //   yaw'   = (q sin roll + r cos roll) / cos pitch
     //   roll'  = p + sin pitch * yaw'
@@ -171,11 +177,11 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
     // Rates in Q10 counts (1/1024 count): the secant reaches 11.5, so Q14
     // would overflow an int32 near the gimbal point at full-scale rates.
     // t = q sin roll + r cos roll, an exact 16x16-bit sum in Q14.
-    const int32_t t = fxMulSS(w[1], io.sr) + fxMulSS(w[2], io.cr);
+    const int32_t t = fxMulSS(w[1], sr) + fxMulSS(w[2], cr);
     // yaw' = t sec: Q14 x Q12 / 2^16 = Q10.
-    const int32_t yawRate = mulSec(t, io.sec);
-    const int32_t rollRate = (int32_t)w[0] * 1024 + mulQ14(yawRate, io.sp);   // * 1024: a left shift of a negative value is undefined
-    const int32_t pitchRate = (fxMulSS(w[1], io.cr) - fxMulSS(w[2], io.sr)) >> 4;
+    const int32_t yawRate = mulSec(t, sec);
+    const int32_t rollRate = (int32_t)w[0] * 1024 + mulQ14(yawRate, sp);   // * 1024: a left shift of a negative value is undefined
+    const int32_t pitchRate = (fxMulSS(w[1], cr) - fxMulSS(w[2], sr)) >> 4;
     state[0] += (uint32_t)fxMulGain(rollRate, rateGain);
     state[1] += (uint32_t)fxMulGain(pitchRate, rateGain);
     state[2] += (uint32_t)fxMulGain(yawRate, rateGain);
@@ -448,8 +454,10 @@ void kinematicsC(uint32_t *state, EstKinIO &io, FxGain rateGain)
 // stack (Y) for the values the steps share. In order: the rejection (it
 // reads no angle, so it comes first), the body rates (bias removed with the
 // sigma-delta carry, clamped to +-INT16_MAX) and their stillness test, the
-// trigonometry, the Euler rates and their integration, the pitch wrap, the
-// tilt correction, the stillness count and the bias update. A naked
+// gimbal flag and the phase, the Euler rates (from the trigonometry kept
+// since the previous sample) and their integration, the pitch wrap, the
+// tilt correction (phases 1 and 3), the trigonometry of the new estimate,
+// the stillness count and the bias update (phases 0 and 2). A naked
 // function with fixed registers: the C form spilled most of its values to
 // a 48-byte frame.
 //
@@ -470,27 +478,27 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "push r14\n\t" "push r15\n\t" "push r16\n\t" "push r17\n\t"
         "push r28\n\t" "push r29\n\t"
         "movw r16, r24\n\t"              // state
-        "in   r28, 0x3d\n\t"             // io: 26 bytes of stack
+        "in   r28, 0x3d\n\t"             // io: 15 bytes of stack
         "in   r29, 0x3e\n\t"
-        "sbiw r28, 26\n\t"
+        "sbiw r28, 16\n\t"
         "in   r0, 0x3f\n\t"
         "cli\n\t"
         "out  0x3e, r29\n\t"
         "out  0x3f, r0\n\t"
         "out  0x3d, r28\n\t"
         "adiw r28, 1\n\t"                // Y = io
-        "std  Y+18, r22\n\t"             // a, g, lin
-        "std  Y+19, r23\n\t"
-        "std  Y+22, r20\n\t"
-        "std  Y+23, r21\n\t"
-        "std  Y+20, r18\n\t"
-        "std  Y+21, r19\n\t"
+        "std  Y+8, r22\n\t"              // a, g, lin
+        "std  Y+9, r23\n\t"
+        "std  Y+12, r20\n\t"
+        "std  Y+13, r21\n\t"
+        "std  Y+10, r18\n\t"
+        "std  Y+11, r19\n\t"
         "clr  r2\n\t"                    // flags
         "ldi  r18, 1\n\t"
-        "std  Y+17, r18\n\t"             // use = 1
+        "std  Y+7, r18\n\t"              // use = 1
         "clr  r3\n\t"                    // quiet = 0
-        "ldd  r26, Y+20\n\t"             // X = lin; nullptr: no rejection, no stillness
-        "ldd  r27, Y+21\n\t"
+        "ldd  r26, Y+10\n\t"             // X = lin; nullptr: no rejection, no stillness
+        "ldd  r27, Y+11\n\t"
         "adiw r26, 0\n\t"
         "brne 1f\n\t"
         "rjmp .Lek_rates\n\t"
@@ -527,10 +535,10 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "dec  r19\n\t"
         "brne 2b\n\t"
         "movw r30, r16\n\t"
-        "ldd  r22, Z+24\n\t"             // linMax < stillAccel_: quiet acceleration
-        "ldd  r23, Z+25\n\t"
-        "ldd  r24, Z+26\n\t"
-        "ldd  r25, Z+27\n\t"
+        "ldd  r22, Z+34\n\t"             // linMax < stillAccel_: quiet acceleration
+        "ldd  r23, Z+35\n\t"
+        "ldd  r24, Z+36\n\t"
+        "ldd  r25, Z+37\n\t"
         "cp   r6, r22\n\t"
         "cpc  r7, r23\n\t"
         "cpc  r8, r24\n\t"
@@ -538,10 +546,10 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "brsh 5f\n\t"
         "inc  r3\n"
         "5:\n"
-        "ldd  r22, Z+20\n\t"             // rejectCounts_
-        "ldd  r23, Z+21\n\t"
-        "ldd  r24, Z+22\n\t"
-        "ldd  r25, Z+23\n\t"
+        "ldd  r22, Z+30\n\t"             // rejectCounts_
+        "ldd  r23, Z+31\n\t"
+        "ldd  r24, Z+32\n\t"
+        "ldd  r25, Z+33\n\t"
         "mov  r18, r22\n\t"              // r18 = 0: rejection off
         "or   r18, r23\n\t"
         "or   r18, r24\n\t"
@@ -552,14 +560,14 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "cpc  r24, r8\n\t"
         "cpc  r25, r9\n\t"
         "rol  r19\n\t"
-        "ldd  r20, Z+34\n\t"             // holdCount_
-        "ldd  r21, Z+35\n\t"
+        "ldd  r20, Z+44\n\t"             // holdCount_
+        "ldd  r21, Z+45\n\t"
         "tst  r18\n\t"
         "breq 6f\n\t"
         "sbrs r19, 0\n\t"
         "rjmp 6f\n\t"
-        "ldd  r20, Z+30\n\t"             // above: hold again
-        "ldd  r21, Z+31\n\t"
+        "ldd  r20, Z+40\n\t"             // above: hold again
+        "ldd  r21, Z+41\n\t"
         "6:\n"
         "clr  r10\n\t"                   // accelerating: on and (above or holding)
         "tst  r18\n\t"
@@ -578,22 +586,22 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "subi r20, 1\n\t"
         "sbci r21, 0\n\t"
         "8:\n"
-        "std  Z+34, r20\n\t"
-        "std  Z+35, r21\n\t"
+        "std  Z+44, r20\n\t"
+        "std  Z+45, r21\n\t"
         "tst  r10\n\t"
         "breq 9f\n\t"
-        "ldd  r20, Z+32\n\t"             // rejectCount_ < rejectSamples_: reject
-        "ldd  r21, Z+33\n\t"
-        "ldd  r22, Z+28\n\t"
-        "ldd  r23, Z+29\n\t"
+        "ldd  r20, Z+42\n\t"             // rejectCount_ < rejectSamples_: reject
+        "ldd  r21, Z+43\n\t"
+        "ldd  r22, Z+38\n\t"
+        "ldd  r23, Z+39\n\t"
         "cp   r20, r22\n\t"
         "cpc  r21, r23\n\t"
         "brsh 10f\n\t"
         "subi r20, 0xFF\n\t"
         "sbci r21, 0xFF\n\t"
-        "std  Z+32, r20\n\t"
-        "std  Z+33, r21\n\t"
-        "std  Y+17, r1\n\t"              // use = 0
+        "std  Z+42, r20\n\t"
+        "std  Z+43, r21\n\t"
+        "std  Y+7, r1\n\t"               // use = 0
         "ldi  r18, 0x02\n\t"             // EST_ACCEL_REJECTED
         "or   r2, r18\n\t"
         "rjmp .Lek_rates\n\t"
@@ -602,38 +610,22 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "or   r2, r18\n\t"
         "rjmp .Lek_rates\n\t"
         "9:\n"
-        "std  Z+32, r1\n\t"
-        "std  Z+33, r1\n\t"
+        "std  Z+42, r1\n\t"
+        "std  Z+43, r1\n\t"
         ".Lek_rates:\n"
-        "ldd  r26, Y+22\n\t"             // X = g
-        "ldd  r27, Y+23\n\t"
+        "ldd  r26, Y+12\n\t"             // X = g
+        "ldd  r27, Y+13\n\t"
         "movw r30, r16\n\t"
-        "ldd  r4, Z+36\n\t"              // stillGyro_
-        "ldd  r5, Z+37\n\t"
-        "adiw r30, 57\n\t"               // Z = biasStep_
+        "ldd  r4, Z+46\n\t"              // stillGyro_
+        "ldd  r5, Z+47\n\t"
+        "adiw r30, 63\n\t"               // Z = biasStep_ (67 = 63 + 4)
+        "adiw r30, 4\n\t"
         EK_RATE_QUIET("0", "1")
         EK_RATE_QUIET("2", "3")
         EK_RATE_QUIET("4", "5")
-        "std  Y+24, r3\n\t"              // quiet: acceleration and the three rates
-        "movw r30, r16\n\t"
-        "ldd  r24, Z+2\n\t"              // roll, 16-bit binary angle
-        "ldd  r25, Z+3\n\t"
-        EK_SINCOS
-        "std  Y+6, r14\n\t"              // sr
-        "std  Y+7, r15\n\t"
-        "std  Y+8, r12\n\t"              // cr
-        "std  Y+9, r13\n\t"
-        "movw r30, r16\n\t"
-        "ldd  r24, Z+6\n\t"              // pitch
-        "ldd  r25, Z+7\n\t"
-        EK_SINCOS
-        "std  Y+10, r14\n\t"             // sp
-        "std  Y+11, r15\n\t"
-        "std  Y+12, r12\n\t"             // cp
-        "std  Y+13, r13\n\t"
-        // sec |pitch|: entry |p| >> 6 and fraction 4 (|p| & 63) from two
-        // LSL/ROL pairs; |p| >= 16384 (90 deg, or -180 deg: unsigned
-        // 32768) takes the last entry, as secQ12.
+        "std  Y+14, r3\n\t"              // quiet: acceleration and the three rates
+        // Gimbal flag from |pitch| before the step: |p| > GIMBAL_LIMIT =
+        // 15474 = 0x3C72 (-180 deg, unsigned 32768, counts as beyond).
         "movw r30, r16\n\t"
         "ldd  r24, Z+6\n\t"
         "ldd  r25, Z+7\n\t"
@@ -643,44 +635,32 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "neg  r24\n\t"
         "sbc  r25, r1\n"
         "1:\n\t"
-        "cpi  r24, 0x73\n\t"            // |p| > GIMBAL_LIMIT = 15474 = 0x3C72
+        "cpi  r24, 0x73\n\t"
         "ldi  r18, 0x3C\n\t"
         "cpc  r25, r18\n\t"
-        "brlo 6f\n\t"
+        "brlo 2f\n\t"
         "ldi  r18, 0x08\n\t"            // EST_GIMBAL
         "or   r2, r18\n"
-        "6:\n\t"
-        "std  Y+16, r2\n\t"
-        "cpi  r25, 0x40\n\t"
-        "brsh 2f\n\t"
-        "lsl  r24\n\t"
-        "rol  r25\n\t"
-        "lsl  r24\n\t"
-        "rol  r25\n\t"
-        "ldi  r30, lo8(kSecQ12)\n\t"
-        "ldi  r31, hi8(kSecQ12)\n\t"
-        "rcall .Lek_interp\n\t"
-        "rjmp 3f\n"
         "2:\n\t"
-        "ldi  r30, lo8(kSecQ12+512)\n\t"
-        "ldi  r31, hi8(kSecQ12+512)\n\t"
-        "lpm  r24, Z+\n\t"
-        "lpm  r25, Z\n"
-        "3:\n\t"
-        "std  Y+14, r24\n\t"
-        "std  Y+15, r25\n\t"
+        "std  Y+6, r2\n\t"
+        // The schedule (stepC): phase = (phase + 1) & 3.
+        "ldd  r18, Z+27\n\t"
+        "inc  r18\n\t"
+        "andi r18, 3\n\t"
+        "std  Z+27, r18\n\t"
+        ".Lek_kin:\n\t"
         // t = q sr + r cr -> r5..r2
         "ldd  r22, Y+2\n\t"
         "ldd  r23, Y+3\n\t"
-        "ldd  r20, Y+6\n\t"
-        "ldd  r21, Y+7\n\t"
+        "ldd  r20, Z+12\n\t"
+        "ldd  r21, Z+13\n\t"
         EK_MULSS
         "movw r2, r24\n\t"
         "movw r4, r26\n\t"
         "ldd  r22, Y+4\n\t"
         "ldd  r23, Y+5\n\t"
-        "ldd  r20, Y+8\n\t"
-        "ldd  r21, Y+9\n\t"
+        "ldd  r20, Z+14\n\t"
+        "ldd  r21, Z+15\n\t"
         EK_MULSS
         "add  r2, r24\n\t"
         "adc  r3, r25\n\t"
@@ -694,8 +674,8 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r8, r26\n\t"
         "ldd  r22, Y+4\n\t"
         "ldd  r23, Y+5\n\t"
-        "ldd  r20, Y+6\n\t"
-        "ldd  r21, Y+7\n\t"
+        "ldd  r20, Z+12\n\t"
+        "ldd  r21, Z+13\n\t"
         EK_MULSS
         "sub  r6, r24\n\t"
         "sbc  r7, r25\n\t"
@@ -713,8 +693,8 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         // the half is bit 15 of the product, bit 7 of byte 1.
         "movw r22, r2\n\t"
         "movw r24, r4\n\t"
-        "ldd  r20, Y+14\n\t"
-        "ldd  r21, Y+15\n\t"
+        "ldd  r20, Z+20\n\t"
+        "ldd  r21, Z+21\n\t"
         EK_MUL32
         "lsl  r11\n\t"
         "adc  r12, r10\n\t"
@@ -727,8 +707,8 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         // A negative sp: the unsigned product less yaw rate 2^16.
         "movw r22, r2\n\t"
         "movw r24, r4\n\t"
-        "ldd  r20, Y+10\n\t"
-        "ldd  r21, Y+11\n\t"
+        "ldd  r20, Z+16\n\t"
+        "ldd  r21, Z+17\n\t"
         "rcall .Lek_mul32\n\t"
         "sbrs r21, 7\n\t"
         "rjmp 5f\n\t"
@@ -770,9 +750,9 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         // roll, pitch, yaw += rate x gain, in that order (X walks them).
         "movw r26, r16\n\t"
         "movw r30, r16\n\t"
-        "ldd  r20, Z+12\n\t"
-        "ldd  r21, Z+13\n\t"
-        "ldd  r19, Z+14\n\t"
+        "ldd  r20, Z+22\n\t"             // rateMant_, rateS2_
+        "ldd  r21, Z+23\n\t"
+        "ldd  r19, Z+24\n\t"
         "cpi  r19, 1\n\t"                // shift <= 16: the wide form
         "brge 1f\n\t"
         "rjmp .Lek_ratesw\n"
@@ -825,39 +805,38 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "subi r18, 0x80\n\t"
         "std  Z+11, r18\n"
         "2:\n\t"
-        // Tilt correction (io->use), pitch and roll in turn (phase).
-        "ldd  r18, Y+17\n\t"
+        // Tilt correction (io->use): pitch in phase 1, roll in phase 3.
+        "ldd  r18, Y+7\n\t"
+        "ldd  r19, Z+27\n\t"             // phase
+        "sbrs r19, 0\n\t"
+        "clr  r18\n\t"                   // an even phase: none
         "tst  r18\n\t"
         "brne 3f\n\t"
         "rjmp .Lek_done\n"
         "3:\n\t"
-        "ldd  r26, Y+18\n\t"             // X = a
-        "ldd  r27, Y+19\n\t"
+        "ldd  r26, Y+8\n\t"              // X = a
+        "ldd  r27, Y+9\n\t"
         "ld   r2, X+\n\t"                // a0
         "ld   r3, X+\n\t"
         "ld   r4, X+\n\t"                // a1
         "ld   r5, X+\n\t"
         "ld   r6, X+\n\t"                // a2
         "ld   r7, X+\n\t"
-        "ldd  r20, Z+18\n\t"             // the error gain's mantissa
-        "ldd  r21, Z+19\n\t"
+        "ldd  r20, Z+28\n\t"             // the error gain's mantissa
+        "ldd  r21, Z+29\n\t"
         "movw r12, r20\n\t"
-        "ldd  r18, Z+17\n\t"             // phase ^= 1
-        "ldi  r19, 1\n\t"
-        "eor  r18, r19\n\t"
-        "std  Z+17, r18\n\t"
-        "sbrs r18, 0\n\t"
+        "sbrc r19, 1\n\t"
         "rjmp .Lek_roll\n\t"
         // Pitch: den = a1 sr + a2 cr (Q14 counts); only den > 0 is used.
         "movw r22, r4\n\t"
-        "ldd  r20, Y+6\n\t"
-        "ldd  r21, Y+7\n\t"
+        "ldd  r20, Z+12\n\t"
+        "ldd  r21, Z+13\n\t"
         EK_MULSS
         "movw r8, r24\n\t"
         "movw r10, r26\n\t"
         "movw r22, r6\n\t"
-        "ldd  r20, Y+8\n\t"
-        "ldd  r21, Y+9\n\t"
+        "ldd  r20, Z+14\n\t"
+        "ldd  r21, Z+15\n\t"
         EK_MULSS
         "add  r8, r24\n\t"
         "adc  r9, r25\n\t"
@@ -891,14 +870,14 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "ldi  r22, 0xFF\n\t"
         "ldi  r23, 0x7F\n"
         "4:\n\t"
-        "ldd  r20, Y+10\n\t"             // d sp
-        "ldd  r21, Y+11\n\t"
+        "ldd  r20, Z+16\n\t"             // d sp
+        "ldd  r21, Z+17\n\t"
         EK_MULSS
         "movw r8, r24\n\t"
         "movw r10, r26\n\t"
         "movw r22, r2\n\t"               // a0 cp
-        "ldd  r20, Y+12\n\t"
-        "ldd  r21, Y+13\n\t"
+        "ldd  r20, Z+18\n\t"
+        "ldd  r21, Z+19\n\t"
         EK_MULSS
         "add  r24, r8\n\t"               // ep = -(a0 cp + d sp)
         "adc  r25, r9\n\t"
@@ -916,14 +895,14 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r26, r16\n\t"              // pitch += ep x the error gain
         "adiw r26, 4\n\t"
         "movw r30, r16\n\t"
-        "ldd  r19, Z+15\n\t"
+        "ldd  r19, Z+25\n\t"             // errS2_
         EK_GAIN
         "rjmp .Lek_done\n"
         ".Lek_roll:\n\t"
         // Roll, unless pitch is beyond 80 deg (cp < cos 80 deg = 2845):
         // er = a1 cr - a2 sr, times sec (Q12, rounded / 2^16), times the gain.
-        "ldd  r24, Y+12\n\t"
-        "ldd  r25, Y+13\n\t"
+        "ldd  r24, Z+18\n\t"
+        "ldd  r25, Z+19\n\t"
         "cpi  r24, 0x1D\n\t"             // 2845 = 0x0B1D
         "ldi  r18, 0x0B\n\t"
         "cpc  r25, r18\n\t"
@@ -931,14 +910,14 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "rjmp .Lek_done\n"
         "1:\n\t"
         "movw r22, r4\n\t"
-        "ldd  r20, Y+8\n\t"
-        "ldd  r21, Y+9\n\t"
+        "ldd  r20, Z+14\n\t"
+        "ldd  r21, Z+15\n\t"
         EK_MULSS
         "movw r8, r24\n\t"
         "movw r10, r26\n\t"
         "movw r22, r6\n\t"
-        "ldd  r20, Y+6\n\t"
-        "ldd  r21, Y+7\n\t"
+        "ldd  r20, Z+12\n\t"
+        "ldd  r21, Z+13\n\t"
         EK_MULSS
         "sub  r8, r24\n\t"
         "sbc  r9, r25\n\t"
@@ -946,8 +925,8 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "sbc  r11, r27\n\t"
         "movw r22, r8\n\t"
         "movw r24, r10\n\t"
-        "ldd  r20, Y+14\n\t"
-        "ldd  r21, Y+15\n\t"
+        "ldd  r20, Z+20\n\t"
+        "ldd  r21, Z+21\n\t"
         "rcall .Lek_mul32\n\t"
         "lsl  r11\n\t"
         "adc  r12, r10\n\t"
@@ -957,38 +936,93 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "movw r22, r12\n\t"
         "movw r24, r14\n\t"
         "movw r30, r16\n\t"
-        "ldd  r20, Z+18\n\t"
-        "ldd  r21, Z+19\n\t"
-        "ldd  r19, Z+16\n\t"
+        "ldd  r20, Z+28\n\t"             // errMant_, rollErrS2_
+        "ldd  r21, Z+29\n\t"
+        "ldd  r19, Z+26\n\t"
         "movw r26, r16\n\t"              // roll
         "cpi  r19, 1\n\t"
         "brlt 2f\n\t"
         "rcall .Lek_gain\n\t"
         "rjmp .Lek_done\n"
-        // Shift 16 or 15 (s2 = 0, -1: +-16 g, or the shortest tau):
-        // round(x m / 2^16) or round(x m / 2^15), halves up, as fxMulGain;
+        // Shift 16, 15 or 14 (s2 = 0, -1, -2: +-8 g and +-16 g, the
+        // shortest tau): round(x m / 2^(16 + s2)), halves up, as fxMulGain;
         // |x| < 2^28.1 here (|er| < 2^29.5, sec < 5.8 below 80 deg of
-        // pitch), so the result fits and fxMulGain's saturation never acts.
+        // pitch), so the result (< 2^30.1) fits and fxMulGain's saturation
+        // never acts.
         "2:\n\t"
         "rcall .Lek_mul32\n\t"
         "tst  r19\n\t"
-        "breq 3f\n\t"
-        "lsl  r11\n\t"                   // s2 = -1: bits 46..15 (one more from byte 1)
-        "rol  r12\n\t"
-        "rol  r13\n\t"
+        "breq 3f\n"
+        "4:\n\t"
+        "lsl  r11\n\t"                   // s2 < 0: one bit more from byte 1 per step
+        "rol  r12\n\t"                   // (bits 46..15, then 45..14; the rounding
+        "rol  r13\n\t"                   // bit, bit 13 at most, is still in byte 1)
         "rol  r14\n\t"
-        "rol  r15\n"
+        "rol  r15\n\t"
+        "inc  r19\n\t"
+        "brne 4b\n"
         "3:\n\t"
         "lsl  r11\n\t"                   // C = the rounding bit
         "rcall .Lek_addx\n"
-        ".Lek_done:\n"
-        "ldd  r2, Y+16\n\t"              // flags so far
+        ".Lek_done:\n\t"
+        // The trigonometry of the new estimate, for the next sample's
+        // kinematics and tilt correction (and the pipeline's levelling:
+        // sinRollQ14() ...): roll's sine and cosine, sec |pitch|, pitch's
+        // sine and cosine.
         "movw r30, r16\n\t"
-        "ldd  r24, Z+40\n\t"             // stillCount_
-        "ldd  r25, Z+41\n\t"
-        "ldd  r22, Z+38\n\t"             // stillSamples_
-        "ldd  r23, Z+39\n\t"
-        "ldd  r18, Y+24\n\t"             // quiet: count up to stillSamples_
+        "ldd  r24, Z+2\n\t"              // roll, 16-bit binary angle
+        "ldd  r25, Z+3\n\t"
+        EK_SINCOS
+        "movw r30, r16\n\t"
+        "std  Z+12, r14\n\t"             // sr_
+        "std  Z+13, r15\n\t"
+        "std  Z+14, r12\n\t"             // cr_
+        "std  Z+15, r13\n\t"
+        // sec |pitch|: entry |p| >> 6 and fraction 4 (|p| & 63) from two
+        // LSL/ROL pairs; |p| >= 16384 (90 deg, or -180 deg: unsigned
+        // 32768) takes the last entry, as secQ12.
+        "ldd  r24, Z+6\n\t"
+        "ldd  r25, Z+7\n\t"
+        "sbrs r25, 7\n\t"
+        "rjmp 1f\n\t"
+        "neg  r25\n\t"
+        "neg  r24\n\t"
+        "sbc  r25, r1\n"
+        "1:\n\t"
+        "cpi  r25, 0x40\n\t"
+        "brsh 5f\n\t"
+        "lsl  r24\n\t"
+        "rol  r25\n\t"
+        "lsl  r24\n\t"
+        "rol  r25\n\t"
+        "ldi  r30, lo8(kSecQ12)\n\t"
+        "ldi  r31, hi8(kSecQ12)\n\t"
+        "rcall .Lek_interp\n\t"
+        "rjmp 6f\n"
+        "5:\n\t"
+        "ldi  r30, lo8(kSecQ12+512)\n\t"
+        "ldi  r31, hi8(kSecQ12+512)\n\t"
+        "lpm  r24, Z+\n\t"
+        "lpm  r25, Z\n"
+        "6:\n\t"
+        "movw r30, r16\n\t"
+        "std  Z+20, r24\n\t"             // sec_
+        "std  Z+21, r25\n\t"
+        "ldd  r24, Z+6\n\t"              // pitch
+        "ldd  r25, Z+7\n\t"
+        EK_SINCOS
+        "movw r30, r16\n\t"
+        "std  Z+16, r14\n\t"             // sp_
+        "std  Z+17, r15\n\t"
+        "std  Z+18, r12\n\t"             // cp_
+        "std  Z+19, r13\n\t"
+        "ldd  r2, Y+6\n\t"              // flags so far
+        "movw r30, r16\n\t"
+        "ldd  r24, Z+50\n\t"             // stillCount_
+        "ldd  r25, Z+51\n\t"
+        "ldd  r22, Z+48\n\t"             // stillSamples_
+        "ldd  r23, Z+49\n\t"
+        "ldd  r18, Y+14\n\t"             // quiet: count up to stillSamples_
         "tst  r18\n\t"
         "breq 3f\n\t"
         "cp   r24, r22\n\t"
@@ -1000,8 +1034,8 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "clr  r24\n\t"
         "clr  r25\n\t"
         "4:\n"
-        "std  Z+40, r24\n\t"
-        "std  Z+41, r25\n\t"
+        "std  Z+50, r24\n\t"
+        "std  Z+51, r25\n\t"
         "cp   r24, r22\n\t"
         "cpc  r25, r23\n\t"
         "brsh 5f\n\t"
@@ -1009,21 +1043,24 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "5:\n"
         "ldi  r18, 0x10\n\t"             // EST_STILL
         "or   r2, r18\n\t"
-        "ldd  r19, Z+42\n\t"             // biasShift_; 0: off
+        "ldd  r19, Z+52\n\t"             // biasShift_; 0: off
+        "ldd  r18, Z+27\n\t"             // and only in phases 0 and 2
+        "sbrc r18, 0\n\t"
+        "clr  r19\n\t"
         "tst  r19\n\t"
         "brne 6f\n\t"
         "rjmp .Lek_end\n\t"
         "6:\n"
-        "ldd  r18, Z+43\n\t"             // i = biasAxis_, then the next axis
+        "ldd  r18, Z+53\n\t"             // i = biasAxis_, then the next axis
         "mov  r20, r18\n\t"
         "inc  r20\n\t"
         "cpi  r20, 3\n\t"
         "brne 7f\n\t"
         "clr  r20\n\t"
         "7:\n"
-        "std  Z+43, r20\n\t"
-        "ldd  r26, Y+22\n\t"             // g[i]
-        "ldd  r27, Y+23\n\t"
+        "std  Z+53, r20\n\t"
+        "ldd  r26, Y+12\n\t"             // g[i]
+        "ldd  r27, Y+13\n\t"
         "add  r26, r18\n\t"
         "adc  r27, r1\n\t"
         "add  r26, r18\n\t"
@@ -1034,7 +1071,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "lsl  r18\n\t"
         "add  r30, r18\n\t"
         "adc  r31, r1\n\t"
-        "adiw r30, 45\n\t"
+        "adiw r30, 55\n\t"
         "ld   r20, Z\n\t"
         "ldd  r21, Z+1\n\t"
         "ldd  r22, Z+2\n\t"
@@ -1081,9 +1118,9 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "std  Z+14, r21\n\t"
         ".Lek_end:\n"
         "movw r30, r16\n\t"
-        "std  Z+44, r2\n\t"              // flags_
+        "std  Z+54, r2\n\t"              // flags_
         "mov  r24, r2\n\t"
-        "adiw r28, 25\n\t"               // release io
+        "adiw r28, 15\n\t"               // release io
         "in   r0, 0x3f\n\t"
         "cli\n\t"
         "out  0x3e, r29\n\t"
@@ -1243,16 +1280,18 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
     // every operand fits 32 bits ((tau + T) 71 < 2^32 for tau <= 60 s); the
     // 2^18 as extraShift -18 (the same quotient bits, one shift apart: no
     // 64-bit product).
+    // Each angle is corrected every fourth sample (update()), so k is that
+    // of the filter at a quarter of the rate: 4T / (tau + 4T), computed as
+    // T / (tau / 4 + T) (tau / 4 = 250 tau_ms us; (tau / 4 + T) 71 < 2^32).
     FxGain g1, err;
-    const uint32_t tauT = (uint32_t)s.timeConstant_ms * 1000UL + s.samplePeriod_us;
+    const uint32_t tauT = (uint32_t)s.timeConstant_ms * 250UL + s.samplePeriod_us;
     fxGainFromRatio(0, s.samplePeriod_us * 113u, tauT * 71u, -18, g1);
     if (!fxGainFromRatio(0, g1.mant, (uint32_t)s.accelLsbPerG * 10u, (int8_t)g1.shift, err) ||
-        err.shift < 20) {
+        err.shift < 18) {
         return EstStatus::BadArgument;
     }
-    // Twice k: roll and pitch are corrected on alternate samples (update()).
-    const uint8_t errShift = (uint8_t)(err.shift - 1);
-    const uint8_t rollErrShift = (uint8_t)(err.shift - 5);   // the roll error is in Q10
+    const uint8_t errShift = (uint8_t)err.shift;
+    const uint8_t rollErrShift = (uint8_t)(err.shift - 4);   // the roll error is in Q10
 #ifndef __AVR__
     rateGain_ = rate;
     errGain_ = err;
@@ -1260,8 +1299,8 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
     rollErrGain_ = err;
     rollErrGain_.shift = rollErrShift;
 #endif
-    // The assembly step's gains (estimator.h): err.shift >= 20 makes the
-    // tilt-error shifts at least 19 and 15; the rate shift is 1..62.
+    // The assembly step's gains (estimator.h): err.shift >= 18 makes the
+    // tilt-error shifts at least 18 and 14; the rate shift is 1..62.
     rateMant_ = rate.mant;
     errMant_ = err.mant;
     errS2_ = (uint8_t)(errShift - 16);
@@ -1283,11 +1322,11 @@ EstStatus AngleEstimator::begin(const EstimatorSettings &s)
     n = ((uint32_t)s.stillTime_ms * 1000UL + perMs / 2) / perMs;
     stillSamples_ = n == 0 ? 1u : (n > 65535UL ? 65535u : (uint16_t)n);
     // EMA weight 2^-shift with 2^shift updates ~ the bias time constant.
-    // One axis is updated per still sample, in turn (update()): an axis gets
-    // an update every third sample.
+    // One axis is updated per still sample of phase 0 or 2, in turn
+    // (update()): an axis gets an update every sixth sample.
     biasShift_ = 0;
     if (s.biasTimeConstant_s) {
-        const uint32_t samples = (uint32_t)s.biasTimeConstant_s * 1000000UL / perMs / 3u;
+        const uint32_t samples = (uint32_t)s.biasTimeConstant_s * 1000000UL / perMs / 6u;
         uint8_t sh = 1;
         while (sh < 20 && ((uint32_t)1 << (sh + 1)) <= samples) ++sh;
         biasShift_ = sh;
@@ -1332,11 +1371,16 @@ void AngleEstimator::initFromAccel(int16_t ax, int16_t ay, int16_t az)
 {
     // Still sensor: f = g (-sin pitch, sin roll cos pitch, cos roll cos pitch).
     const bangle_t r = fxAtan2(ay, az);
-    const q14_t sr = fxSinQ14(r), cr = fxCosQ14(r);
-    const int32_t den = ((int32_t)ay * sr + (int32_t)az * cr) / 16384;   // |f_yz| >= 0
+    sinCosQ14Walk(r, tilt_.sinRoll, tilt_.cosRoll);   // the new roll's, kept (tilt())
+    // |f_yz| >= 0 in counts; floor by an arithmetic shift (GCC), not a
+    // division: avr-gcc calls __divmodsi4 for / 16384 (about 600 cycles).
+    const int32_t den = ((int32_t)ay * tilt_.sinRoll + (int32_t)az * tilt_.cosRoll) >> 14;
     roll_ = widen(r);
     pitch_ = widen(fxAtan2(-(int32_t)ax, den));
     yaw_ = 0;
+    const bangle_t p = pitch();
+    sinCosQ14Walk(p, tilt_.sinPitch, tilt_.cosPitch);
+    sec_ = secQ12(p);
     flags_ = (uint8_t)(flags_ & ~EST_INITIALISING);
 }
 
@@ -1376,25 +1420,28 @@ void AngleEstimator::stepC(EstKinIO &io, const int16_t g[3])
         }
         w[i] = v;
     }
-    // Gimbal flag from the pitch before the step (the secant's angle).
+    // Gimbal flag from the pitch before the step.
     const bangle_t p16 = pitch();
     if (p16 > GIMBAL_LIMIT || p16 < -GIMBAL_LIMIT) flags |= EST_GIMBAL;
     io.flags = flags;
-    // Trigonometry of the current estimate (16-bit angles: 0.0055 deg),
-    // body rates to Euler-angle rates, integrated.
-    kinematicsC(&roll_, io, rateGain_);
-    const q14_t sr = io.sr, cr = io.cr, sp = io.sp, cp = io.cp;
-    const uint16_t sec = io.sec;
+    // The schedule: a phase 0..3 advanced every sample. Phase 1 corrects
+    // pitch from the accelerometer, phase 3 roll; phases 0 and 2 take the
+    // bias step instead when still (updateC), so no sample carries both.
+    phase_ = (uint8_t)((phase_ + 1u) & 3u);
+    // Body rates to Euler-angle rates, integrated, with the trigonometry
+    // of the estimate (computed at the end of the previous sample).
+    kinematicsC(&roll_, io.w, tilt_.sinRoll, tilt_.cosRoll, tilt_.sinPitch, sec_, rateGain_);
     const int16_t *const a = io.a;
     // Pitch past +-90 deg: the same attitude is (roll + 180, 180 - pitch,
-    // yaw + 180) with |pitch| <= 90 deg.
+    // yaw + 180) with |pitch| <= 90 deg. Roll's sine and cosine change sign
+    // with it; pitch's sine, |cos| and the secant do not.
     if ((int32_t)pitch_ > (int32_t)kAngle90 || (int32_t)pitch_ < -(int32_t)kAngle90) {
         pitch_ = kAngle180 - pitch_;
         roll_ += kAngle180;
         yaw_ += kAngle180;
     }
 
-    if (io.use) {
+    if (io.use && (phase_ & 1u)) {
         // Tilt error between the accelerometer and the estimate, from the
         // reading turned into the estimate's frame (no atan2): with f the
         // reading,
@@ -1406,12 +1453,11 @@ void AngleEstimator::stepC(EstKinIO &io, const int16_t g[3])
         // changes the blend gain by at most that much and leaves the
         // equilibrium (error zero) exact. sin(e) ~ e pulls the right way for
         // any error below 180 deg.
-        // One correction per sample, roll and pitch in turn, each with twice
-        // the gain k: the same time constant (2k every second sample is k
-        // per sample to first order in k, 4e-3 at the defaults) and half the
-        // worst-case cycles of running both every sample.
-        phase_ = (uint8_t)(phase_ ^ 1u);
-        const int32_t den = phase_ ? fxMulSS(a[1], sr) + fxMulSS(a[2], cr) : 0;   // Q14 counts
+        // Each angle is corrected every fourth sample with the gain of the
+        // same filter run at a quarter of the rate, 4T / (tau + 4T): the
+        // same time constant.
+        const q14_t sr = tilt_.sinRoll, cr = tilt_.cosRoll, sp = tilt_.sinPitch, cp = tilt_.cosPitch;
+        const int32_t den = phase_ == 1 ? fxMulSS(a[1], sr) + fxMulSS(a[2], cr) : 0;   // Q14 counts
         if (den > 0) {
             // den / 2^14 in counts, clamped to int16 (only a reading above
             // 2 g reaches the clamp); floor by a byte move and two shifts.
@@ -1420,13 +1466,18 @@ void AngleEstimator::stepC(EstKinIO &io, const int16_t g[3])
             const int32_t ep = -fxMulSS(a[0], cp) - fxMulSS(d16, sp);
             pitch_ += (uint32_t)fxMulGain(ep, errGain_);
         }
-        if (!phase_ && cp >= kCos80) {
+        if (phase_ == 3 && cp >= kCos80) {
             // Divide by cos pitch too (|f_yz| = |f| cos pitch): er in Q14
             // counts times sec in Q12 gives Q10 counts.
             const int32_t er = fxMulSS(a[1], cr) - fxMulSS(a[2], sr);
-            roll_ += (uint32_t)fxMulGain(mulSec(er, sec), rollErrGain_);
+            roll_ += (uint32_t)fxMulGain(mulSec(er, sec_), rollErrGain_);
         }
     }
+    // The trigonometry of the new estimate, for the next sample.
+    sinCosQ14(roll(), tilt_.sinRoll, tilt_.cosRoll);
+    const bangle_t p1 = pitch();
+    sec_ = secQ12(p1);          // sec(pitch) in Q12, clamped at 85 deg
+    sinCosQ14(p1, tilt_.sinPitch, tilt_.cosPitch);   // cos >= 0: |pitch| <= 90 deg
 }
 
 #endif
@@ -1445,19 +1496,20 @@ uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int
 {
     if (flags_ & EST_INITIALISING) return initStep(a);
 #ifdef __AVR__
-    static_assert(offsetof(EstKinIO, sr) == 6 && offsetof(EstKinIO, sec) == 14 && offsetof(EstKinIO, flags) == 16 &&
-                      offsetof(EstKinIO, use) == 17 && offsetof(EstKinIO, a) == 18 && offsetof(EstKinIO, lin) == 20 &&
-                      offsetof(EstKinIO, g) == 22 && offsetof(EstKinIO, quietAccel) == 24,
+    static_assert(offsetof(EstKinIO, flags) == 6 && offsetof(EstKinIO, use) == 7 && offsetof(EstKinIO, a) == 8 &&
+                      offsetof(EstKinIO, lin) == 10 && offsetof(EstKinIO, g) == 12 &&
+                      offsetof(EstKinIO, quietAccel) == 14 && sizeof(EstKinIO) == 15,
                   "EstKinIO layout");
     static_assert(sizeof(BiasStep) == 4, "BiasStep layout");
 #define EST_AT(m, off) (offsetof(AngleEstimator, m) == offsetof(AngleEstimator, roll_) + (off))
-    static_assert(EST_AT(pitch_, 4) && EST_AT(yaw_, 8) && EST_AT(rateMant_, 12) && EST_AT(rateS2_, 14) &&
-                      EST_AT(errS2_, 15) && EST_AT(rollErrS2_, 16) && EST_AT(phase_, 17) && EST_AT(errMant_, 18) &&
-                      EST_AT(rejectCounts_, 20) && EST_AT(stillAccel_, 24) && EST_AT(rejectSamples_, 28) &&
-                      EST_AT(holdSamples_, 30) && EST_AT(rejectCount_, 32) && EST_AT(holdCount_, 34) &&
-                      EST_AT(stillGyro_, 36) && EST_AT(stillSamples_, 38) && EST_AT(stillCount_, 40) &&
-                      EST_AT(biasShift_, 42) && EST_AT(biasAxis_, 43) && EST_AT(flags_, 44) &&
-                      EST_AT(bias_q16_, 45) && EST_AT(biasStep_, 57),
+    static_assert(EST_AT(pitch_, 4) && EST_AT(yaw_, 8) && EST_AT(tilt_, 12) && offsetof(FxTilt, cosRoll) == 2 &&
+                      offsetof(FxTilt, sinPitch) == 4 && offsetof(FxTilt, cosPitch) == 6 && EST_AT(sec_, 20) && EST_AT(rateMant_, 22) && EST_AT(rateS2_, 24) &&
+                      EST_AT(errS2_, 25) && EST_AT(rollErrS2_, 26) && EST_AT(phase_, 27) && EST_AT(errMant_, 28) &&
+                      EST_AT(rejectCounts_, 30) && EST_AT(stillAccel_, 34) && EST_AT(rejectSamples_, 38) &&
+                      EST_AT(holdSamples_, 40) && EST_AT(rejectCount_, 42) && EST_AT(holdCount_, 44) &&
+                      EST_AT(stillGyro_, 46) && EST_AT(stillSamples_, 48) && EST_AT(stillCount_, 50) &&
+                      EST_AT(biasShift_, 52) && EST_AT(biasAxis_, 53) && EST_AT(flags_, 54) &&
+                      EST_AT(bias_q16_, 55) && EST_AT(biasStep_, 67),
                   "est_step offsets");
 #undef EST_AT
     return est_step(&roll_, a, g, lin);
@@ -1524,10 +1576,10 @@ uint8_t AngleEstimator::updateC(const int16_t a[3], const int16_t g[3], const in
     }
     if (stillCount_ >= stillSamples_) {
         flags |= EST_STILL;
-        if (biasShift_) {
-            // One axis per sample, in turn (the shift is set for an update
-            // every third sample): a third of the work of updating all
-            // three, and the bias changes slowly anyway (seconds).
+        if (biasShift_ && !(phase_ & 1u)) {
+            // One axis per sample of phase 0 or 2, in turn (the shift is
+            // set for an update every sixth sample): the bias changes slowly
+            // anyway (seconds), and those phases carry no tilt correction.
             const uint8_t i = biasAxis_;
             biasAxis_ = (uint8_t)(i == 2 ? 0 : i + 1);
             // w is small here (below the stillness threshold), so the

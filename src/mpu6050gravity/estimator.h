@@ -11,10 +11,10 @@
 //  1. the gyro (minus its bias) is integrated through the Euler-angle
 //     kinematics, so a rotation about any axis at any attitude is followed
 //     (a plain per-axis sum is wrong as soon as two axes turn);
-//  2. roll and pitch are pulled toward the accelerometer's tilt with the gain
-//     k = T / (tau + T) (T the sample period, tau the time constant), one of
-//     the two per sample in turn with 2k (the same time constant, half the
-//     worst-case cycles); the
+//  2. roll and pitch are pulled toward the accelerometer's tilt: pitch on
+//     every fourth sample, roll two samples later, each with the gain of the
+//     same filter at a quarter of the rate, 4T / (tau + 4T) (T the sample
+//     period, tau the time constant); the
 //     tilt error is measured by turning the reading into the estimate's
 //     frame (small-angle form of the error, exact at equilibrium), so no
 //     atan2 runs per sample;
@@ -24,11 +24,15 @@
 //     (rejection); after a time-out it is used again (recovery), so a long
 //     acceleration cannot leave the filter on the gyro alone for ever;
 //  4. while the sensor is still (gyro and linear acceleration small for a
-//     while) the gyro bias is tracked, one axis per sample in turn, so yaw
-//     drift at rest stays small.
+//     while) the gyro bias is tracked, one axis at a time on the samples
+//     that carry no tilt correction, so yaw drift at rest stays small;
+//  5. the sines and cosines of the new roll and pitch (and the secant) are
+//     kept for the next sample's steps 1 and 2, and for the exact levelling
+//     of the same sample (tilt(), gcCompensateTilt): the pipeline computes
+//     them once per sample, not twice.
 //
 // Cost on the ATmega328P (make bench, 16 MHz, worst case): about 1,650
-// cycles a sample in motion, 1,800 at rest (bias tracking). update() is
+// cycles a sample in motion or at rest. update() is
 // one assembly routine on the AVR (estimator.cpp) with a C twin that the
 // host runs; both give the same bits (test/pipeline/
 // test_filter_identity.py).
@@ -86,7 +90,7 @@ public:
 #ifndef __AVR__
           rateGain_{0, 16}, errGain_{0, 16}, rollErrGain_{0, 16},
 #endif
-          roll_(0), pitch_(0), yaw_(0),
+          roll_(0), pitch_(0), yaw_(0), tilt_{0, 16384, 0, 16384}, sec_(4096),
           rateMant_(0), rateS2_(0), errS2_(1), rollErrS2_(0), phase_(0), errMant_(0),
           rejectCounts_(0), stillAccel_(0), rejectSamples_(0), holdSamples_(0), rejectCount_(0),
           holdCount_(0), stillGyro_(0), stillSamples_(0), stillCount_(0), biasShift_(0), biasAxis_(0),
@@ -138,6 +142,12 @@ public:
     uint32_t pitch32() const { return pitch_; }
     uint32_t yaw32() const { return yaw_; }
 
+    // Sine and cosine of roll and pitch of the estimate (Q14, as fxSinQ14
+    // and fxCosQ14 give them for roll() and pitch()), valid after
+    // initFromAccel() or update(): the exact levelling reuses them
+    // (gcCompensateTilt) instead of computing them again.
+    const FxTilt &tilt() const { return tilt_; }
+
     uint8_t flags() const { return flags_; }
     bool still() const { return (flags_ & EST_STILL) != 0; }
 
@@ -164,7 +174,7 @@ private:
     // assembly's own forms of them follow: no RAM for these on the AVR).
 #ifndef __AVR__
     FxGain rateGain_;        // Q10 counts per sample -> binary-angle-32 units
-    FxGain errGain_;         // 2k, k = T / (tau + T), from a Q14-count tilt error
+    FxGain errGain_;         // 4T / (tau + 4T), from a Q14-count tilt error (each angle is corrected every fourth sample)
     FxGain rollErrGain_;     // the same for a Q10-count error
 #endif
 
@@ -172,25 +182,30 @@ private:
     // step of estimator.cpp reaches it through one pointer (&roll_) at
     // fixed offsets (in brackets; checked there).
     uint32_t roll_, pitch_, yaw_;   // [0, 4, 8] 2^32 per turn
-    uint16_t rateMant_;             // [12] rateGain_.mant ...
-    uint8_t rateS2_;                // [14] ... and its shift - 16; 0: a gain outside the assembly's range
-    uint8_t errS2_;                 // [15] errGain_.shift - 16
-    uint8_t rollErrS2_;             // [16] rollErrGain_.shift - 16 (-1 = 0xFF and 0 taken too)
-    uint8_t phase_;                 // [17] 1: this sample corrects pitch, 0: roll
-    uint16_t errMant_;              // [18] errGain_.mant = rollErrGain_.mant
-    int32_t rejectCounts_;          // [20] linear-acceleration threshold, counts (0: off)
-    int32_t stillAccel_;            // [24] stillness threshold, counts
-    uint16_t rejectSamples_;        // [28] recovery after this many rejected samples
-    uint16_t holdSamples_;          // [30] rejection held this many samples after the threshold
-    uint16_t rejectCount_;          // [32]
-    uint16_t holdCount_;            // [34]
-    int16_t stillGyro_;             // [36] stillness threshold, counts
-    uint16_t stillSamples_;         // [38]
-    uint16_t stillCount_;           // [40]
-    uint8_t biasShift_;             // [42] EMA of the bias: 2^-biasShift per update, one axis per still sample (0: off)
-    uint8_t biasAxis_;              // [43] the axis whose bias the next still sample updates
-    uint8_t flags_;                 // [44]
-    int32_t bias_q16_[3];           // [45] gyro bias, 1/65536 count
+    // The trigonometry of the estimate (sec: Q12, clamped at 85 deg),
+    // computed at the end of each update() for the next one's kinematics
+    // and tilt correction (and the pipeline's levelling: tilt()).
+    FxTilt tilt_;                   // [12, 14, 16, 18] sin, cos roll, sin, cos pitch
+    uint16_t sec_;                  // [20]
+    uint16_t rateMant_;             // [22] rateGain_.mant ...
+    uint8_t rateS2_;                // [24] ... and its shift - 16; 0: a gain outside the assembly's range
+    uint8_t errS2_;                 // [25] errGain_.shift - 16
+    uint8_t rollErrS2_;             // [26] rollErrGain_.shift - 16 (-2 = 0xFE, -1 and 0 taken too)
+    uint8_t phase_;                 // [27] 0..3, advanced every sample: 1 corrects pitch, 3 roll
+    uint16_t errMant_;              // [28] errGain_.mant = rollErrGain_.mant
+    int32_t rejectCounts_;          // [30] linear-acceleration threshold, counts (0: off)
+    int32_t stillAccel_;            // [34] stillness threshold, counts
+    uint16_t rejectSamples_;        // [38] recovery after this many rejected samples
+    uint16_t holdSamples_;          // [40] rejection held this many samples after the threshold
+    uint16_t rejectCount_;          // [42]
+    uint16_t holdCount_;            // [44]
+    int16_t stillGyro_;             // [46] stillness threshold, counts
+    uint16_t stillSamples_;         // [48]
+    uint16_t stillCount_;           // [50]
+    uint8_t biasShift_;             // [52] EMA of the bias: 2^-biasShift per update, one axis per even-phase still sample (0: off)
+    uint8_t biasAxis_;              // [53] the axis whose bias the next update changes
+    uint8_t flags_;                 // [54]
+    int32_t bias_q16_[3];           // [55] gyro bias, 1/65536 count
     // The bias per axis as the per-sample step uses it, side by side so that
     // one pointer walks all three axes.
     struct BiasStep {
@@ -198,7 +213,7 @@ private:
         uint8_t frac;               // ... plus this many 1/256 count
         uint8_t acc;                // sigma-delta remainder of the bias, 1/256 count
     };
-    BiasStep biasStep_[3];          // [57]
+    BiasStep biasStep_[3];          // [67]
 };
 
 #endif

@@ -103,6 +103,13 @@ void fxSinCosQ15(bangle_t a, q15l_t &s, q15l_t &c);
 q14_t fxSinQ14(bangle_t a);
 q14_t fxCosQ14(bangle_t a);
 
+// The sines and cosines of a tilt (roll about X, pitch about Y), Q14, as
+// fxSinQ14/fxCosQ14 give them: what the angle estimator keeps of its
+// estimate and the exact levelling takes (gcCompensateTilt).
+struct FxTilt {
+    q14_t sinRoll, cosRoll, sinPitch, cosPitch;
+};
+
 // ---- 1/sqrt -------------------------------------------------------------------
 // fxRsqrt(x): 1/sqrt(x) for x in uq30_t (x / 2^30), x in [1, 2^32 - 1].
 // Returns the mantissa m (Q15, in [32768, 65535], i.e. [1, 2)) and sets

@@ -116,8 +116,7 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     // Paper mode (any mode but Exact, as gcCompensate reads it) through the
     // hook; without one (begin()) it is not linked: Exact it is, the
     // default configuration's mode anyway.
-    compensate_ = &gcCompensateExact;
-    linearBody_ = nullptr;
+    paperStep_ = nullptr;
     mode_ = GcMode::Exact;
     if (paper && config.mode != GcMode::Exact) {
         mode_ = config.mode;
@@ -613,8 +612,7 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
 
 void MPU6050Gravity::paperSetup(MPU6050Gravity &self)
 {
-    self.compensate_ = &gcCompensate;
-    self.linearBody_ = &gcLinearBody;
+    self.paperStep_ = &MPU6050Gravity::paperStep;
 }
 
 void MPU6050Gravity::processSample(const Mpu6050Raw &raw)
@@ -626,16 +624,23 @@ void MPU6050Gravity::processSample(const Mpu6050Raw &raw)
     process(raw);
 }
 
-// Paper mode's feed for the next estimate: the exact gravity-free
-// acceleration in sensor axes. Out of line, so that process() in Exact mode
-// keeps its values in registers.
-void MPU6050Gravity::paperFeed(const int16_t acc[3], bangle_t alpha, bangle_t beta)
+// Paper mode's compensation, and its feed for the next estimate: the exact
+// gravity-free acceleration in sensor axes. Reached through paperStep_
+// (paperSetup), so that process() in Exact mode keeps its values in
+// registers and a sketch that never asks for Paper mode does not link it.
+uint8_t MPU6050Gravity::paperStep(MPU6050Gravity &self, const int16_t acc[3], bangle_t yaw)
 {
+    const bangle_t alpha = self.estimator_.alpha();
+    const bangle_t beta = self.estimator_.beta();
+    const bangle_t mu = self.muFromYaw_ ? yaw : (bangle_t)0;
+    const int16_t g = (int16_t)self.lsbPerG_;
+    const uint8_t gf = gcCompensate(self.comp_, self.mode_, acc[0], acc[1], acc[2], alpha, beta, mu, g);
     GcVector body;
-    linearBody_(acc[0], acc[1], acc[2], alpha, beta, (int16_t)lsbPerG_, body);
-    feedLinear_[0] = body.x;
-    feedLinear_[1] = body.y;
-    feedLinear_[2] = body.z;
+    gcLinearBody(acc[0], acc[1], acc[2], alpha, beta, g, body);
+    self.feedLinear_[0] = body.x;
+    self.feedLinear_[1] = body.y;
+    self.feedLinear_[2] = body.z;
+    return gf;
 }
 
 void MPU6050Gravity::process(const Mpu6050Raw &raw)
@@ -648,7 +653,7 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     // in Exact mode the compensation's own linear (still in comp_ until step
     // 3 replaces it: no copy), in Paper mode the exact one in sensor axes
     // (the model's own residual would look like acceleration at two-axis
-    // tilts), which paperFeed() keeps in feedLinear_.
+    // tilts), which paperStep() keeps in feedLinear_.
     static_assert(sizeof(GcVector) == 12 && offsetof(GcVector, y) == 4 && offsetof(GcVector, z) == 8,
                   "a GcVector is read as int32_t[3]");
     const bool exact = mode_ == GcMode::Exact;
@@ -657,19 +662,20 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     flags |= estFlags(estimator_.update(acc, gyr, feed));
 
     // 3. Compensation with alpha = roll, beta = -pitch (compensation.h).
-    const bangle_t alpha = estimator_.alpha();
-    const bangle_t beta = estimator_.beta();
+    // Exact mode levels with the sines and cosines the estimator has just
+    // computed for its next step (gcCompensateTilt: two sin/cos fewer per
+    // sample). Paper mode goes through a pointer that only begin(config)
+    // sets (paperStep), so that a sketch that never asks for it does not
+    // link the paper model; gcCompensate takes the mu = 0 path by itself.
     const bangle_t yaw = (bangle_t)(estimator_.yaw() + yawOffset_);
-    const bangle_t mu = muFromYaw_ ? yaw : (bangle_t)0;
-    // One call: it takes the mu = 0 path of the paper's model and the
-    // two-rotation form of the exact levelling by itself. Through a pointer
-    // (gcCompensateExact unless Paper mode was asked for), so that a sketch
-    // that never asks for Paper mode does not link the paper model.
-    const uint8_t gf = compensate_(comp_, mode_, acc[0], acc[1], acc[2], alpha, beta, mu,
-                                   (int16_t)lsbPerG_);
+    uint8_t gf;
+    if (exact) {
+        gf = gcCompensateTilt(comp_, acc[0], acc[1], acc[2], estimator_.tilt(), (int16_t)lsbPerG_);
+    } else {
+        gf = paperStep_(*this, acc, yaw);
+    }
     if (gf & GC_CLAMPED) flags |= MG_CLAMPED;
     if (gf & (GC_SATURATED | GC_BAD_SCALE)) flags |= MG_SATURATED;
-    if (!exact) paperFeed(acc, alpha, beta);
     haveFeed_ = (flags & MG_INITIALISING) == 0;
 
     // 4. Velocity and displacement in world axes, from the levelled linear

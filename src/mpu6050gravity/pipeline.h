@@ -209,7 +209,7 @@ public:
     // a kilobyte of constructor code.
     constexpr MPU6050Gravity()
         : sensor_(), mode_(GcMode::Exact), muFromYaw_(false), fifo_(nullptr),
-          compensate_(&gcCompensateExact), linearBody_(nullptr), fifoStatus_(MpuStatus::Ok),
+          paperStep_(nullptr), fifoStatus_(MpuStatus::Ok),
           fifoFramesPerRead_(4), clock_us_(nullptr), device_(), estimator_(), integrator_(), comp_(),
           feedLinear_(), haveFeed_(false), lsbPerG_(16384), accelShift_(14), period_us_(1000),
           processed_(0), t_ms_(0), t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), gap_us_(3000),
@@ -301,7 +301,6 @@ private:
     // One sample through the chain; the caller has screened it for full
     // scale (takeSample() sets such samples aside, processSample() flags them).
     void process(const Mpu6050Raw &s);
-    void paperFeed(const int16_t acc[3], bangle_t alpha, bangle_t beta) __attribute__((noinline));
     bool takeSample(const Mpu6050Raw &s, uint32_t now, bool polled);
     bool heldResult(uint32_t now, uint16_t flags);
     void advanceTime();
@@ -320,12 +319,11 @@ private:
     typedef bool (*FifoHook)(MPU6050Gravity &self, FifoOp op, uint32_t now);
     static bool fifoHook(MPU6050Gravity &self, FifoOp op, uint32_t now);
     // Paper mode, reached only through the hook begin(config) passes: it
-    // sets compensate_ to gcCompensate and linearBody_ to gcLinearBody (the
-    // estimator's feed in Paper mode).
-    typedef uint8_t (*Compensate)(GcResult &out, GcMode mode, int16_t ax, int16_t ay, int16_t az,
-                                  bangle_t alpha, bangle_t beta, bangle_t mu, int16_t lsbPerG);
-    typedef uint8_t (*LinearBody)(int16_t ax, int16_t ay, int16_t az, bangle_t alpha, bangle_t beta,
-                                  int16_t lsbPerG, GcVector &out);
+    // sets paperStep_ to paperStep, the compensation by gcCompensate and the
+    // estimator's feed by gcLinearBody; a sketch that only calls begin()
+    // links none of them. Exact mode calls gcCompensateTilt itself.
+    typedef uint8_t (*PaperStep)(MPU6050Gravity &self, const int16_t acc[3], bangle_t yaw);
+    static uint8_t paperStep(MPU6050Gravity &self, const int16_t acc[3], bangle_t yaw);
     typedef void (*PaperSetup)(MPU6050Gravity &self);
     static void paperSetup(MPU6050Gravity &self);
     MpuStatus beginWith(const PipelineConfig &config, FifoHook fifo, PaperSetup paper);
@@ -340,8 +338,7 @@ private:
     GcMode mode_;
     bool muFromYaw_;
     FifoHook fifo_;           // nullptr: AutoRead mode
-    Compensate compensate_;   // gcCompensateExact; gcCompensate in Paper mode
-    LinearBody linearBody_;   // Paper mode only
+    PaperStep paperStep_;     // Paper mode only
     MpuStatus fifoStatus_;    // what the last FifoStart returned
     uint8_t fifoFramesPerRead_;
     uint32_t (*clock_us_)();

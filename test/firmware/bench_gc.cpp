@@ -58,6 +58,7 @@ enum : uint8_t {
     S_RSQRT,
     S_ATAN2,
     S_LINEAR_BODY,
+    S_TILT,
 };
 
 int main()
@@ -76,6 +77,7 @@ int main()
     fw_bench_stage(S_RSQRT, PSTR("fx_rsqrt"));
     fw_bench_stage(S_ATAN2, PSTR("fx_atan2"));
     fw_bench_stage(S_LINEAR_BODY, PSTR("linear_body"));
+    fw_bench_stage(S_TILT, PSTR("compensate_tilt"));
 
     GcResult res;
     GcMatrix mat;
@@ -183,6 +185,18 @@ int main()
         gcLinearBody(ax, ay, az, roll, beta, 16384, v);
         fw_mark(0);
         g_sink = v.z;
+    }
+    // Exact mode from the sines and cosines (as the pipeline has them from
+    // the estimator), any roll, pitch +-90 deg.
+    for (uint16_t i = 0; i < kRuns; ++i) {
+        const int16_t ax = rnd16(), ay = rnd16(), az = rnd16();
+        const bangle_t roll = rnd16(), pitch = (bangle_t)(rnd16() / 2);
+        const FxTilt t = {fxSinQ14(roll), fxCosQ14(roll), fxSinQ14(pitch), fxCosQ14(pitch)};
+        GcResult res;
+        fw_mark(S_TILT);
+        gcCompensateTilt(res, ax, ay, az, t, 16384);
+        fw_mark(0);
+        g_sink = res.linear.z;
     }
     fw_puts_P(PSTR("done\n"));
     fw_stop();

@@ -91,6 +91,12 @@ int main()
             GcResult x;
             gcCompensateExact(x, GcMode::Paper, ax, ay, az, a, b, m, g);   // mode, mu not read
             result('X', i, x);
+            // From the tilt's sines and cosines (line 'T'), roll = a,
+            // pitch = -b; sometimes a scale of 0 (GC_BAD_SCALE).
+            const bangle_t p = (bangle_t)(0u - (uint16_t)b);
+            const FxTilt t = {fxSinQ14(a), fxCosQ14(a), fxSinQ14(p), fxCosQ14(p)};
+            gcCompensateTilt(x, ax, ay, az, t, (i % 97 == 1) ? 0 : g);
+            result('T', i, x);
         }
         q15l_t s, c;
         fxSinCosQ15(a, s, c);

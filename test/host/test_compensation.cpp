@@ -210,8 +210,8 @@ int main()
     // ---- exact mode: random roll +-180, pitch +-90, full int16 ----
     {
         Rng rng(4242);
-        double worst = 0, worstBody = 0, worstMatrix = 0, worstPaths = 0;
-        int flagged = 0, exactEntryDiffers = 0;
+        double worst = 0, worstBody = 0, worstMatrix = 0, worstPaths = 0, worstTilt = 0, worstTiltRef = 0;
+        int flagged = 0, exactEntryDiffers = 0, tiltFlagsDiffer = 0;
         char where[160] = "";
         for (int i = 0; i < 20000; ++i) {
             const int16_t ax = rng.i16(), ay = rng.i16(), az = rng.i16();
@@ -239,6 +239,19 @@ int main()
             // linear = level - (0, 0, g)
             const double lin[3] = {ref[0], ref[1], ref[2] - 16384};
             worst = fmax(worst, maxErr(res.linear, lin));
+            // From the tilt's Q14 sines and cosines (what the estimator
+            // hands the pipeline): each is within one Q15 step (2^-15) of
+            // the magnitude the angle form computes, so over the full int16
+            // range the two differ by at most 2^-15 (|fx| + 2 |w| + |fy| +
+            // |fz|) plus the roundings, under 5 counts (at 1 g: about 1).
+            const FxTilt tilt = {fxSinQ14(roll), fxCosQ14(roll), fxSinQ14(pitch), fxCosQ14(pitch)};
+            GcResult viaTilt;
+            const uint8_t tiltFlags = gcCompensateTilt(viaTilt, ax, ay, az, tilt, 16384);
+            if (tiltFlags != res.flags || viaTilt.flags != res.flags) ++tiltFlagsDiffer;
+            const double levelled[3] = {(double)res.sum.x, (double)res.sum.y, (double)res.sum.z};
+            const double linearAngles[3] = {(double)res.linear.x, (double)res.linear.y, (double)res.linear.z};
+            worstTilt = fmax(worstTilt, fmax(maxErr(viaTilt.sum, levelled), maxErr(viaTilt.linear, linearAngles)));
+            worstTiltRef = fmax(worstTiltRef, maxErr(viaTilt.sum, ref));
             // The matrix path (gcComputeMatrix + gcApply, as the pipeline
             // calls it): gcCompensate levels without the matrix, so the two
             // may differ by their roundings, not more than 2 counts.
@@ -270,6 +283,21 @@ int main()
         check("random_exact_entry_equals_gcCompensate", exactEntryDiffers == 0,
               "%d of 20000 results differ", exactEntryDiffers);
         check("random_linear_body_vs_reference", worstBody <= 2.0, "worst %.3f counts (limit 2)", worstBody);
+        printf("# random exact mode from the tilt (gcCompensateTilt): worst %.0f counts from the angle form, "
+               "%.3f from the reference\n", worstTilt, worstTiltRef);
+        check("random_tilt_entry_within_5_counts", worstTilt <= 5.0,
+              "gcCompensateTilt and gcCompensateExact differ by up to %.0f counts", worstTilt);
+        check("random_tilt_entry_vs_reference", worstTiltRef <= kTolExact, "worst %.3f counts (limit %.0f)",
+              worstTiltRef, kTolExact);
+        check("random_tilt_entry_flags", tiltFlagsDiffer == 0, "%d results flagged otherwise", tiltFlagsDiffer);
+        // Fault path: a scale of 0 or below is flagged and leaves the
+        // levelled reading as linear.
+        GcResult bad;
+        const FxTilt flat = {0, 16384, 0, 16384};
+        const uint8_t bf = gcCompensateTilt(bad, 100, -200, 16000, flat, 0);
+        check("tilt_entry_bad_scale", bf == GC_BAD_SCALE && bad.flags == GC_BAD_SCALE && bad.linear.x == 100 &&
+                                          bad.linear.y == -200 && bad.linear.z == 16000 && bad.sum.z == 16000,
+              "flags 0x%02x linear (%ld,%ld,%ld)", bf, (long)bad.linear.x, (long)bad.linear.y, (long)bad.linear.z);
     }
 
     // ---- physics: still sensor, one-axis tilt, paper mode removes gravity exactly ----

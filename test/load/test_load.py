@@ -40,9 +40,9 @@ MG_STALE = 0x0400
 # compensation, integrator: about 4,000 cycles of the 16,000 a 1 kHz
 # sample period has) plus the driver's interrupt-driven burst and the
 # pipeline's bookkeeping and fault rules. Measured today: see the printed
-# values (51.4 % at DLPF 1, 50.1 % at DLPF 4); the bound sits a few points
+# values (49.2 % at DLPF 1, 47.8 % at DLPF 4); the bound sits a few points
 # above, so that a regression fails. Tighten it as the work gets faster.
-AWAKE_BOUND_PCT = 56.0
+AWAKE_BOUND_PCT = 53.0
 # FIFO mode: blocking FIFO_COUNT and FIFO_R_W reads on top (busy waits).
 FIFO_AWAKE_BOUND_PCT = 99.0
 

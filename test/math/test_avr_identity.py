@@ -45,6 +45,11 @@ def main():
     diff = [x for x in xs if ex.get(x[0]) != x]
     check("exact_entry_equals_gcCompensate", len(xs) >= 5000 and not diff,
           "%d rows, %d differ: %s" % (len(xs), len(diff), diff[:2]))
+    # gcCompensateTilt ('T') on the AVR: as many rows as 'X', some with the
+    # bad scale flagged (the byte-for-byte check below compares them with the host).
+    ts = [l.split() for l in avr_lines if l[:2] == "T "]
+    check("tilt_entry_rows", len(ts) == len(xs) and any(t[-1] == "16" for t in ts)
+          and any(t[-1] == "0" for t in ts), "%d rows, %d flagged" % (len(ts), sum(1 for t in ts if t[-1] == "16")))
     first = next((i for i, (a, b) in enumerate(zip(avr_lines, host_lines)) if a != b), None)
     why = "identical"
     if first is not None:

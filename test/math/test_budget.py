@@ -28,10 +28,15 @@ TARGET = {  # stage: max cycles (worst case)
     "compensate_exact": 800,
 }
 GUARD = {
-    "compensate_paper": 2000,   # measured 1,986: target met
-    "compensate_exact": 800,    # measured 778: target met
+    "compensate_paper": 2000,   # measured 1,979: target met
+    "compensate_exact": 800,    # measured 758: target met
+    "compensate_tilt": 620,     # measured 603 (no target: the pipeline's Exact step)
 }
-TARGET_FLASH, GUARD_FLASH = 2048, 3500   # measured 3,468 bytes
+TARGET["compensate_tilt"] = 800   # what it replaces in the pipeline: compensate_exact's budget
+# Measured 3,658 bytes: 3,468 before gcCompensateTilt (190 bytes: the
+# pipeline's levelling from the estimator's sines and cosines, 155 cycles a
+# sample less than compensate_exact).
+TARGET_FLASH, GUARD_FLASH = 2048, 3700
 TARGET_RAM = GUARD_RAM = 32
 
 
@@ -42,7 +47,8 @@ def main():
         check("bench_runs", False, str(e))
         finish()
     by = {r[0]: r for r in rows}
-    for name in ("compensate_paper", "compensate_paper_mu0", "compensate_exact", "compensate_paper_float"):
+    for name in ("compensate_paper", "compensate_paper_mu0", "compensate_exact", "compensate_paper_float",
+                 "compensate_tilt"):
         check("stage_%s_measured" % name, name in by and by[name][4] >= 1000,
               "samples: %s" % (by[name][4] if name in by else "none"))
     for name, limit in GUARD.items():

@@ -25,8 +25,8 @@ TARGET = {  # stage: max cycles (worst case)
     "estimate_still": 1200,
 }
 GUARD = {
-    "estimate": 1660,         # measured 1,635
-    "estimate_still": 1780,   # measured 1,755
+    "estimate": 1660,         # measured 1,640
+    "estimate_still": 1700,   # measured 1,673
 }
 
 
