@@ -3,10 +3,10 @@
 GEN_DIR := $(BUILD)/gen
 
 # The math is split into objects by who links them (fixed_point.cpp: the
-# tables and fxSinCosMag, all the compensation takes; fixed_scalar.cpp:
-# single-value sin/cos and fxRsqrt; fixed_angle.cpp: atan2 and angle
-# conversions; fixed_sat.cpp: saturating arithmetic; compensation_proj.cpp:
-# the diagnostic projections). The host library of the top-level Makefile
+# sin table and fx_sincos_r, all the compensation takes; fixed_scalar.cpp:
+# fxSinCosMag, single-value sin/cos, fxRsqrt and its table;
+# fixed_angle.cpp: atan2 and angle conversions; fixed_sat.cpp: saturating
+# arithmetic; compensation_proj.cpp: the diagnostic projections). The host library of the top-level Makefile
 # takes every library file that touches no hardware, these included.
 MATH_EXTRA_NAMES := fixed_scalar fixed_angle fixed_sat compensation_proj
 

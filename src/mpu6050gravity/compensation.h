@@ -146,7 +146,7 @@ uint8_t gcLinear(const GcVector &sum, int16_t lsbPerG, GcVector &linear);
 // rotations through w = sa fy + ca fz (8 products instead of 4 + 9): within
 // 2 counts of gcComputeMatrix + gcApply (their roundings differ), with the
 // same precision bound.
-// Cycles (ATmega328P, worst case, make bench): Exact 750, Paper with mu = 0
+// Cycles (ATmega328P, worst case, make bench): Exact 758, Paper with mu = 0
 // 1,249, Paper with mu != 0 1,979 (three normalised columns; the matrix is
 // built in out itself and gcApply's body runs on it under one set of
 // register saves).
@@ -173,7 +173,7 @@ uint8_t gcCompensateExact(GcResult &out, GcMode mode, int16_t ax, int16_t ay, in
 // computes: within a count of gcCompensateExact(roll, -pitch) for a reading
 // near 1 g at +-2 g, within 5 over the full int16 range (4 measured,
 // test/host/test_compensation.cpp). Never flags but GC_BAD_SCALE.
-// AVR assembly: about 560 cycles (make bench: compensate_tilt).
+// AVR assembly: 603 cycles worst case (make bench: compensate_tilt).
 uint8_t gcCompensateTilt(GcResult &out, int16_t ax, int16_t ay, int16_t az, const FxTilt &tilt, int16_t lsbPerG);
 
 // Exact mode in sensor axes: linear_body = f - g (-sin pitch,

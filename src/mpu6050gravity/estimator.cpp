@@ -424,6 +424,18 @@ void kinematicsC(uint32_t *state, const int16_t w[3], q14_t sr, q14_t cr, q14_t 
     "adc  r13, r1\n\t" \
     "7:\n\t"
 
+// EK_ABS_PITCH: Z = &roll_: r25:r24 = |pitch| as a 16-bit binary angle
+// (-180 deg, 0x8000, stays 0x8000: unsigned, beyond every limit).
+#define EK_ABS_PITCH \
+    "ldd  r24, Z+6\n\t" \
+    "ldd  r25, Z+7\n\t" \
+    "sbrs r25, 7\n\t" \
+    "rjmp 1f\n\t" \
+    "neg  r25\n\t" \
+    "neg  r24\n\t" \
+    "sbc  r25, r1\n" \
+    "1:\n\t"
+
 #define EK_MULSS                                                                       \
     "clr  r19\n\t"                                                                     \
     "mul  r22, r20\n\t"                                                                \
@@ -627,14 +639,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         // Gimbal flag from |pitch| before the step: |p| > GIMBAL_LIMIT =
         // 15474 = 0x3C72 (-180 deg, unsigned 32768, counts as beyond).
         "movw r30, r16\n\t"
-        "ldd  r24, Z+6\n\t"
-        "ldd  r25, Z+7\n\t"
-        "sbrs r25, 7\n\t"
-        "rjmp 1f\n\t"
-        "neg  r25\n\t"
-        "neg  r24\n\t"
-        "sbc  r25, r1\n"
-        "1:\n\t"
+        EK_ABS_PITCH
         "cpi  r24, 0x73\n\t"
         "ldi  r18, 0x3C\n\t"
         "cpc  r25, r18\n\t"
@@ -981,14 +986,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         // sec |pitch|: entry |p| >> 6 and fraction 4 (|p| & 63) from two
         // LSL/ROL pairs; |p| >= 16384 (90 deg, or -180 deg: unsigned
         // 32768) takes the last entry, as secQ12.
-        "ldd  r24, Z+6\n\t"
-        "ldd  r25, Z+7\n\t"
-        "sbrs r25, 7\n\t"
-        "rjmp 1f\n\t"
-        "neg  r25\n\t"
-        "neg  r24\n\t"
-        "sbc  r25, r1\n"
-        "1:\n\t"
+        EK_ABS_PITCH
         "cpi  r25, 0x40\n\t"
         "brsh 5f\n\t"
         "lsl  r24\n\t"

@@ -1,8 +1,8 @@
 // Internal to the library: 16x16 -> 32-bit and 16x8-bit products in inline
 // assembly for the ATmega328P, with plain C twins for the host; the flash
-// tables of fixed_point.cpp (C names, read from assembly too) and the
-// quarter-wave sin lookup fxQuarterSin shared by fixed_point.cpp and
-// fixed_scalar.cpp. Not part of the public API (MPU6050Gravity.h does not
+// tables of fixed_point.cpp and fixed_scalar.cpp (C names, read from
+// assembly too) and the quarter-wave sin lookup fxQuarterSin shared by
+// fixed_point.cpp and fixed_scalar.cpp. Not part of the public API (MPU6050Gravity.h does not
 // include it); other library code may use it.
 //
 // Why: avr-gcc 5.4 at -Os often widens a product of 16-bit halves to a
@@ -41,8 +41,9 @@
 #define FX_OWN_FLASH(name)
 #endif
 
-// The tables of fixed_point.cpp (see there), in flash on the AVR: the
-// quarter-wave sin table (130 entries) and the 1/sqrt start table (25).
+// The tables, in flash on the AVR: the quarter-wave sin table (130
+// entries, fixed_point.cpp) and the 1/sqrt start table (25,
+// fixed_scalar.cpp).
 // Plain names (C linkage): assembly code reads them too.
 extern "C" const uint16_t fx_sin_table[130] FX_OWN_FLASH("fx_sin_table");
 extern "C" const uint16_t fx_rsqrt_table[25] FX_OWN_FLASH("fx_rsqrt_table");

@@ -18,11 +18,11 @@
 // the caller owns (`uint8_t &sat`); they never wrap. The caller clears it.
 //
 // Objects (so that a program links only what it calls): fixed_point.cpp has
-// the tables and fxSinCosMag (all the compensation takes, with
-// fx_sincos_r: fxSinCosMag's body with register results for the
-// compensation's assembly), fixed_scalar.cpp
-// the single-value sin/cos and fxRsqrt, fixed_angle.cpp atan2 and the angle
-// conversions, fixed_sat.cpp the saturating arithmetic. The hot paths are
+// the sin table and fx_sincos_r (fxSinCosMag's body with register results,
+// for the assembly: all the compensation takes), fixed_scalar.cpp
+// fxSinCosMag, the single-value sin/cos, fxRsqrt and its table,
+// fixed_angle.cpp atan2 and the angle conversions, fixed_sat.cpp the
+// saturating arithmetic. The hot paths are
 // AVR assembly (MUL/MULS/MULSU, LPM Z+) with C twins for the host; the
 // identity firmware proves both give the same bits.
 // Cycle counts below: ATmega328P in build/mpusim, call included, worst case

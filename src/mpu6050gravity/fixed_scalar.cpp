@@ -1,10 +1,83 @@
-// Single-value sin/cos (Q15, Q14) and 1/sqrt (declared in fixed_point.h):
-// the per-sample trigonometry of the angle estimator and the integrator.
-// Kept out of fixed_point.cpp because the compensation links none of it
-// (its 1/sqrt is part of the column normalisation in compensation.cpp,
-// which reads the same table).
+// fxSinCosMag, single-value sin/cos (Q15, Q14) and 1/sqrt with its table
+// (declared in fixed_point.h): the trigonometry of the angle estimator's
+// set-up and of the host's C forms, and fxRsqrt. Kept out of fixed_point.cpp
+// because the compensation links none of it on the AVR (it calls
+// fx_sincos_r itself, and its 1/sqrt is part of the column normalisation in
+// compensation.cpp, with a table of its own).
 #include "fixed_point.h"
 #include "fixed_mul.h"
+
+// 32768 / sqrt(j / 32) - 32768 for j = 8..32 (1/sqrt on [1/4, 1] in steps of
+// 1/32, offset by 1.0). Entry j = 8 would be 32768 (2.0 in all): it holds
+// 32767 so that the start value stays below 2.0 in a uint16; Newton's step
+// removes that 3e-5. Linear interpolation error at most 3 h^2 = 2.9e-3
+// (relative 1.5e-3, at 1/4); one Newton step (rsqrtNormalised) takes it to
+// 1.5 * (1.5e-3)^2 = 3.4e-6. Read by fxRsqrt (below; declared in
+// fixed_mul.h); the compensation's column normalisation has its own
+// table (gc_rsqrt_quad, compensation.cpp) and does not use this one.
+extern "C" __attribute__((used, externally_visible)) const uint16_t fx_rsqrt_table[25] FX_OWN_FLASH("fx_rsqrt_table") = {
+    32767, 29020, 25849, 23121, 20742, 18643, 16773, 15093, 13573, 12189, 10923, 9757,
+    8681, 7682, 6752, 5883, 5069, 4305, 3585, 2905, 2262, 1653, 1075, 524,
+    0,
+};
+
+#ifdef __AVR__
+// fxSinCosMag: fx_sincos_r, then the two stores.
+// Naked: the body below is the whole function (its own prologue,
+// epilogue and ret); a real C++ definition, so that the symbol is
+// visible to the linker under LTO too (symbols defined in top-level
+// assembly are not).
+__attribute__((naked, used, externally_visible, noinline)) FX_OWN_TEXT("fxSinCosMag") uint8_t fxSinCosMag(bangle_t, uint16_t &, uint16_t &)
+{
+    __asm__ volatile(
+        "push r28\n\t"
+        "push r29\n\t"
+        "push r20\n\t"             // &cosMag
+        "push r21\n\t"
+        "movw r28, r22\n\t"        // Y = &sinMag
+        "call fx_sincos_r\n\t"
+        // Signs: sin < 0 in quadrants 2, 3 (bit 7); cos < 0 in 1, 2
+        // (bit 7 xor bit 6).
+        "clr  r24\n\t"
+        "sbrc r19, 7\n\t"
+        "ldi  r24, 1\n\t"          // FX_SIN_NEGATIVE
+        "mov  r18, r19\n\t"
+        "lsl  r18\n\t"
+        "eor  r18, r19\n\t"
+        "sbrc r18, 7\n\t"
+        "ori  r24, 2\n\t"          // FX_COS_NEGATIVE
+        "st   Y, r20\n\t"
+        "std  Y+1, r21\n\t"
+        "pop  r31\n\t"
+        "pop  r30\n\t"
+        "st   Z, r22\n\t"
+        "std  Z+1, r23\n\t"
+        "pop  r29\n\t"
+        "pop  r28\n\t"
+        "ret\n\t");
+}
+#else
+uint8_t fxSinCosMag(bangle_t a, uint16_t &sinMag, uint16_t &cosMag)
+{
+    const uint16_t u = (uint16_t)a;
+    const uint8_t quadrant = (uint8_t)((uint8_t)(u >> 8) >> 6);
+    // Quadrants: sin(q*90 + x), cos(q*90 + x) from sin x, cos x.
+    //   q=0: ( s,  c)   q=1: ( c, -s)   q=2: (-s, -c)   q=3: (-c,  s)
+    uint16_t *toS = &sinMag, *toC = &cosMag;
+    if (quadrant & 1) {
+        toS = &cosMag;
+        toC = &sinMag;
+    }
+    const uint16_t x = u & 0x3FFFu;
+    *toS = fxQuarterSin(x);                        // sin x
+    *toC = fxQuarterSin((uint16_t)(16384u - x));   // cos x = sin(90deg - x)
+    // Sign bits per quadrant: none, cos, both, sin. sin is negative in
+    // quadrants 2, 3 (bit 1 of q); cos in 1, 2 (bit 1 of q + 1).
+    uint8_t neg = (quadrant & 2) ? FX_SIN_NEGATIVE : 0;
+    if ((uint8_t)(quadrant + 1) & 2) neg |= FX_COS_NEGATIVE;
+    return neg;
+}
+#endif
 
 // ---- sin / cos --------------------------------------------------------------------
 

@@ -242,6 +242,34 @@ int main()
               "pitch %.2f roll %.2f", p, r);
     }
 
+    // tilt(): the sines and cosines of the current roll and pitch (the
+    // pipeline levels with them), after initFromAccel() and after every
+    // update(), through turns, corrections and the wrap of pitch.
+    {
+        EstimatorSettings s;
+        s.samplePeriod_us = 2000;
+        AngleEstimator e;
+        e.begin(s);
+        int16_t a[3];
+        still(30, -50, a);
+        e.initFromAccel(a[0], a[1], a[2]);
+        auto matches = [&e]() {
+            const FxTilt &t = e.tilt();
+            return t.sinRoll == fxSinQ14(e.roll()) && t.cosRoll == fxCosQ14(e.roll()) &&
+                   t.sinPitch == fxSinQ14(e.pitch()) && t.cosPitch == fxCosQ14(e.pitch());
+        };
+        bool ok = matches();
+        int failedAt = ok ? -2 : -1;   // -1: after initFromAccel, else the update
+        const int16_t g[3] = {4000, 13100, -2500};
+        for (int i = 0; i < 1500 && ok; ++i) {   // pitch through +-90 deg several times
+            e.update(a, g, nullptr);
+            ok = matches();
+            if (!ok) failedAt = i;
+        }
+        check("tilt: sin/cos of roll and pitch after every step", ok, "differ at update %.0f (-1: the initialisation)",
+              failedAt);
+    }
+
     // The integrator: 0.1 g along world X for 1 s from rest gives 0.981
     // m/s and 0.490 m; along body X at 90 deg of yaw it goes to world Y; a
     // still sample zeroes the velocity and keeps the position.

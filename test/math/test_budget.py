@@ -33,10 +33,11 @@ GUARD = {
     "compensate_tilt": 620,     # measured 603 (no target: the pipeline's Exact step)
 }
 TARGET["compensate_tilt"] = 800   # what it replaces in the pipeline: compensate_exact's budget
-# Measured 3,658 bytes: 3,468 before gcCompensateTilt (190 bytes: the
-# pipeline's levelling from the estimator's sines and cosines, 155 cycles a
-# sample less than compensate_exact).
-TARGET_FLASH, GUARD_FLASH = 2048, 3700
+# Measured 3,560 bytes: gcCompensateTilt added 190 (the pipeline's
+# levelling from the estimator's sines and cosines, 155 cycles a sample less
+# than compensate_exact); fxSinCosMag and the 1/sqrt start table (98), which
+# the compensation does not link on the AVR, moved to fixed_scalar.o.
+TARGET_FLASH, GUARD_FLASH = 2048, 3600
 TARGET_RAM = GUARD_RAM = 32
 
 
