@@ -790,6 +790,65 @@ MpuStatus MPU6050Device::readFifo(uint8_t *buffer, uint8_t length)
     return readRegisters(MPU6050_REG_FIFO_R_W, buffer, length);
 }
 
+MpuStatus MPU6050Device::startFifoCountRead(uint8_t buffer[2])
+{
+    return startFifoTransfer(MPU6050_REG_FIFO_COUNTH, buffer, 2);
+}
+
+MpuStatus MPU6050Device::startFifoRead(uint8_t *buffer, uint8_t length)
+{
+    // RM 4.32: FIFO_R_W does not auto-increment; a burst pops length bytes.
+    return startFifoTransfer(MPU6050_REG_FIFO_R_W, buffer, length);
+}
+
+MpuStatus MPU6050Device::startFifoTransfer(uint8_t reg, uint8_t *buffer, uint8_t length)
+{
+    if (!ready_) return MpuStatus::NotReady;
+    if (buffer == nullptr || length == 0) return MpuStatus::BadArgument;
+    // In AutoRead mode the data-ready interrupt starts its own bursts.
+    if (intMode_ == 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return MpuStatus::Busy;
+    const uint8_t sreg = SREG;
+    cli();   // the completion must not come before readPending_ is set
+    if (readPending_) {
+        SREG = sreg;
+        return MpuStatus::Busy;
+    }
+    fifoReadOk_ = false;
+    const TwiStatus st = twiStartRead(address_, reg, buffer, length, &MPU6050Device::fifoReadDone, this);
+    if (st == TwiStatus::Ok) readPending_ = true;
+    SREG = sreg;
+    return fromTwi(st);
+}
+
+void MPU6050Device::fifoReadDone(TwiStatus result, void *context)
+{
+    MPU6050Device *d = static_cast<MPU6050Device *>(context);
+    d->readPending_ = false;
+    if (result == TwiStatus::Ok) {
+        d->fifoReadOk_ = true;
+    } else {
+        d->asyncError_ = result;
+        d->errorCount_ = static_cast<uint16_t>(d->errorCount_ + 1u);
+    }
+}
+
+MpuStatus MPU6050Device::fifoReadResult()
+{
+    if (readPending_) {
+        twiCheckTimeout(pollTimeout_);   // may end it with Timeout (the callback runs)
+        if (readPending_) return MpuStatus::NoData;
+    }
+    const uint8_t sreg = SREG;
+    cli();
+    const TwiStatus err = asyncError_;
+    asyncError_ = TwiStatus::Ok;
+    const bool ok = fifoReadOk_;
+    fifoReadOk_ = false;
+    SREG = sreg;
+    if (err != TwiStatus::Ok) return fromTwi(err);
+    return ok ? MpuStatus::Ok : MpuStatus::NoData;
+}
+
 uint8_t *MPU6050Device::scratch()
 {
     static_assert(sizeof queue_ == scratchBytes, "scratchBytes must be the queue's size");

@@ -175,7 +175,7 @@ public:
           lastTwi_(TwiStatus::Ok), accelRange_(MpuAccelRange::G2), gyroRange_(MpuGyroRange::Dps250),
           dlpf_(0), divider_(0), pwrMgmt1_(0x40 /* RM 3: PWR_MGMT_1 reset value */), fifoFrame_(0),
           fifoOverflowSeen_(false), pollTimeout_(2000), calibration_(), last_(), intMode_(0),
-          readPending_(false), queueHead_(0), queueCount_(0), asyncError_(TwiStatus::Ok), drdyCount_(0),
+          readPending_(false), fifoReadOk_(false), queueHead_(0), queueCount_(0), asyncError_(TwiStatus::Ok), drdyCount_(0),
           overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0),
           queue_()
     {
@@ -334,6 +334,22 @@ public:
     MpuStatus fifoReset();                         // empty it, keep it running
     MpuStatus readFifoCount(uint16_t &bytes);      // FIFO_COUNTH/L: 0..1024
     MpuStatus readFifo(uint8_t *buffer, uint8_t length);   // pop length bytes from FIFO_R_W
+    // The same two reads without waiting for the bus: the transfer runs on
+    // the TWI interrupt, as AutoRead's burst does, and the CPU is free while
+    // the bytes shift (at 400 kHz about 120 us for the count, 345 us for a
+    // 12-byte frame). startFifoCountRead() reads FIFO_COUNTH/L (2 bytes,
+    // big-endian as the part sends them) into buffer, startFifoRead() pops
+    // length (1..255) bytes from FIFO_R_W. Ok when started (readPending()
+    // until it ends), Busy (a transfer of this device's runs, or AutoRead
+    // owns the reads), BadArgument (null buffer, length 0), NotReady, or the
+    // transport's refusal. The buffer must stay untouched until the end.
+    MpuStatus startFifoCountRead(uint8_t buffer[2]);
+    MpuStatus startFifoRead(uint8_t *buffer, uint8_t length);
+    // The end of the started read: NoData while it runs (each call counts
+    // one check toward setPollTimeout()'s bound, then it is aborted:
+    // Timeout), Ok once the bytes are in the buffer (reported once), or the
+    // bus error it ended with (reported once).
+    MpuStatus fifoReadResult();
     // The AutoRead queue's storage (scratchBytes bytes) as a buffer for
     // FIFO reads, so that a FIFO-mode caller needs no buffer of its own:
     // nullptr while the data-ready interrupt runs in AutoRead mode (the
@@ -383,6 +399,8 @@ public:
 
 private:
     static void burstDone(TwiStatus result, void *context);
+    static void fifoReadDone(TwiStatus result, void *context);
+    MpuStatus startFifoTransfer(uint8_t reg, uint8_t *buffer, uint8_t length);
     MpuStatus fromTwi(TwiStatus st);
     MpuStatus configure(const Mpu6050Config &config, bool waitGyro);
 
@@ -406,6 +424,7 @@ private:
     // Interrupt path (shared with the ISRs).
     volatile uint8_t intMode_;        // 0: off, 1 + MpuIntMode
     volatile bool readPending_;
+    volatile bool fifoReadOk_;        // a started FIFO read ended Ok, not yet reported
     volatile uint8_t queueHead_;      // next slot the interrupt fills
     volatile uint8_t queueCount_;     // samples waiting
     volatile TwiStatus asyncError_;   // Ok: none

@@ -138,6 +138,7 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     droppedBase_ = 0;
     fifoDropped_ = 0;
     fifoFill_ = fifoPos_ = 0;
+    fifoIo_ = FifoIoNone;
     if (config.useFifo &&
         (config.fifoFramesPerRead == 0 || config.fifoFramesPerRead > MPU6050_PIPELINE_FIFO_FRAMES)) {
         return MpuStatus::BadArgument;
@@ -214,6 +215,7 @@ bool MPU6050Gravity::fifoHook(MPU6050Gravity &self, FifoOp op, uint32_t now)
 MpuStatus MPU6050Gravity::fifoStart()
 {
     fifoFill_ = fifoPos_ = 0;
+    fifoIo_ = FifoIoNone;
     // Pulses first, then the FIFO: every frame in it has a pulse counted.
     MpuStatus st = device_.enableDataReadyInterrupt(MpuIntMode::CountOnly);
     if (st != MpuStatus::Ok) return st;
@@ -258,50 +260,96 @@ void MPU6050Gravity::fifoOverflow(uint32_t now)
     lastSlot_us_ = now;
 }
 
-// FIFO mode: true when a sample was taken (result() is new).
+// FIFO mode: true when a sample was taken (result() is new). The reads run
+// on the interrupt-driven TWI, one step per call: FIFO_COUNT, then up to
+// fifoFramesPerRead frames; update() returns meanwhile, so the sketch keeps
+// the CPU while the bytes shift. The steps are functions of their own, so
+// that the calls that find nothing to do (the read still on the bus) cost
+// no register saves.
 bool MPU6050Gravity::fifoUpdate(uint32_t now)
 {
-    if (fifoPos_ >= fifoFill_) {
-        const uint16_t d = device_.dataReadyCount();
-        if (state_ == PipelineState::Polled) {
-            if (d != fifoTaken_) {
-                state_ = PipelineState::Running;   // the pulse is back
-            } else {
-                if (now - lastProbe_us_ < period_us_ / 4u) return false;
-                lastProbe_us_ = now;
-            }
-        } else if (d == fifoTaken_) {
-            return false;   // no pulse since the last frame: nothing new
+    if (fifoPos_ < fifoFill_) return fifoTakeFrame(now);
+    if (fifoIo_ == FifoIoNone) return fifoStartRead(now);
+    const MpuStatus st = device_.fifoReadResult();
+    if (st == MpuStatus::NoData) return false;   // still on the bus
+    return fifoReadEnded(st, now);
+}
+
+// No read on the bus and no frame left: FIFO_COUNT, if a pulse came (or,
+// without pulses, a poll every quarter period).
+bool MPU6050Gravity::fifoStartRead(uint32_t now)
+{
+    const uint16_t d = device_.dataReadyCount();
+    if (state_ == PipelineState::Polled) {
+        if (d != fifoTaken_) {
+            state_ = PipelineState::Running;   // the pulse is back
+        } else {
+            if (now - lastProbe_us_ < period_us_ / 4u) return false;
+            lastProbe_us_ = now;
         }
-        uint16_t count = 0;
-        if (device_.readFifoCount(count) != MpuStatus::Ok) {
-            busError(now);
-            return false;
-        }
-        const uint8_t frame = device_.fifoFrameSize();
-        // The last whole-frame count with room for one more frame: 84
-        // frames (1008 bytes) of 12.
-        const uint16_t maxBytes =
-            (uint16_t)(MPU6050_FIFO_CAPACITY - MPU6050_FIFO_CAPACITY % frame - frame);
-        if (count > maxBytes || count % frame != 0) {
-            fifoOverflow(now);
-            return false;
-        }
-        uint8_t n = (uint8_t)(count / frame > fifoFramesPerRead_ ? fifoFramesPerRead_ : count / frame);
-        if (n == 0) {
-            if (state_ != PipelineState::Polled) fifoTaken_ = d;   // a pulse without a frame
-            return false;
-        }
-        // readFifo() refuses a null buffer (AutoRead running: not in FIFO
-        // mode) with BadArgument, which lands here as a failed read.
-        if (device_.readFifo(device_.scratch(), (uint8_t)(n * frame)) != MpuStatus::Ok) {
-            busError(now);
-            return false;
-        }
-        fifoFill_ = n;
-        fifoPos_ = 0;
-        fifoTaken_ = (uint16_t)(fifoTaken_ + n);
+    } else if (d == fifoTaken_) {
+        return false;   // no pulse since the last frame: nothing new
     }
+    // startFifoCountRead() refuses a null buffer (AutoRead running: not in
+    // FIFO mode) with BadArgument, which lands here as a failed read.
+    uint8_t *const buf = device_.scratch();
+    if (device_.startFifoCountRead(buf ? buf + kFifoCountAt : nullptr) != MpuStatus::Ok) {
+        busError(now);
+        return false;
+    }
+    fifoPulses_ = d;
+    fifoIo_ = FifoIoCount;
+    return false;
+}
+
+// The read on the bus ended (st: Ok or its error): after FIFO_COUNT, start
+// the frames; after the frames, take the first.
+bool MPU6050Gravity::fifoReadEnded(MpuStatus st, uint32_t now)
+{
+    const uint8_t io = fifoIo_;
+    fifoIo_ = FifoIoNone;
+    if (st != MpuStatus::Ok) {
+        if (st == MpuStatus::Timeout) ++faults_.timeouts;
+        busError(now);
+        return false;
+    }
+    if (io == FifoIoFrames) {
+        fifoFill_ = fifoReading_;
+        fifoPos_ = 0;
+        fifoTaken_ = (uint16_t)(fifoTaken_ + fifoReading_);
+        return fifoTakeFrame(now);
+    }
+    uint8_t *const buf = device_.scratch();
+    const uint16_t count = (uint16_t)(((uint16_t)buf[kFifoCountAt] << 8) | buf[kFifoCountAt + 1u]);
+    // Frames of 12 bytes (fifoStart(): accelerometer and gyro, RM 4.7). The
+    // last whole-frame count with room for one more frame: 84 frames (1008
+    // bytes); beyond it, or not whole frames, the FIFO is out of step.
+    // count / 12 as (count * ceil(2^19 / 12)) >> 19, exact for every 16-bit
+    // count (a libgcc division costs about 200 cycles, twice per read).
+    static const uint8_t kFrame = 12;
+    const uint16_t frames = (uint16_t)(((uint32_t)count * 43691u) >> 19);
+    if (count > MPU6050_FIFO_CAPACITY - MPU6050_FIFO_CAPACITY % kFrame - kFrame ||
+        count != (uint16_t)(frames * kFrame)) {
+        fifoOverflow(now);
+        return false;
+    }
+    const uint8_t n = (uint8_t)(frames > fifoFramesPerRead_ ? fifoFramesPerRead_ : frames);
+    if (n == 0) {
+        if (state_ != PipelineState::Polled) fifoTaken_ = fifoPulses_;   // a pulse without a frame
+        return false;
+    }
+    if (device_.startFifoRead(buf, (uint8_t)(n * kFrame)) != MpuStatus::Ok) {
+        busError(now);
+        return false;
+    }
+    fifoReading_ = n;
+    fifoIo_ = FifoIoFrames;
+    return false;
+}
+
+// The next frame of the buffer as a sample.
+bool MPU6050Gravity::fifoTakeFrame(uint32_t now)
+{
     // RM 4.7: frames hold the sources in register order: accel X, Y, Z,
     // then gyro X, Y, Z, big-endian.
     const uint8_t *b = device_.scratch() + 12u * fifoPos_;   // the frames read above
@@ -355,6 +403,10 @@ bool MPU6050Gravity::update()
     if (fifo_) {
         if (fifo_(*this, FifoStep, now)) return true;
         if (state_ == PipelineState::Lost) return heldResult(now, MG_SENSOR_ERROR);
+        // A FIFO read on the bus: the part is answering, and its frames are
+        // on their way (a read that hangs ends in the time-out, then as a
+        // failed read). No probe, no held result meanwhile.
+        if (fifoIo_ != FifoIoNone) return false;
     } else {
         const MpuStatus st = device_.pollSample(s);
         if (st == MpuStatus::Ok) {

@@ -111,9 +111,13 @@ static const uint16_t MG_FAULT = MG_SENSOR_ERROR | MG_STALE | MG_NO_INT;
 // interrupt). update(), when pulses came since the last frame it accounted
 // for: reads FIFO_COUNT (RM 4.30), then pops up to fifoFramesPerRead frames
 // in one burst of FIFO_R_W (RM 4.31; 4 frames: 51 bytes on the bus, about
-// 1.2 ms at 400 kHz: one update() call stays bounded) into a buffer, and
-// returns one sample per call, oldest first, so a backlog is drained at the
-// speed of the loop, every sample in order (t_ms one period apart).
+// 1.2 ms at 400 kHz) into a buffer, and returns one sample per call, oldest
+// first, so a backlog is drained at the speed of the loop, every sample in
+// order (t_ms one period apart). Both reads run on the interrupt-driven TWI
+// (MPU6050Device::startFifoCountRead, startFifoRead): update() starts one
+// and returns, and a later call takes its result, so the loop keeps the CPU
+// while the bytes shift; no probe or held result is made while a read is on
+// the bus (one that hangs ends in the time-out, as a failed read).
 // Overflow: 1024 bytes are 85 whole frames and 4 bytes; the part drops the
 // oldest bytes to make room (RM 4.17 FIFO_OFLOW_INT), after which frames no
 // longer start where they should. A count that is not a whole number of
@@ -218,7 +222,8 @@ public:
           noiseCount_(0), errorRun_(0), repeatRun_(0), skipRun_(0), healthCount_(0), lostCalls_(0),
           skipCalls_(0), restartPending_(false), pendingSeen_(false), yawOffset_(0), droppedBase_(0),
           lastSample_us_(0), lastSlot_us_(0), lastProbe_us_(0), warmStart_us_(0), prev_(),
-          fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0)
+          fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0), fifoIo_(FifoIoNone), fifoReading_(0),
+          fifoPulses_(0)
     {
     }
 
@@ -330,6 +335,9 @@ private:
     MpuStatus startSampling();
     MpuStatus fifoStart();
     bool fifoUpdate(uint32_t now);
+    bool fifoStartRead(uint32_t now) __attribute__((noinline));
+    bool fifoReadEnded(MpuStatus st, uint32_t now) __attribute__((noinline));
+    bool fifoTakeFrame(uint32_t now) __attribute__((noinline));
     void fifoOverflow(uint32_t now);
 
     // What begin() keeps of the configuration (the rest is used up there):
@@ -390,10 +398,16 @@ private:
     uint16_t fifoTaken_;      // data-ready pulses accounted for (frames read or dropped)
     uint8_t fifoFill_;        // frames in the FIFO buffer
     uint8_t fifoPos_;         // next frame of the FIFO buffer to take
+    uint8_t fifoIo_;          // the read on the bus: FifoIoNone, FifoIoCount, FifoIoFrames
+    uint8_t fifoReading_;     // frames the FifoIoFrames read brings
+    uint16_t fifoPulses_;     // dataReadyCount() when the count read started
+    enum : uint8_t { FifoIoNone = 0, FifoIoCount = 1, FifoIoFrames = 2 };
     // The FIFO buffer is the driver's AutoRead queue storage
-    // (MPU6050Device::scratch(): unused in FIFO mode).
-    static_assert(12u * MPU6050_PIPELINE_FIFO_FRAMES <= MPU6050Device::scratchBytes,
-                  "FIFO frames must fit the driver's queue storage");
+    // (MPU6050Device::scratch(): unused in FIFO mode): the frames from byte
+    // 0, FIFO_COUNT's two bytes after the last frame.
+    static const uint8_t kFifoCountAt = 12u * MPU6050_PIPELINE_FIFO_FRAMES;
+    static_assert(kFifoCountAt + 2u <= MPU6050Device::scratchBytes,
+                  "FIFO frames and the count must fit the driver's queue storage");
 };
 
 #endif

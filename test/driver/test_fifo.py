@@ -18,12 +18,12 @@ from testlib import check, finish, mpusim, tmp, kv_lines  # noqa: E402
 TICK = 256 / 16e6
 sc = tmp("drv_fifo.csv")
 with open(sc, "w") as f:
-    f.write("#! noise none\n#! temp_c 25\nt,roll,pitch,yaw,ax,ay,az\n0,30,0,0,0,0,0\n")
+    f.write("#! noise none\n#! temp_c 25\n#! fault 1.5 60 absent\nt,roll,pitch,yaw,ax,ay,az\n0,30,0,0,0,0,0\n")
 rc, out, err = mpusim("drv_fifo.elf", "--scenario", sc, "--seconds", "5")
 check("fifo_ran", rc == 0 and "done=1" in out, "rc=%d out=%r err=%r" % (rc, out[-300:], err[-300:]))
 lines = kv_lines(out)
 cases = {int(d["case"]): d for d in lines if "case" in d}
-frames = [d for d in lines if "f_az" in d]
+frames = [d for d in lines if "f_az" in d and "case" not in d]
 
 for n, rate, frame in ((1, 1000.0, 12), (2, 200.0, 14)):
     d = cases.get(n)
@@ -56,4 +56,30 @@ if check("fifo_case3_present", d is not None, "output %r" % out[-400:]):
           "FIFO_COUNT=%s after overflow, want 1013..1024" % d["late_count"])
     check("fifo_reset_empties", int(d["reset_count"]) < 2 * 12,
           "FIFO_COUNT=%s just after FIFO_RESET" % d["reset_count"])
+# 4. The reads without waiting for the bus: the fault paths refuse and name
+# why, a started read is pending until it ends, reports Ok once, and reads
+# what the blocking reads read.
+d = cases.get(4)
+if check("fifo_case4_present", d is not None, "output %r" % out[-400:]):
+    check("fifo_async_not_ready", d["notready"] == "NotReady", "startFifoCountRead before begin: %s" % d["notready"])
+    check("fifo_async_bad_arguments", d["nullbuf"] == "BadArgument" and d["zerolen"] == "BadArgument",
+          "null buffer %s, length 0 %s" % (d["nullbuf"], d["zerolen"]))
+    check("fifo_async_nothing_started", d["nothing"] == "NoData", "fifoReadResult with no read: %s" % d["nothing"])
+    check("fifo_async_started_then_busy", d["start"] == "Ok" and d["again"] == "Busy" and d["pending"] == "1",
+          "start %s, second start %s, pending %s" % (d["start"], d["again"], d["pending"]))
+    check("fifo_async_count_ok_once", d["result"] == "Ok" and d["once"] == "NoData",
+          "result %s, then %s" % (d["result"], d["once"]))
+    a, b = int(d["acount"]), int(d["bcount"])
+    check("fifo_async_count_matches_blocking", a % 12 == 0 and 0 < a <= b <= a + 2 * 12,
+          "async FIFO_COUNT %d, blocking read just after %d (whole frames, at most two more)" % (a, b))
+    check("fifo_async_frame", d["fresult"] == "Ok" and abs(int(d["f_ay"]) - s30 * 16384) <= 1
+          and abs(int(d["f_az"]) - c30 * 16384) <= 1,
+          "result %s, f_ay %s f_az %s" % (d["fresult"], d["f_ay"], d["f_az"]))
+    check("fifo_async_refused_in_autoread", d["autoread"] == "Busy", "in AutoRead mode: %s" % d["autoread"])
+# 5. The part gone: the started read ends with its error, reported once.
+d = cases.get(5)
+if check("fifo_case5_present", d is not None, "output %r" % out[-400:]):
+    check("fifo_async_fault_seen", d["waited"] == "1", "the blocking reads never failed")
+    check("fifo_async_bus_error", d["start"] == "Ok" and d["result"] == "NoAck" and d["after"] == "NoData",
+          "start %s, result %s, then %s" % (d["start"], d["result"], d["after"]))
 finish()

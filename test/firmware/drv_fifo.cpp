@@ -7,6 +7,12 @@
 //     (" case=3 early_count= early_oflow="), then 150 ms more:
 //     " late_count= late_oflow= again_oflow="; then FIFO_RESET:
 //     " reset_count="
+//  4. the reads without waiting for the bus (startFifoCountRead,
+//     startFifoRead, fifoReadResult): " case=4 notready= nullbuf= zerolen=
+//     nothing= start= again= pending= result= acount= bcount= once=
+//     fresult= f_ay= f_az= autoread=" (status names)
+//  5. the part stops answering (the scenario's 'absent' fault from 1.5 s):
+//     " case=5 waited= start= result= after=" (status names)
 // Timer1 at 16 us per tick times the windows.
 #include <avr/interrupt.h>
 
@@ -24,6 +30,25 @@ static void waitTicks(uint16_t ticks)
 }
 
 static int16_t be16(const uint8_t *b) { return (int16_t)((uint16_t)(b[0] << 8) | b[1]); }
+
+static void kvStatus(const char *key, MpuStatus st)
+{
+    fw_puts(" ");
+    fw_puts(key);
+    fw_puts("=");
+    fw_puts_P(mpuStatusName(st));
+}
+
+// fifoReadResult() until the read ends (bounded); the number of NoData
+// answers in *polls.
+static MpuStatus waitRead(uint16_t *polls)
+{
+    MpuStatus r = MpuStatus::NoData;
+    uint16_t n = 0;
+    while ((r = imu.fifoReadResult()) == MpuStatus::NoData && n < 60000u) ++n;
+    *polls = n;
+    return r;
+}
 
 static void windowCount(uint8_t caseNo, uint8_t sources, uint16_t ticks)
 {
@@ -92,6 +117,55 @@ int main()
     drv_ok(imu.fifoReset(), "reset");
     drv_ok(imu.readFifoCount(count), "count5");
     fw_kv("reset_count", count);
+    fw_newline();
+
+    // 4. Without waiting for the bus.
+    drv_ok(imu.fifoReset(), "reset4");
+    TCNT1 = 0;
+    waitTicks(625);   // 10 ms: about 10 frames
+    uint8_t cb[2] = {0, 0};
+    MPU6050Device idle;   // never begun
+    fw_kv("case", 4);
+    kvStatus("notready", idle.startFifoCountRead(cb));
+    kvStatus("nullbuf", imu.startFifoRead(nullptr, 12));
+    kvStatus("zerolen", imu.startFifoRead(f, 0));
+    kvStatus("nothing", imu.fifoReadResult());   // nothing started
+    const MpuStatus s1 = imu.startFifoCountRead(cb);
+    const MpuStatus s2 = imu.startFifoCountRead(cb);   // the first one still on the bus
+    const bool pending = imu.readPending();
+    uint16_t polls = 0;
+    const MpuStatus r1 = waitRead(&polls);
+    kvStatus("start", s1);
+    kvStatus("again", s2);
+    fw_kv("pending", pending && polls > 0);
+    kvStatus("result", r1);
+    fw_kv("acount", (uint16_t)be16(cb));
+    drv_ok(imu.readFifoCount(count), "count6");   // the blocking read, just after
+    fw_kv("bcount", count);
+    kvStatus("once", imu.fifoReadResult());   // Ok is reported once
+    drv_ok(imu.startFifoRead(f, 12), "startread");
+    kvStatus("fresult", waitRead(&polls));
+    fw_kv("f_ay", be16(f + 2));
+    fw_kv("f_az", be16(f + 4));
+    drv_ok(imu.enableDataReadyInterrupt(MpuIntMode::AutoRead), "auto");
+    kvStatus("autoread", imu.startFifoCountRead(cb));   // the interrupt owns the reads
+    drv_ok(imu.disableDataReadyInterrupt(), "noauto");
+    fw_newline();
+
+    // 5. The part stops answering: wait for the first failing blocking read
+    // (bounded: 400 reads of about 10 us each ... then 100 ms apart), then
+    // an async read must end with the bus error, reported once.
+    fw_kv("case", 5);
+    uint16_t waited = 0;
+    while (imu.readFifoCount(count) == MpuStatus::Ok && waited < 2000u) {
+        TCNT1 = 0;
+        waitTicks(625);   // 10 ms
+        ++waited;
+    }
+    fw_kv("waited", waited < 2000u);
+    kvStatus("start", imu.startFifoCountRead(cb));
+    kvStatus("result", waitRead(&polls));
+    kvStatus("after", imu.fifoReadResult());
     fw_newline();
     fw_puts("done=1");
     fw_newline();

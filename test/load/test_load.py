@@ -43,8 +43,11 @@ MG_STALE = 0x0400
 # values (49.2 % at DLPF 1, 47.8 % at DLPF 4); the bound sits a few points
 # above, so that a regression fails. Tighten it as the work gets faster.
 AWAKE_BOUND_PCT = 53.0
-# FIFO mode: blocking FIFO_COUNT and FIFO_R_W reads on top (busy waits).
-FIFO_AWAKE_BOUND_PCT = 99.0
+# FIFO mode: two transfers per read (FIFO_COUNT, then the frames), on the
+# TWI interrupt like the burst reads, and more update() calls. Measured
+# 65.2 % (70.3 and 71.1 % with the 50 and 200 ms blocks; 72.8 to 78.2 %
+# while the reads waited for the bus).
+FIFO_AWAKE_BOUND_PCT = 75.0
 
 
 def load_root(name):
