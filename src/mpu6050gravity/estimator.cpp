@@ -424,6 +424,16 @@ void kinematicsC(uint32_t *state, const int16_t w[3], q14_t sr, q14_t cr, q14_t 
     "adc  r13, r1\n\t" \
     "7:\n\t"
 
+// EK_NEG32: r25..r22 = -(r25..r22), two's complement (INT32_MIN stays).
+#define EK_NEG32 \
+    "com  r25\n\t" \
+    "com  r24\n\t" \
+    "com  r23\n\t" \
+    "neg  r22\n\t" \
+    "sbci r23, 0xFF\n\t" \
+    "sbci r24, 0xFF\n\t" \
+    "sbci r25, 0xFF\n\t"
+
 // EK_ABS_PITCH: Z = &roll_: r25:r24 = |pitch| as a 16-bit binary angle
 // (-180 deg, 0x8000, stays 0x8000: unsigned, beyond every limit).
 #define EK_ABS_PITCH \
@@ -525,13 +535,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "ld   r25, X+\n\t"
         "sbrs r25, 7\n\t"
         "rjmp 3f\n\t"
-        "com  r25\n\t"
-        "com  r24\n\t"
-        "com  r23\n\t"
-        "neg  r22\n\t"
-        "sbci r23, 0xFF\n\t"
-        "sbci r24, 0xFF\n\t"
-        "sbci r25, 0xFF\n\t"
+        EK_NEG32
         "3:\n"
         "cpi  r19, 3\n\t"                // axis 0: the first maximum
         "breq 5f\n\t"
@@ -791,13 +795,7 @@ extern "C" __attribute__((naked, used, externally_visible, noinline)) uint8_t es
         "cpc  r25, r19\n\t"
         "brge 2f\n"
         "1:\n\t"
-        "com  r25\n\t"
-        "com  r24\n\t"
-        "com  r23\n\t"
-        "neg  r22\n\t"
-        "sbci r23, 0xFF\n\t"
-        "sbci r24, 0xFF\n\t"
-        "sbci r25, 0xFF\n\t"
+        EK_NEG32
         "subi r25, 0x80\n\t"
         "std  Z+4, r22\n\t"
         "std  Z+5, r23\n\t"
