@@ -62,21 +62,26 @@ def window_samples():
 
 
 # ---- bus faults: absent, nack_data -----------------------------------------
+# Both read paths: the burst of AutoRead, and FIFO mode's reads of FIFO_COUNT
+# and the frames (pipeline_fifo.elf), which run on the TWI interrupt too.
 for kind in ("absent", "nack_data"):
-    sc = fl.write_scenario("fk_%s.csv" % kind, ["noise datasheet", "seed 5",
-                                                 "fault %g %g %s" % (F0, F1, kind)], KEYS)
-    run = fl.FaultRun("fk_" + kind, sc, END)
-    if common(kind, run, F1):
-        window_flagged(kind, run, kind, F1)
-        c = last(run)
-        # Re-init tries every 10 ms through the window: 50, each a failed read.
-        check(kind + ": counted (errors, lost once, recovered once)",
-              c["errors"] >= 40 and c["lost"] == 1 and c["recoveries"] == 1 and c["resets"] == 0,
-              "errors %d lost %d recoveries %d resets %d" % (c["errors"], c["lost"], c["recoveries"], c["resets"]))
-        rec = [r for r in run.between(F1, END) if not (r["flags"] & fl.FLAGGED)]
-        check(kind + ": first good row within %.0f ms of the end" % (fl.RECOVERY_S * 1e3),
-              rec and rec[0]["t_row"] - F1 <= fl.RECOVERY_S,
-              "first good row at %s" % (rec[0]["t_row"] if rec else None))
+    for firmware, tag in (("pipeline.elf", ""), ("pipeline_fifo.elf", "fifo ")):
+        name = tag + kind
+        sc = fl.write_scenario("fk_%s.csv" % kind, ["noise datasheet", "seed 5",
+                                                     "fault %g %g %s" % (F0, F1, kind)], KEYS)
+        run = fl.FaultRun("fk_" + name.replace(" ", "_"), sc, END, firmware=firmware)
+        if common(name, run, F1):
+            window_flagged(name, run, kind, F1)
+            c = last(run)
+            # Re-init tries every 10 ms through the window: 50, each a failed read.
+            check(name + ": counted (errors, lost once, recovered once)",
+                  c["errors"] >= 40 and c["lost"] == 1 and c["recoveries"] == 1 and c["resets"] == 0,
+                  "errors %d lost %d recoveries %d resets %d" % (c["errors"], c["lost"], c["recoveries"],
+                                                                 c["resets"]))
+            rec = [r for r in run.between(F1, END) if not (r["flags"] & fl.FLAGGED)]
+            check(name + ": first good row within %.0f ms of the end" % (fl.RECOVERY_S * 1e3),
+                  rec and rec[0]["t_row"] - F1 <= fl.RECOVERY_S,
+                  "first good row at %s" % (rec[0]["t_row"] if rec else None))
 
 # ---- freeze -----------------------------------------------------------------
 sc = fl.write_scenario("fk_freeze.csv", ["noise datasheet", "seed 6",

@@ -35,6 +35,7 @@
 //   PIPELINE_DIVIDER    SMPLRT_DIV [the library's default]
 //   PIPELINE_REJECT_MG  accelerometer rejection threshold, 0 = off [the library's]
 //   PIPELINE_WATCHDOG   defined: the watchdog in reset mode
+//   PIPELINE_FIFO       defined: FIFO mode (PipelineConfig::useFifo)
 #ifndef PIPELINE_MODE
 #define PIPELINE_MODE GcMode::Exact
 #endif
@@ -63,6 +64,9 @@ int main(void)
 #endif
 #ifdef PIPELINE_REJECT_MG
     cfg.estimator.rejectThreshold_mg = PIPELINE_REJECT_MG;
+#endif
+#ifdef PIPELINE_FIFO
+    cfg.useFifo = true;
 #endif
     fw_puts_P(PSTR("# MPU6050Gravity pipeline, mode "));
     fw_puts_P(cfg.mode == GcMode::Paper ? PSTR("paper\n") : PSTR("exact\n"));
