@@ -301,4 +301,22 @@ check("SharedBusWire_absent_noack", len(fails) >= 1, "no 'mpu begin=NoAck' while
 check("SharedBusWire_absent_recovers", "mpu begin=Ok who=0x68" in out and any(l.startswith("accel_mg=0,0,1000") for l in lines),
       "no recovery after the part came back: %r" % lines[:6])
 check("SharedBusWire_absent_eeprom_ok", lines and lines[0] == "eeprom before=255 write=0 after=90", "first line %r" % lines[:1])
+# ---- BusyLoopFifo: loop() blocks 40 ms every 200 ms, FIFO mode ---------------
+# Every sample still taken, in order: a line a second whose processed count
+# grows by the sample rate (the pipeline's default, 500 a second: RM 4.2's
+# 1 kHz / (1 + SMPLRT_DIV)), nothing dropped, and the roll of the scenario
+# (30 deg from 3 s).
+out = sim("BusyLoopFifo", "roll30.csv", "6")
+rows = [kv(l) for l in out.splitlines() if l.startswith("processed=")]
+check("BusyLoopFifo_lines", len(rows) >= 4, "lines %r" % out[-300:])
+if len(rows) >= 4:
+    steps = [int(b["processed"]) - int(a["processed"]) for a, b in zip(rows, rows[1:])]
+    check("BusyLoopFifo_every_sample_taken", all(abs(st - 500) <= 2 for st in steps),
+          "processed per second %s, want 500 each" % steps)
+    check("BusyLoopFifo_none_dropped", all(r["dropped"] == "0" for r in rows),
+          "dropped %s" % [r["dropped"] for r in rows])
+    last = rows[-1]
+    check("BusyLoopFifo_roll30", near(int(last["roll_cdeg"]) / 100.0, 30, 0.5) and
+          near(int(last["pitch_cdeg"]) / 100.0, 0, 0.5), "last line %r" % last)
+
 finish()
