@@ -270,8 +270,16 @@ bool MPU6050Gravity::fifoUpdate(uint32_t now)
 {
     if (fifoPos_ < fifoFill_) return fifoTakeFrame(now);
     if (fifoIo_ == FifoIoNone) return fifoStartRead(now);
-    const MpuStatus st = device_.fifoReadResult();
-    if (st == MpuStatus::NoData) return false;   // still on the bus
+    MpuStatus st = device_.fifoReadResult();
+    if (st == MpuStatus::NoData) {
+        if (device_.readPending()) return false;   // still on the bus
+        // It ended since the call above (its interrupt came in between):
+        // ask again. Over with neither Ok nor an error left to report
+        // (someone else took the driver's error, e.g. a pollSample() of the
+        // sketch's own): a failed read, not a read that never ends.
+        st = device_.fifoReadResult();
+        if (st == MpuStatus::NoData) st = MpuStatus::BusError;
+    }
     return fifoReadEnded(st, now);
 }
 

@@ -63,9 +63,13 @@ def window_samples():
 
 # ---- bus faults: absent, nack_data -----------------------------------------
 # Both read paths: the burst of AutoRead, and FIFO mode's reads of FIFO_COUNT
-# and the frames (pipeline_fifo.elf), which run on the TWI interrupt too.
+# and the frames (pipeline_fifo.elf), which run on the TWI interrupt too; and
+# FIFO mode beside a sketch that calls the driver's pollSample() itself,
+# which takes each failed read's error first (pipeline_fifo_poke.elf): the
+# pipeline must still see a failed read, not wait for ever.
 for kind in ("absent", "nack_data"):
-    for firmware, tag in (("pipeline.elf", ""), ("pipeline_fifo.elf", "fifo ")):
+    for firmware, tag in (("pipeline.elf", ""), ("pipeline_fifo.elf", "fifo "),
+                          ("pipeline_fifo_poke.elf", "fifo poke ")):
         name = tag + kind
         sc = fl.write_scenario("fk_%s.csv" % kind, ["noise datasheet", "seed 5",
                                                      "fault %g %g %s" % (F0, F1, kind)], KEYS)

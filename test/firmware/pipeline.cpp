@@ -36,6 +36,9 @@
 //   PIPELINE_REJECT_MG  accelerometer rejection threshold, 0 = off [the library's]
 //   PIPELINE_WATCHDOG   defined: the watchdog in reset mode
 //   PIPELINE_FIFO       defined: FIFO mode (PipelineConfig::useFifo)
+//   PIPELINE_POKE       defined: the loop also calls imu.device().pollSample()
+//                       (a sketch using the driver beside the pipeline: it
+//                       takes the driver's pending error first)
 #ifndef PIPELINE_MODE
 #define PIPELINE_MODE GcMode::Exact
 #endif
@@ -91,6 +94,10 @@ int main(void)
             continue;
         }
         const uint32_t before = imu.processedSamples();
+#ifdef PIPELINE_POKE
+        Mpu6050Raw poked;
+        (void)imu.device().pollSample(poked);
+#endif
         if (imu.update()) {
             // GPIOR0 marks each sample taken (build/mpusim --markers): the
             // tests take the simulated time of every sample from it.
