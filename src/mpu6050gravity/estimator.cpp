@@ -87,8 +87,8 @@ inline __attribute__((always_inline)) q14_t q14FromMag(uint16_t m, bool negative
     return negative ? (q14_t)-(int16_t)(m >> 1) : (q14_t)((uint16_t)(m + 1u) >> 1);
 }
 
-// The same through the callable walk (fxSinCosMag): initFromAccel(), both
-// targets (the per-sample step has its own, inline).
+// The same through the callable walk (fxSinCosMag): initFromAccel() and the
+// host's C step (the AVR's assembly step has its own, inline).
 void sinCosQ14Walk(bangle_t a, q14_t &s, q14_t &c)
 {
     uint16_t sm, cm;
@@ -101,16 +101,6 @@ void sinCosQ14Walk(bangle_t a, q14_t &s, q14_t &c)
 // The C form's helpers (the AVR runs the assembly step).
 
 int32_t absSat(int32_t v) { return v < 0 ? (v == INT32_MIN ? INT32_MAX : -v) : v; }
-
-// sinCosQ14Walk with the inline table walk (fxSinCosMagInline): the same
-// bits.
-void sinCosQ14(bangle_t a, q14_t &s, q14_t &c)
-{
-    uint16_t sm, cm;
-    const uint8_t neg = fxSinCosMagInline((uint16_t)a, sm, cm);
-    s = q14FromMag(sm, (neg & FX_SIN_NEGATIVE) != 0);
-    c = q14FromMag(cm, (neg & FX_COS_NEGATIVE) != 0);
-}
 
 // round(a * sec / 2^16), halves up, for any int32 a and a Q12 secant: the
 // shift-16 case of fxMulGain inline (the library call costs a frame), the
@@ -374,7 +364,7 @@ void kinematicsC(uint32_t *state, const int16_t w[3], q14_t sr, q14_t cr, q14_t 
     "st   X+, r18\n\t"
 
 // EK_SINCOS: r25:r24 = binary angle -> r15:r14 = sin, r13:r12 = cos in
-// Q14, as sinCosQ14: x = the angle within its quadrant (bits 15..14), sin x
+// Q14, as sinCosQ14Walk: x = the angle within its quadrant (bits 15..14), sin x
 // and cos x = sin(90 deg - x) by EK_QSIN, swapped in an odd quadrant; sin
 // is negative in quadrants 2, 3 (bit 7), cos in 1, 2 (bit 7 xor bit 6);
 // the Q15 magnitude m becomes (m + 1) >> 1, or -(m >> 1) when negative
@@ -1470,10 +1460,10 @@ void AngleEstimator::stepC(EstKinIO &io, const int16_t g[3])
         }
     }
     // The trigonometry of the new estimate, for the next sample.
-    sinCosQ14(roll(), tilt_.sinRoll, tilt_.cosRoll);
+    sinCosQ14Walk(roll(), tilt_.sinRoll, tilt_.cosRoll);
     const bangle_t p1 = pitch();
     sec_ = secQ12(p1);          // sec(pitch) in Q12, clamped at 85 deg
-    sinCosQ14(p1, tilt_.sinPitch, tilt_.cosPitch);   // cos >= 0: |pitch| <= 90 deg
+    sinCosQ14Walk(p1, tilt_.sinPitch, tilt_.cosPitch);   // cos >= 0: |pitch| <= 90 deg
 }
 
 #endif

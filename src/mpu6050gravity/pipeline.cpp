@@ -329,15 +329,15 @@ bool MPU6050Gravity::fifoReadEnded(MpuStatus st, uint32_t now)
     }
     uint8_t *const buf = device_.scratch();
     const uint16_t count = (uint16_t)(((uint16_t)buf[kFifoCountAt] << 8) | buf[kFifoCountAt + 1u]);
-    // Frames of 12 bytes (fifoStart(): accelerometer and gyro, RM 4.7). The
-    // last whole-frame count with room for one more frame: 84 frames (1008
-    // bytes); beyond it, or not whole frames, the FIFO is out of step.
-    // count / 12 as (count * ceil(2^19 / 12)) >> 19, exact for every 16-bit
-    // count (a libgcc division costs about 200 cycles, twice per read).
-    static const uint8_t kFrame = 12;
+    // Frames of kFifoFrame = 12 bytes. The last whole-frame count with room
+    // for one more frame: 84 frames (1008 bytes); beyond it, or not whole
+    // frames, the FIFO is out of step. count / 12 as (count * ceil(2^19 /
+    // 12)) >> 19, exact for every 16-bit count (a libgcc division costs
+    // about 200 cycles, twice per read).
+    static_assert(kFifoFrame == 12, "the multiplier 43691 = ceil(2^19 / 12) divides by 12");
     const uint16_t frames = (uint16_t)(((uint32_t)count * 43691u) >> 19);
-    if (count > MPU6050_FIFO_CAPACITY - MPU6050_FIFO_CAPACITY % kFrame - kFrame ||
-        count != (uint16_t)(frames * kFrame)) {
+    if (count > MPU6050_FIFO_CAPACITY - MPU6050_FIFO_CAPACITY % kFifoFrame - kFifoFrame ||
+        count != (uint16_t)(frames * kFifoFrame)) {
         fifoOverflow(now);
         return false;
     }
@@ -346,7 +346,7 @@ bool MPU6050Gravity::fifoReadEnded(MpuStatus st, uint32_t now)
         if (state_ != PipelineState::Polled) fifoTaken_ = fifoPulses_;   // a pulse without a frame
         return false;
     }
-    if (device_.startFifoRead(buf, (uint8_t)(n * kFrame)) != MpuStatus::Ok) {
+    if (device_.startFifoRead(buf, (uint8_t)(n * kFifoFrame)) != MpuStatus::Ok) {
         busError(now);
         return false;
     }
@@ -360,7 +360,7 @@ bool MPU6050Gravity::fifoTakeFrame(uint32_t now)
 {
     // RM 4.7: frames hold the sources in register order: accel X, Y, Z,
     // then gyro X, Y, Z, big-endian.
-    const uint8_t *b = device_.scratch() + 12u * fifoPos_;   // the frames read above
+    const uint8_t *b = device_.scratch() + kFifoFrame * fifoPos_;   // the frames read above
     ++fifoPos_;
     Mpu6050Raw s;
     s.ax = (int16_t)(((uint16_t)b[0] << 8) | b[1]);

@@ -405,7 +405,9 @@ private:
     // The FIFO buffer is the driver's AutoRead queue storage
     // (MPU6050Device::scratch(): unused in FIFO mode): the frames from byte
     // 0, FIFO_COUNT's two bytes after the last frame.
-    static const uint8_t kFifoCountAt = 12u * MPU6050_PIPELINE_FIFO_FRAMES;
+    // A frame: accelerometer and gyro, 12 bytes (fifoStart(): RM 4.7).
+    static const uint8_t kFifoFrame = 12;
+    static const uint8_t kFifoCountAt = kFifoFrame * MPU6050_PIPELINE_FIFO_FRAMES;
     static_assert(kFifoCountAt + 2u <= MPU6050Device::scratchBytes,
                   "FIFO frames and the count must fit the driver's queue storage");
 };
