@@ -58,6 +58,10 @@ def main():
     print()
     for name, what in (("flash_bytes", "flash of the smallest pipeline sketch (UNO, with the core and Serial)"),
                        ("ram_bytes", "static RAM of the same sketch"),
+                       ("flash_core_bytes", "of which the core and Serial alone (CoreAndSerial)"),
+                       ("ram_core_bytes", "static RAM of the core and Serial alone"),
+                       ("flash_modules_bytes", "the modules without the pipeline class (ModulesWithoutPipeline)"),
+                       ("ram_modules_bytes", "static RAM of the modules without the pipeline class"),
                        ("compensation_flash_bytes", "flash of the compensation module"),
                        ("compensation_ram_bytes", "static RAM of the compensation module")):
         if name in data:

@@ -8,7 +8,11 @@
   charge);
 - flash_bytes, ram_bytes: the smallest sketch that uses the pipeline
   (test/bench/sketches/MinimalPipeline), as arduino-builder reports them for
-  arduino:avr:uno with the Arduino core and Serial.
+  arduino:avr:uno with the Arduino core and Serial;
+- flash_core_bytes, ram_core_bytes: the core and Serial alone
+  (sketches/CoreAndSerial), and flash_modules_bytes, ram_modules_bytes: the
+  driver, estimator, levelling and integrator wired without the pipeline
+  class (sketches/ModulesWithoutPipeline): where MinimalPipeline's bytes go.
 
 Usage: bench_extra.py [--out build/bench.csv]. Rows with the same stage
 names are replaced; the others are kept.
@@ -42,18 +46,27 @@ def read_sample():
     return ("read_sample", c, m["per_read"], c)
 
 
-def sketch_size():
-    out = os.path.join(BUILD, "bench-sketch")
+def build_size(sketch):
+    """(flash, RAM) of test/bench/sketches/SKETCH for the UNO."""
+    out = os.path.join(BUILD, "bench-sketch", sketch)
     p = subprocess.run([os.path.join(ROOT, "mk", "arduino-build.sh"),
-                        os.path.join(ROOT, "test", "bench", "sketches", "MinimalPipeline"), out],
+                        os.path.join(ROOT, "test", "bench", "sketches", sketch), out],
                        stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
     text = p.stdout.decode("latin-1")
     fl = re.search(r"Sketch uses (\d+) bytes", text)
     ram = re.search(r"Global variables use (\d+) bytes", text)
     if p.returncode != 0 or not fl or not ram:
-        fail("MinimalPipeline did not build:\n" + text[-2000:])
-    f, r = int(fl.group(1)), int(ram.group(1))
-    return [("flash_bytes", f, f, f), ("ram_bytes", r, r, r)]
+        fail("%s did not build:\n%s" % (sketch, text[-2000:]))
+    return int(fl.group(1)), int(ram.group(1))
+
+
+def sketch_size():
+    rows = []
+    for sketch, suffix in (("MinimalPipeline", ""), ("CoreAndSerial", "_core"),
+                           ("ModulesWithoutPipeline", "_modules")):
+        f, r = build_size(sketch)
+        rows += [("flash%s_bytes" % suffix, f, f, f), ("ram%s_bytes" % suffix, r, r, r)]
+    return rows
 
 
 def main():

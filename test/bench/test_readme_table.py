@@ -3,7 +3,9 @@
 
 Runs the same benchmark firmware as `make bench` (bench_gc, bench_filter,
 bench_pipeline in build/mpusim), the TWI handler profile (read_sample), the
-smallest pipeline sketch's build and avr-size of the compensation objects,
+smallest pipeline sketch's build (and the two sketches that split its
+size: the core alone, the modules without the pipeline class), avr-size of
+the compensation objects,
 formats the table with tools/bench_table.py's own code and checks that
 README.md holds that table line for line and the size figures in its
 bullets. A change that makes a stage faster or slower, or the library larger
@@ -74,6 +76,12 @@ def main():
     sketch = "%s bytes; static RAM %s bytes" % (grouped(flash), grouped(ram))
     check("readme_sketch_size", sketch in re.sub(r"\s+", " ", text),
           "README should say '%s' for MinimalPipeline" % sketch)
+    for key, label, sketch in (("core", "(`CoreAndSerial`):", "CoreAndSerial"),
+                               ("modules", "unit conversions):", "ModulesWithoutPipeline")):
+        f, r = int(data["flash_%s_bytes" % key]["max_cycles"]), int(data["ram_%s_bytes" % key]["max_cycles"])
+        want_text = "%s %s bytes; static RAM %s bytes" % (label, grouped(f), grouped(r))
+        check("readme_%s_size" % key, want_text in re.sub(r"\s+", " ", text),
+              "README should say '%s' for %s" % (want_text, sketch))
     comp = "modes): %s bytes; static RAM %s bytes" % (grouped(flash_c), grouped(ram_c))
     check("readme_compensation_size", comp in re.sub(r"\s+", " ", text),
           "README should say '%s' for the compensation module" % comp)
