@@ -1329,7 +1329,8 @@ void AngleEstimator::reset()
     stillCount_ = 0;
     phase_ = 0;
     biasAxis_ = 0;
-    flags_ = EST_INITIALISING;
+    flags_ = 0;
+    attitude_ = false;   // flags() reports EST_INITIALISING
 }
 
 void AngleEstimator::setGyroBias(const int16_t b[3])
@@ -1367,7 +1368,7 @@ void AngleEstimator::initFromAccel(int16_t ax, int16_t ay, int16_t az)
     const bangle_t p = pitch();
     sinCosQ14Walk(p, tilt_.sinPitch, tilt_.cosPitch);
     sec_ = secQ12(p);
-    flags_ = (uint8_t)(flags_ & ~EST_INITIALISING);
+    attitude_ = true;   // ends EST_INITIALISING
 }
 
 #ifndef __AVR__
@@ -1480,7 +1481,7 @@ uint8_t AngleEstimator::initStep(const int16_t a[3])
 
 uint8_t AngleEstimator::update(const int16_t a[3], const int16_t g[3], const int32_t *lin)
 {
-    if (flags_ & EST_INITIALISING) return initStep(a);
+    if (!attitude_) return initStep(a);
 #ifdef __AVR__
     static_assert(offsetof(EstKinIO, flags) == 6 && offsetof(EstKinIO, use) == 7 && offsetof(EstKinIO, a) == 8 &&
                       offsetof(EstKinIO, lin) == 10 && offsetof(EstKinIO, g) == 12 &&

@@ -83,18 +83,20 @@ struct EstimatorSettings {
 
 class AngleEstimator {
 public:
-    // constexpr: a global estimator (or one inside a global MPU6050Gravity)
-    // is initialised at load time, without constructor code.
+    // constexpr and, on the AVR, every byte zero: a global estimator (or
+    // one inside a global MPU6050Gravity) needs neither constructor code
+    // nor initial data in flash. Zero is a valid state: no attitude yet
+    // (EST_INITIALISING), no settings (begin() gives them).
     constexpr AngleEstimator()
         :
 #ifndef __AVR__
           rateGain_{0, 16}, errGain_{0, 16}, rollErrGain_{0, 16},
 #endif
-          roll_(0), pitch_(0), yaw_(0), tilt_{0, 16384, 0, 16384}, sec_(4096),
-          rateMant_(0), rateS2_(0), errS2_(1), rollErrS2_(0), phase_(0), errMant_(0),
+          roll_(0), pitch_(0), yaw_(0), tilt_{0, 0, 0, 0}, sec_(0),
+          rateMant_(0), rateS2_(0), errS2_(0), rollErrS2_(0), phase_(0), errMant_(0),
           rejectCounts_(0), stillAccel_(0), rejectSamples_(0), holdSamples_(0), rejectCount_(0),
           holdCount_(0), stillGyro_(0), stillSamples_(0), stillCount_(0), biasShift_(0), biasAxis_(0),
-          flags_(EST_INITIALISING), bias_q16_(), biasStep_()
+          flags_(0), bias_q16_(), biasStep_(), attitude_(false)
     {
     }
 
@@ -148,7 +150,7 @@ public:
     // (gcCompensateTilt) instead of computing them again.
     const FxTilt &tilt() const { return tilt_; }
 
-    uint8_t flags() const { return flags_; }
+    uint8_t flags() const { return attitude_ ? flags_ : (uint8_t)(flags_ | EST_INITIALISING); }
     bool still() const { return (flags_ & EST_STILL) != 0; }
 
 private:
@@ -214,6 +216,7 @@ private:
         uint8_t acc;                // sigma-delta remainder of the bias, 1/256 count
     };
     BiasStep biasStep_[3];          // [67]
+    bool attitude_;                 // false: EST_INITIALISING (the next update() initialises)
 };
 
 #endif

@@ -36,10 +36,12 @@ enum class IntStatus : uint8_t {
 
 class MotionIntegrator {
 public:
-    // constexpr: initialised at load time when global (no constructor code).
+    // constexpr and every byte zero: a global integrator needs neither
+    // constructor code nor initial data in flash. Until begin() its gains
+    // are zero: update() integrates nothing.
     constexpr MotionIntegrator()
-        : velGain_{0, 16}, posGain_{0, 16}, velShift1_(15), velHi_(0), velLo_(0), velMode_(VEL_ALIGNED),
-          posShift2_(1), vel_(), pos_(), accWorld_(), flags_(0)
+        : velGain_{0, 0}, posGain_{0, 0}, velShift1_(0), velHi_(0), velLo_(0), velMode_(VEL_ALIGNED),
+          posShift2_(0), vel_(), pos_(), accWorld_(), flags_(0)
     {
     }
 

@@ -234,7 +234,8 @@ MpuStatus MPU6050Device::begin(const Mpu6050Config &config)
     if (!idAccepted(v, config.acceptIds)) return MpuStatus::BadWhoAmI;
     pwrMgmt1_ = kPwrMgmt1AfterReset;
     ready_ = true;   // the bus works and the part is ours: setters allowed from here
-    return configure(config, true);
+    return configure(config.clock, config.sampleRateDivider, config.dlpf, config.gyroRange, config.accelRange,
+                     true);
 }
 
 bool MPU6050Device::acceptsId(uint8_t id) const { return idAccepted(id, acceptIds_); }
@@ -244,6 +245,24 @@ MpuStatus MPU6050Device::restore(const Mpu6050Config &config, bool &wasAsleep)
     wasAsleep = false;
     if (!ready_) return MpuStatus::NotReady;
     if (config.dlpf > 6) return MpuStatus::BadArgument;
+    return restoreWith(config.clock, config.sampleRateDivider, config.dlpf, config.gyroRange, config.accelRange,
+                       wasAsleep);
+}
+
+MpuStatus MPU6050Device::restore(bool &wasAsleep)
+{
+    // clock_, not pwrMgmt1_'s clock bits: restoreWith() replaces them with
+    // the register's (0 after a reset) before it writes the clock again, so
+    // a restore that failed half-way would leave the internal oscillator
+    // for the next try.
+    wasAsleep = false;
+    if (!ready_) return MpuStatus::NotReady;
+    return restoreWith(clock_, divider_, dlpf_, gyroRange_, accelRange_, wasAsleep);
+}
+
+MpuStatus MPU6050Device::restoreWith(MpuClock clock, uint8_t divider, uint8_t dlpf, MpuGyroRange gyroRange,
+                                     MpuAccelRange accelRange, bool &wasAsleep)
+{
     if (intMode_ != 0) {
         intMode_ = 0;
         enableAvrInterrupt(false);
@@ -263,7 +282,7 @@ MpuStatus MPU6050Device::restore(const Mpu6050Config &config, bool &wasAsleep)
     // woken last, as in begin().
     wasAsleep = (v & kSleep) != 0;
     pwrMgmt1_ = static_cast<uint8_t>(v & (kSleep | 0x07u));
-    return configure(config, false);
+    return configure(clock, divider, dlpf, gyroRange, accelRange, false);
 }
 
 void MPU6050Device::abortRead()
@@ -271,20 +290,21 @@ void MPU6050Device::abortRead()
     if (readPending_) twiAbort();   // burstDone() records Timeout
 }
 
-MpuStatus MPU6050Device::configure(const Mpu6050Config &config, bool waitGyro)
+MpuStatus MPU6050Device::configure(MpuClock clock, uint8_t divider, uint8_t dlpf, MpuGyroRange gyroRange,
+                                   MpuAccelRange accelRange, bool waitGyro)
 {
     // Clock source while still asleep (RM 4.28: PLL recommended).
-    MpuStatus st = setClockSource(config.clock);
+    MpuStatus st = setClockSource(clock);
     if (st != MpuStatus::Ok) return st;
     st = writeRegister(MPU6050_REG_SIGNAL_PATH_RESET, kSignalPathResetAll);
     if (st != MpuStatus::Ok) return st;
-    st = setSampleRateDivider(config.sampleRateDivider);
+    st = setSampleRateDivider(divider);
     if (st != MpuStatus::Ok) return st;
-    st = setDlpf(config.dlpf);
+    st = setDlpf(dlpf);
     if (st != MpuStatus::Ok) return st;
-    st = setGyroRange(config.gyroRange);
+    st = setGyroRange(gyroRange);
     if (st != MpuStatus::Ok) return st;
-    st = setAccelRange(config.accelRange);
+    st = setAccelRange(accelRange);
     if (st != MpuStatus::Ok) return st;
     st = writeRegister(MPU6050_REG_INT_PIN_CFG, kIntPinCfg);
     if (st != MpuStatus::Ok) return st;
@@ -354,7 +374,10 @@ MpuStatus MPU6050Device::setClockSource(MpuClock clock)
     if (c == 6 || c > 7) return MpuStatus::BadArgument;   // RM 4.28: 6 reserved
     const uint8_t v = static_cast<uint8_t>((pwrMgmt1_ & kSleep) | c);
     const MpuStatus st = writeRegister(MPU6050_REG_PWR_MGMT_1, v);
-    if (st == MpuStatus::Ok) pwrMgmt1_ = v;
+    if (st == MpuStatus::Ok) {
+        pwrMgmt1_ = v;
+        clock_ = clock;
+    }
     return st;
 }
 
@@ -681,7 +704,7 @@ void MPU6050Device::burstDone(TwiStatus result, void *context)
 MpuStatus MPU6050Device::pollSample(Mpu6050Raw &out)
 {
     if (!ready_) return MpuStatus::NotReady;
-    if (readPending_) twiCheckTimeout(pollTimeout_);   // may end it with Timeout
+    if (readPending_) twiCheckTimeout(pollTimeout());   // may end it with Timeout
     const uint8_t sreg = SREG;
     cli();
     const TwiStatus err = asyncError_;
@@ -835,7 +858,7 @@ void MPU6050Device::fifoReadDone(TwiStatus result, void *context)
 MpuStatus MPU6050Device::fifoReadResult()
 {
     if (readPending_) {
-        twiCheckTimeout(pollTimeout_);   // may end it with Timeout (the callback runs)
+        twiCheckTimeout(pollTimeout());   // may end it with Timeout (the callback runs)
         if (readPending_) return MpuStatus::NoData;
     }
     const uint8_t sreg = SREG;

@@ -168,13 +168,15 @@ struct Mpu6050Config {
 
 class MPU6050Device {
 public:
-    // constexpr: a global device is initialised at load time (no
-    // constructor code; its bytes come with the program's initialised data).
+    // constexpr and every byte zero: a global device needs neither
+    // constructor code nor initial data in flash (it is placed with the
+    // zeroed variables); begin() sets what it needs. (The poll time-out is
+    // stored relative to its default for that reason.)
     constexpr MPU6050Device()
-        : address_(MPU6050_ADDRESS_AD0_LOW), acceptIds_(0), whoAmI_(0), lastRegValue_(0), ready_(false),
+        : address_(0), acceptIds_(0), whoAmI_(0), lastRegValue_(0), ready_(false),
           lastTwi_(TwiStatus::Ok), accelRange_(MpuAccelRange::G2), gyroRange_(MpuGyroRange::Dps250),
-          dlpf_(0), divider_(0), pwrMgmt1_(0x40 /* RM 3: PWR_MGMT_1 reset value */), fifoFrame_(0),
-          fifoOverflowSeen_(false), pollTimeout_(2000), calibration_(), last_(), intMode_(0),
+          dlpf_(0), divider_(0), pwrMgmt1_(0), clock_(MpuClock::Internal8MHz), fifoFrame_(0),
+          fifoOverflowSeen_(false), pollTimeoutX_(0), calibration_(), last_(), intMode_(0),
           readPending_(false), fifoReadOk_(false), queueHead_(0), queueCount_(0), asyncError_(TwiStatus::Ok), drdyCount_(0),
           overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0),
           queue_()
@@ -212,6 +214,10 @@ public:
     // never succeeded), BadArgument (config), BadWhoAmI
     // (lastRegisterValue() has the ID read), or a bus error.
     MpuStatus restore(const Mpu6050Config &config, bool &wasAsleep);
+    // The same with the settings the driver last wrote successfully (clock
+    // source, divider, DLPF, ranges: begin()'s unless changed since by the
+    // setters), so the caller need not keep a copy of its configuration.
+    MpuStatus restore(bool &wasAsleep);
     // true when begin()'s acceptIds accept this WHO_AM_I value.
     bool acceptsId(uint8_t id) const;
     // PWR_MGMT_1 as the driver last wrote it (0x01 after begin(): PLL on
@@ -232,6 +238,7 @@ public:
 
     // WHO_AM_I as read by the last begin() (0 before; also set on BadWhoAmI).
     uint8_t whoAmI() const { return whoAmI_; }
+    // The bus address begin() was given (0 before begin()).
     uint8_t address() const { return address_; }
     bool ready() const { return ready_; }
     // Register value behind the last ResetFailed.
@@ -251,6 +258,7 @@ public:
     MpuGyroRange gyroRange() const { return gyroRange_; }
     uint8_t dlpf() const { return dlpf_; }
     uint8_t sampleRateDivider() const { return divider_; }
+    MpuClock clockSource() const { return clock_; }
 
     // Sample period in microseconds (RM 4.2): the gyro output rate is
     // 8 kHz with DLPF 0 (and 7), 1 kHz with DLPF 1..6; the sample rate is
@@ -318,7 +326,8 @@ public:
     // While a read is pending each call counts one check for the time-out:
     // after setPollTimeout() checks (default 2000) it is aborted (Timeout).
     MpuStatus pollSample(Mpu6050Raw &out);
-    void setPollTimeout(uint16_t maxChecks) { pollTimeout_ = maxChecks; }
+    void setPollTimeout(uint16_t maxChecks) { pollTimeoutX_ = maxChecks ^ kDefaultPollTimeout; }
+    uint16_t pollTimeout() const { return pollTimeoutX_ ^ kDefaultPollTimeout; }
     // Counters since enableDataReadyInterrupt() (wrap at 65536):
     uint16_t dataReadyCount() const;   // interrupts seen
     uint16_t overrunCount() const;     // interrupts that found a read still pending / the bus busy: sample not read
@@ -402,7 +411,10 @@ private:
     static void fifoReadDone(TwiStatus result, void *context);
     MpuStatus startFifoTransfer(uint8_t reg, uint8_t *buffer, uint8_t length);
     MpuStatus fromTwi(TwiStatus st);
-    MpuStatus configure(const Mpu6050Config &config, bool waitGyro);
+    MpuStatus configure(MpuClock clock, uint8_t divider, uint8_t dlpf, MpuGyroRange gyroRange,
+                        MpuAccelRange accelRange, bool waitGyro);
+    MpuStatus restoreWith(MpuClock clock, uint8_t divider, uint8_t dlpf, MpuGyroRange gyroRange,
+                          MpuAccelRange accelRange, bool &wasAsleep);
 
     uint8_t address_;
     uint8_t acceptIds_;
@@ -415,9 +427,12 @@ private:
     uint8_t dlpf_;
     uint8_t divider_;
     uint8_t pwrMgmt1_;
+    MpuClock clock_;                  // the clock source last written (restore(wasAsleep))
     uint8_t fifoFrame_;
     bool fifoOverflowSeen_;
-    uint16_t pollTimeout_;
+    // pollTimeout() XOR its default: 0 in a zeroed device means 2000.
+    static const uint16_t kDefaultPollTimeout = 2000;
+    uint16_t pollTimeoutX_;
     Mpu6050Calibration calibration_;
     Mpu6050Raw last_;
 

@@ -112,14 +112,13 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     const uint16_t calibrationSamples = config.calibrationSamples;
     const bool calibrateAccel = config.calibrateAccel;
     EstimatorSettings es = config.estimator;
-    sensor_ = config.sensor;
     // Paper mode (any mode but Exact, as gcCompensate reads it) through the
     // hook; without one (begin()) it is not linked: Exact it is, the
     // default configuration's mode anyway.
     paperStep_ = nullptr;
-    mode_ = GcMode::Exact;
+    paperMode_ = false;
     if (paper && config.mode != GcMode::Exact) {
-        mode_ = config.mode;
+        paperMode_ = true;
         paper(*this);
     }
     muFromYaw_ = config.muFromYaw;
@@ -504,7 +503,7 @@ void MPU6050Gravity::tryRestore(uint32_t now)
 {
     lastProbe_us_ = now;
     bool wasAsleep = false;
-    MpuStatus st = device_.restore(sensor_, wasAsleep);
+    MpuStatus st = device_.restore(wasAsleep);   // the configuration begin() wrote
     if (st == MpuStatus::BadWhoAmI) {
         ++faults_.badId;
         return;
@@ -694,7 +693,7 @@ uint8_t MPU6050Gravity::paperStep(MPU6050Gravity &self, const int16_t acc[3], ba
     const bangle_t beta = self.estimator_.beta();
     const bangle_t mu = self.muFromYaw_ ? yaw : (bangle_t)0;
     const int16_t g = (int16_t)self.lsbPerG_;
-    const uint8_t gf = gcCompensate(self.comp_, self.mode_, acc[0], acc[1], acc[2], alpha, beta, mu, g);
+    const uint8_t gf = gcCompensate(self.comp_, GcMode::Paper, acc[0], acc[1], acc[2], alpha, beta, mu, g);
     GcVector body;
     gcLinearBody(acc[0], acc[1], acc[2], alpha, beta, g, body);
     self.feedLinear_[0] = body.x;
@@ -716,7 +715,7 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     // tilts), which paperStep() keeps in feedLinear_.
     static_assert(sizeof(GcVector) == 12 && offsetof(GcVector, y) == 4 && offsetof(GcVector, z) == 8,
                   "a GcVector is read as int32_t[3]");
-    const bool exact = mode_ == GcMode::Exact;
+    const bool exact = !paperMode_;
     const int32_t *feed = nullptr;
     if (haveFeed_) feed = exact ? &comp_.linear.x : feedLinear_;
     flags |= estFlags(estimator_.update(acc, gyr, feed));
@@ -790,7 +789,9 @@ const MotionResult &MPU6050Gravity::result()
         memcpy(base + offsetof(MotionResult, velX_mm_s) + 4u * i, &vel, 4);
         memcpy(base + offsetof(MotionResult, posX_mm) + 4u * i, &pos, 4);
     }
-    r.flags = pendingFlags_;
+    // No attitude without a successful begin() (the zeroed object's
+    // pendingFlags_ is 0: the state says it instead).
+    r.flags = (uint16_t)(pendingFlags_ | (state_ == PipelineState::Idle ? MG_INITIALISING : 0));
     pendingFlags_ = 0;
     return r;
 }

@@ -208,16 +208,19 @@ struct PipelineConfig {
 
 class MPU6050Gravity {
 public:
-    // constexpr: a global MPU6050Gravity is initialised at load time, its
-    // bytes copied with the program's initialised data, instead of by about
-    // a kilobyte of constructor code.
+    // constexpr and every byte zero (its parts' too): a global
+    // MPU6050Gravity needs no constructor code (about a kilobyte) and no
+    // initial data in flash (its bytes, about 500, go with the zeroed
+    // variables); begin() sets everything it uses. Before a successful
+    // begin(), update() returns false and result() is flagged
+    // MG_INITIALISING.
     constexpr MPU6050Gravity()
-        : sensor_(), mode_(GcMode::Exact), muFromYaw_(false), fifo_(nullptr),
+        : paperMode_(false), muFromYaw_(false), fifo_(nullptr),
           paperStep_(nullptr), fifoStatus_(MpuStatus::Ok),
-          fifoFramesPerRead_(4), clock_us_(nullptr), device_(), estimator_(), integrator_(), comp_(),
-          feedLinear_(), haveFeed_(false), lsbPerG_(16384), accelShift_(14), period_us_(1000),
-          processed_(0), t_ms_(0), t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), gap_us_(3000),
-          polledLost_us_(10000), twoPeriods_us_(2000), pendingFlags_(MG_INITIALISING), lastDropped_(0),
+          fifoFramesPerRead_(0), clock_us_(nullptr), device_(), estimator_(), integrator_(), comp_(),
+          feedLinear_(), haveFeed_(false), lsbPerG_(0), accelShift_(0), period_us_(0),
+          processed_(0), t_ms_(0), t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), gap_us_(0),
+          polledLost_us_(0), twoPeriods_us_(0), pendingFlags_(0), lastDropped_(0),
           result_(), faults_(), state_(PipelineState::Idle), haveClock_(false), noiseSeen_(false),
           noiseCount_(0), errorRun_(0), repeatRun_(0), skipRun_(0), healthCount_(0), lostCalls_(0),
           skipCalls_(0), restartPending_(false), pendingSeen_(false), yawOffset_(0), droppedBase_(0),
@@ -290,7 +293,7 @@ public:
     const MotionIntegrator &integrator() const { return integrator_; }
     // The last compensation result in counts (x_sum, y_sum, z_sum; linear).
     const GcResult &compensation() const { return comp_; }
-    GcMode mode() const { return mode_; }
+    GcMode mode() const { return paperMode_ ? GcMode::Paper : GcMode::Exact; }
 
     // result()'s conversions, rounded to nearest, halves away from zero,
     // without a division: counts * 1000 / 2^shift mg (shift 11..14, the
@@ -342,8 +345,7 @@ private:
 
     // What begin() keeps of the configuration (the rest is used up there):
     // the sensor settings for re-initialisation, and what update() reads.
-    Mpu6050Config sensor_;
-    GcMode mode_;
+    bool paperMode_;          // begin(config) asked for GcMode::Paper
     bool muFromYaw_;
     FifoHook fifo_;           // nullptr: AutoRead mode
     PaperStep paperStep_;     // Paper mode only

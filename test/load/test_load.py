@@ -50,6 +50,15 @@ AWAKE_BOUND_PCT = 53.0
 FIFO_AWAKE_BOUND_PCT = 75.0
 
 
+# How long before marker 4 (begin() returned) the data-ready interrupt may
+# already count: in FIFO mode fifoBegin()'s five register accesses follow
+# INT_ENABLE, about 65 us each in the simulator (9 us a byte): 363 us
+# measured (mpusim --vcd: INT_ENABLE written at 645.962 ms, marker 4 at
+# 646.325 ms). 600 us covers that and stays below one 1 kHz period, so at
+# most one tick is ambiguous.
+AMBIGUOUS_CYCLES = 9600
+
+
 def load_root(name):
     if name == "load":
         return os.path.join(testlib.BUILD, "firmware", "load.elf")
@@ -110,7 +119,7 @@ class LoadRun:
         t4 = self.mark.get(4, 0)
         self.before = sum(1 for t in ticks if t < t4)
         # A tick just before marker 4 could belong to either side (basic()).
-        self.ambiguous = [t for t in ticks if t4 - 4000 <= t < t4]
+        self.ambiguous = [t for t in ticks if t4 - AMBIGUOUS_CYCLES <= t < t4]
         self.amb = len(self.ambiguous)
         self.after = self.load.get("samples", 0) - self.before
 
@@ -125,8 +134,8 @@ class LoadRun:
         # then the FIFO) shortly before it returns (marker 4): a tick in
         # between may be the firmware's although it falls before the
         # marker. The sensor's count after begin() is therefore exact up to
-        # the ticks of the last 250 us before the marker (self.amb), which
-        # may fall on either side.
+        # the ticks of the last AMBIGUOUS_CYCLES before the marker
+        # (self.amb), which may fall on either side.
         drdy = self.end.get("drdy", -1)
         lo, hi = self.after % 65536, (self.after + self.amb) % 65536
         check("%s: data-ready count equals the sensor's samples after begin()" % n,
