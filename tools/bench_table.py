@@ -62,6 +62,8 @@ def main():
                        ("ram_core_bytes", "static RAM of the core and Serial alone"),
                        ("flash_modules_bytes", "the modules without the pipeline class (ModulesWithoutPipeline)"),
                        ("ram_modules_bytes", "static RAM of the modules without the pipeline class"),
+                       ("flash_config_bytes", "begin(config), default configuration (ConfigPipeline)"),
+                       ("flash_paper_bytes", "begin(config) with GcMode::Paper (PaperPipeline)"),
                        ("compensation_flash_bytes", "flash of the compensation module"),
                        ("compensation_ram_bytes", "static RAM of the compensation module")):
         if name in data:

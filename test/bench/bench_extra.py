@@ -12,7 +12,11 @@
 - flash_core_bytes, ram_core_bytes: the core and Serial alone
   (sketches/CoreAndSerial), and flash_modules_bytes, ram_modules_bytes: the
   driver, estimator, levelling and integrator wired without the pipeline
-  class (sketches/ModulesWithoutPipeline): where MinimalPipeline's bytes go.
+  class (sketches/ModulesWithoutPipeline): where MinimalPipeline's bytes go;
+- flash_config_bytes, ram_config_bytes and flash_paper_bytes,
+  ram_paper_bytes: MinimalPipeline through begin(config) with the default
+  configuration (sketches/ConfigPipeline) and with GcMode::Paper
+  (sketches/PaperPipeline): what the FIFO code and the paper model add.
 
 Usage: bench_extra.py [--out build/bench.csv]. Rows with the same stage
 names are replaced; the others are kept.
@@ -63,7 +67,8 @@ def build_size(sketch):
 def sketch_size():
     rows = []
     for sketch, suffix in (("MinimalPipeline", ""), ("CoreAndSerial", "_core"),
-                           ("ModulesWithoutPipeline", "_modules")):
+                           ("ModulesWithoutPipeline", "_modules"), ("ConfigPipeline", "_config"),
+                           ("PaperPipeline", "_paper")):
         f, r = build_size(sketch)
         rows += [("flash%s_bytes" % suffix, f, f, f), ("ram%s_bytes" % suffix, r, r, r)]
     return rows

@@ -3,8 +3,9 @@
 
 Runs the same benchmark firmware as `make bench` (bench_gc, bench_filter,
 bench_pipeline in build/mpusim), the TWI handler profile (read_sample), the
-smallest pipeline sketch's build (and the two sketches that split its
-size: the core alone, the modules without the pipeline class), avr-size of
+smallest pipeline sketch's build (and the sketches that split its size:
+the core alone, the modules without the pipeline class; and what
+begin(config) and the paper model add), avr-size of
 the compensation objects,
 formats the table with tools/bench_table.py's own code and checks that
 README.md holds that table line for line and the size figures in its
@@ -80,6 +81,11 @@ def main():
                                ("modules", "unit conversions):", "ModulesWithoutPipeline")):
         f, r = int(data["flash_%s_bytes" % key]["max_cycles"]), int(data["ram_%s_bytes" % key]["max_cycles"])
         want_text = "%s %s bytes; static RAM %s bytes" % (label, grouped(f), grouped(r))
+        check("readme_%s_size" % key, want_text in re.sub(r"\s+", " ", text),
+              "README should say '%s' for %s" % (want_text, sketch))
+    for key, label, sketch in (("config", "`ConfigPipeline`:", "ConfigPipeline"),
+                               ("paper", "`config.mode = GcMode::Paper`:", "PaperPipeline")):
+        want_text = "%s %s bytes" % (label, grouped(int(data["flash_%s_bytes" % key]["max_cycles"])))
         check("readme_%s_size" % key, want_text in re.sub(r"\s+", " ", text),
               "README should say '%s' for %s" % (want_text, sketch))
     comp = "modes): %s bytes; static RAM %s bytes" % (grouped(flash_c), grouped(ram_c))
