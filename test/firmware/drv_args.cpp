@@ -7,34 +7,13 @@
 // which ends at about 0.27 s (two successful begin() of 130 ms each).
 #include <avr/interrupt.h>
 
+#include "drv_check.h"
 #include "fw_support.h"
 #include "mpu6050gravity/mpu6050.h"
 
 static MPU6050Device imu;
 
-static void mst(const char *key, MpuStatus st)
-{
-    fw_puts(key);
-    fw_putc('=');
-    fw_puts_P(mpuStatusName(st));
-    fw_newline();
-}
-
-static void tst(const char *key, TwiStatus st)
-{
-    fw_puts(key);
-    fw_putc('=');
-    fw_put_u32((uint8_t)st);
-    fw_newline();
-}
-
-static void num(const char *key, int32_t v)
-{
-    fw_puts(key);
-    fw_putc('=');
-    fw_put_i32(v);
-    fw_newline();
-}
+static void tst(const char *key, TwiStatus st) { fw_line(key, (uint8_t)st); }
 
 int main()
 {
@@ -50,20 +29,20 @@ int main()
     // Before anything is started.
     tst("twi_before_begin", twiStartRead(0x68, 0x75, b, 1));
     tst("twi_blocking_before_begin", twiReadByte(0x68, 0x75, b[0]));
-    mst("setter_before_begin", imu.setAccelRange(MpuAccelRange::G4));
-    mst("read_before_begin", imu.readSample(s));
-    mst("poll_before_begin", imu.pollSample(s));
+    drv_line("setter_before_begin", imu.setAccelRange(MpuAccelRange::G4));
+    drv_line("read_before_begin", imu.readSample(s));
+    drv_line("poll_before_begin", imu.pollSample(s));
 
     // Bus clock and pull-ups (datasheet 22.5.2: TWBR = (F_CPU/SCL - 16) / 2).
     twiBegin(TwiClock::Standard100kHz, true);
-    num("twbr_100k", TWBR);
-    num("twps_100k", TWSR & 3);
-    num("pullups_on", (PORTC >> 4) & 3);
-    num("bound1_100k", twiTimeoutBound_us(1));
+    fw_line("twbr_100k", TWBR);
+    fw_line("twps_100k", TWSR & 3);
+    fw_line("pullups_on", (PORTC >> 4) & 3);
+    fw_line("bound1_100k", twiTimeoutBound_us(1));
     twiBegin(TwiClock::Fast400kHz, false);
-    num("twbr_400k", TWBR);
-    num("pullups_off", (PORTC >> 4) & 3);
-    num("bound1_400k", twiTimeoutBound_us(1));
+    fw_line("twbr_400k", TWBR);
+    fw_line("pullups_off", (PORTC >> 4) & 3);
+    fw_line("bound1_400k", twiTimeoutBound_us(1));
 
     // TWI argument checks.
     tst("twi_read_len0", twiStartRead(0x68, 0x75, b, 0));
@@ -73,27 +52,27 @@ int main()
     tst("twi_write_len0_ok", twiWrite(0x68, 0x75, nullptr, 0));
 
     // Driver argument checks.
-    mst("begin_addr_0x50", imu.begin(0x50, 0));
+    drv_line("begin_addr_0x50", imu.begin(0x50, 0));
     Mpu6050Config c;
     c.dlpf = 7;
-    mst("begin_dlpf7", imu.begin(c));
-    mst("begin_100k", [] {
+    drv_line("begin_dlpf7", imu.begin(c));
+    drv_line("begin_100k", [] {
         Mpu6050Config k;
         k.busClock = TwiClock::Standard100kHz;
         return imu.begin(k);
     }());
-    num("twbr_after_begin_100k", TWBR);
-    mst("read_100k", imu.readSample(s));
-    num("az_100k", s.az);
-    mst("begin", imu.begin());
-    num("eicra_after_begin", EICRA & 3);   // rising edge, not low level
-    num("eimsk_after_begin", EIMSK & 1);   // still masked
-    mst("dlpf7", imu.setDlpf(7));
-    num("dlpf_kept", imu.dlpf());
-    mst("clock6", imu.setClockSource(static_cast<MpuClock>(6)));
-    mst("fifo_slave_bits", imu.fifoBegin(0x01));
-    mst("fifo_read_null", imu.readFifo(nullptr, 4));
-    mst("poll_without_interrupt", imu.pollSample(s));
+    fw_line("twbr_after_begin_100k", TWBR);
+    drv_line("read_100k", imu.readSample(s));
+    fw_line("az_100k", s.az);
+    drv_line("begin", imu.begin());
+    fw_line("eicra_after_begin", EICRA & 3);   // rising edge, not low level
+    fw_line("eimsk_after_begin", EIMSK & 1);   // still masked
+    drv_line("dlpf7", imu.setDlpf(7));
+    fw_line("dlpf_kept", imu.dlpf());
+    drv_line("clock6", imu.setClockSource(static_cast<MpuClock>(6)));
+    drv_line("fifo_slave_bits", imu.fifoBegin(0x01));
+    drv_line("fifo_read_null", imu.readFifo(nullptr, 4));
+    drv_line("poll_without_interrupt", imu.pollSample(s));
 
     // Settings stored only after a successful write: the part is absent
     // from 0.8 s to 1.2 s. Wait 0.6 s (Timer1, 16 us ticks), mark the time.
@@ -104,16 +83,16 @@ int main()
     }
     fw_mark(1);
     const uint32_t period = imu.samplePeriod_us();
-    mst("absent_accel", imu.setAccelRange(MpuAccelRange::G16));
-    mst("absent_gyro", imu.setGyroRange(MpuGyroRange::Dps2000));
-    mst("absent_dlpf", imu.setDlpf(0));
-    mst("absent_div", imu.setSampleRateDivider(0));
-    num("kept_accel", (uint8_t)imu.accelRange());
-    num("kept_gyro", (uint8_t)imu.gyroRange());
-    num("kept_dlpf", imu.dlpf());
-    num("kept_div", imu.sampleRateDivider());
-    num("kept_period", (int32_t)(imu.samplePeriod_us() == period ? period : 0));
-    num("kept_lsb", imu.accelLsbPerG());
+    drv_line("absent_accel", imu.setAccelRange(MpuAccelRange::G16));
+    drv_line("absent_gyro", imu.setGyroRange(MpuGyroRange::Dps2000));
+    drv_line("absent_dlpf", imu.setDlpf(0));
+    drv_line("absent_div", imu.setSampleRateDivider(0));
+    fw_line("kept_accel", (uint8_t)imu.accelRange());
+    fw_line("kept_gyro", (uint8_t)imu.gyroRange());
+    fw_line("kept_dlpf", imu.dlpf());
+    fw_line("kept_div", imu.sampleRateDivider());
+    fw_line("kept_period", (int32_t)(imu.samplePeriod_us() == period ? period : 0));
+    fw_line("kept_lsb", imu.accelLsbPerG());
     fw_puts("done=1");
     fw_newline();
     fw_stop();

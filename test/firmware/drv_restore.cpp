@@ -6,26 +6,11 @@
 #include <util/delay.h>
 #include <avr/interrupt.h>
 
+#include "drv_check.h"
 #include "fw_support.h"
 #include "mpu6050gravity/mpu6050.h"
 
 static MPU6050Device imu;
-
-static void mst(const char *key, MpuStatus st)
-{
-    fw_puts(key);
-    fw_putc('=');
-    fw_puts_P(mpuStatusName(st));
-    fw_newline();
-}
-
-static void num(const char *key, int32_t v)
-{
-    fw_puts(key);
-    fw_putc('=');
-    fw_put_i32(v);
-    fw_newline();
-}
 
 // The registers restore() writes, read back (-1 when the read fails).
 static void regs(const char *tag)
@@ -38,7 +23,7 @@ static void regs(const char *tag)
         const int32_t got = imu.readRegister(r[i], v) == MpuStatus::Ok ? (int32_t)v : -1;
         fw_puts(tag);
         fw_putc('_');
-        num(name[i], got);
+        fw_line(name[i], got);
     }
 }
 
@@ -50,36 +35,36 @@ int main()
 
     // Never begun: nothing to restore; the poll time-out has its default.
     MPU6050Device fresh;
-    mst("fresh_restore", fresh.restore(asleep));
-    num("fresh_asleep", asleep);
-    num("fresh_poll_timeout", fresh.pollTimeout());
+    drv_line("fresh_restore", fresh.restore(asleep));
+    fw_line("fresh_asleep", asleep);
+    fw_line("fresh_poll_timeout", fresh.pollTimeout());
     fresh.setPollTimeout(7);
-    num("set_poll_timeout", fresh.pollTimeout());
+    fw_line("set_poll_timeout", fresh.pollTimeout());
 
     Mpu6050Config c;
     c.dlpf = 2;
     c.sampleRateDivider = 4;
     c.gyroRange = MpuGyroRange::Dps500;
     c.accelRange = MpuAccelRange::G4;
-    mst("begin", imu.begin(c));   // about 0.13 s
-    num("clock_after_begin", (uint8_t)imu.clockSource());
+    drv_line("begin", imu.begin(c));   // about 0.13 s
+    fw_line("clock_after_begin", (uint8_t)imu.clockSource());
     regs("begun");
 
     _delay_ms(450);   // past the reset at 0.5 s
     regs("reset");
-    mst("restore_after_reset", imu.restore(asleep));
-    num("asleep_after_reset", asleep);
+    drv_line("restore_after_reset", imu.restore(asleep));
+    fw_line("asleep_after_reset", asleep);
     regs("restored");
 
     _delay_ms(450);   // off the bus from 1.0 s
-    mst("restore_absent", imu.restore(asleep));
-    num("clock_after_absent", (uint8_t)imu.clockSource());
-    num("dlpf_after_absent", imu.dlpf());
+    drv_line("restore_absent", imu.restore(asleep));
+    fw_line("clock_after_absent", (uint8_t)imu.clockSource());
+    fw_line("dlpf_after_absent", imu.dlpf());
 
     _delay_ms(300);   // back after 1.2 s
-    mst("restore_back", imu.restore(asleep));
-    num("asleep_back", asleep);
+    drv_line("restore_back", imu.restore(asleep));
+    fw_line("asleep_back", asleep);
     regs("back");
-    num("done", 1);
+    fw_line("done", 1);
     fw_stop();
 }

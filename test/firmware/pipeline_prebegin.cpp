@@ -7,37 +7,30 @@
 #include <util/delay.h>
 
 #include "MPU6050Gravity.h"
+#include "drv_check.h"
 #include "fw_support.h"
 #include "pipeline_io.h"
 
 static MPU6050Gravity imu;
 static MPU6050Gravity absent;
 
-static void num(const char *key, int32_t v)
-{
-    fw_puts(key);
-    fw_putc('=');
-    fw_put_i32(v);
-    fw_newline();
-}
-
 static void report(const char *tag, MPU6050Gravity &p)
 {
     fw_puts(tag);
-    num("_update", p.update());
+    fw_line("_update", p.update());
     const MotionResult r = p.result();
     fw_puts(tag);
-    num("_initialising", (r.flags & MG_INITIALISING) != 0);
+    fw_line("_initialising", (r.flags & MG_INITIALISING) != 0);
     fw_puts(tag);
-    num("_state", (uint8_t)p.state());
+    fw_line("_state", (uint8_t)p.state());
     fw_puts(tag);
-    num("_exact", p.mode() == GcMode::Exact);
+    fw_line("_exact", p.mode() == GcMode::Exact);
     fw_puts(tag);
-    num("_est_initialising", (p.estimator().flags() & EST_INITIALISING) != 0);
+    fw_line("_est_initialising", (p.estimator().flags() & EST_INITIALISING) != 0);
     fw_puts(tag);
-    num("_poll_timeout", p.device().pollTimeout());
+    fw_line("_poll_timeout", p.device().pollTimeout());
     fw_puts(tag);
-    num("_processed", (int32_t)p.processedSamples());
+    fw_line("_processed", (int32_t)p.processedSamples());
 }
 
 int main()
@@ -49,14 +42,10 @@ int main()
 
     PipelineConfig at69;
     at69.sensor.address = MPU6050_ADDRESS_AD0_HIGH;
-    fw_puts("absent_begin=");
-    fw_puts_P(mpuStatusName(absent.begin(at69)));
-    fw_newline();
+    drv_line("absent_begin", absent.begin(at69));
     report("absent", absent);
 
-    fw_puts("begin=");
-    fw_puts_P(mpuStatusName(imu.begin()));
-    fw_newline();
+    drv_line("begin", imu.begin());
     // The first result after begin() says the attitude is new; results
     // after the estimator's first sample do not.
     uint16_t first = 0, later = 0, results = 0;
@@ -67,11 +56,11 @@ int main()
         else later |= f;
         ++results;
     }
-    num("results", results);
-    num("first_initialising", (first & MG_INITIALISING) != 0);
-    num("later_initialising", (later & MG_INITIALISING) != 0);
-    num("later_bad", (later & MG_BAD) != 0);
-    num("running_state", (uint8_t)imu.state());
-    num("done", 1);
+    fw_line("results", results);
+    fw_line("first_initialising", (first & MG_INITIALISING) != 0);
+    fw_line("later_initialising", (later & MG_INITIALISING) != 0);
+    fw_line("later_bad", (later & MG_BAD) != 0);
+    fw_line("running_state", (uint8_t)imu.state());
+    fw_line("done", 1);
     fw_stop();
 }

@@ -9,5 +9,7 @@
 void drv_fail(const char *what, MpuStatus st) __attribute__((noreturn));
 // drv_fail() unless st is Ok.
 void drv_ok(MpuStatus st, const char *what);
+// "key=<status name>" and a newline.
+void drv_line(const char *key, MpuStatus st);
 
 #endif

@@ -136,6 +136,14 @@ void fw_kv(const char *key, int32_t value)
 
 void fw_newline(void) { fw_putc('\n'); }
 
+void fw_line(const char *key, int32_t value)
+{
+    fw_puts(key);
+    fw_putc('=');
+    fw_put_i32(value);
+    fw_newline();
+}
+
 void fw_stop(void)
 {
     while (g_buffered && g_head != g_tail) {

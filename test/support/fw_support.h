@@ -29,6 +29,9 @@ void fw_put_hex8(uint8_t v);                // two lower-case hex digits
 // " key=value": the format test/lib/testlib.py's kv_lines() reads.
 void fw_kv(const char *key, int32_t value);
 void fw_newline(void);
+// "key=value" and a newline: a line of its own (a key may have a prefix
+// printed just before it).
+void fw_line(const char *key, int32_t value);
 
 // Wait for the last byte to leave, then cli; sleep: build/mpusim ends the
 // run with status 0 (simavr stops a core that sleeps with interrupts off).
