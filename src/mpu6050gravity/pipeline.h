@@ -215,18 +215,16 @@ public:
     // begin(), update() returns false and result() is flagged
     // MG_INITIALISING.
     constexpr MPU6050Gravity()
-        : paperMode_(false), muFromYaw_(false), fifo_(nullptr),
-          paperStep_(nullptr), fifoStatus_(MpuStatus::Ok),
-          fifoFramesPerRead_(0), clock_us_(nullptr), device_(), estimator_(), integrator_(), comp_(),
-          feedLinear_(), haveFeed_(false), lsbPerG_(0), accelShift_(0), period_us_(0),
-          processed_(0), t_ms_(0), t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), gap_us_(0),
-          polledLost_us_(0), twoPeriods_us_(0), pendingFlags_(0), lastDropped_(0),
-          result_(), faults_(), state_(PipelineState::Idle), haveClock_(false), noiseSeen_(false),
-          noiseCount_(0), errorRun_(0), repeatRun_(0), skipRun_(0), healthCount_(0), lostCalls_(0),
-          skipCalls_(0), restartPending_(false), pendingSeen_(false), yawOffset_(0), droppedBase_(0),
-          lastSample_us_(0), lastSlot_us_(0), lastProbe_us_(0), warmStart_us_(0), prev_(),
-          fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0), fifoIo_(FifoIoNone), fifoReading_(0),
-          fifoPulses_(0)
+        : state_(PipelineState::Idle), paperMode_(false), haveClock_(false), haveFeed_(false),
+          noiseSeen_(false), restartPending_(false), pendingSeen_(false), skipCalls_(0), errorRun_(0),
+          repeatRun_(0), skipRun_(0), healthCount_(0), noiseCount_(0), accelShift_(0), pendingFlags_(0),
+          lastDropped_(0), prev_(), lastSample_us_(0), lastSlot_us_(0), gap_us_(0), twoPeriods_us_(0),
+          processed_(0), fifo_(nullptr), paperStep_(nullptr), clock_us_(nullptr), lsbPerG_(0), yawOffset_(0),
+          t_ms_(0), t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), muFromYaw_(false),
+          fifoStatus_(MpuStatus::Ok), fifoFramesPerRead_(0), lostCalls_(0), period_us_(0), polledLost_us_(0),
+          droppedBase_(0), lastProbe_us_(0), warmStart_us_(0), device_(), estimator_(), integrator_(), comp_(),
+          feedLinear_(), result_(), faults_(), fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0),
+          fifoIo_(FifoIoNone), fifoReading_(0), fifoPulses_(0)
     {
     }
 
@@ -344,57 +342,61 @@ private:
     bool fifoTakeFrame(uint32_t now) __attribute__((noinline));
     void fifoOverflow(uint32_t now);
 
-    // What begin() keeps of the configuration (the rest is used up there):
-    // the sensor settings for re-initialisation, and what update() reads.
+    // What update(), takeSample(), process() and advanceTime() read or
+    // write on every sample, first: within the 63-byte displacement of a
+    // pointer to the object (LDD/STD), where the members beyond need an
+    // address computed for each access (cycles and flash on every one).
+    PipelineState state_;
     bool paperMode_;          // begin(config) asked for GcMode::Paper
-    bool muFromYaw_;
+    bool haveClock_;
+    bool haveFeed_;
+    bool noiseSeen_;          // the sensor has shown noise: the repeat rule is on
+    bool restartPending_;     // restart the attitude with the next good sample
+    bool pendingSeen_;        // a burst was found in flight by the previous probe
+    uint8_t skipCalls_;       // fast-path update() calls since the last sample taken
+    uint8_t errorRun_;        // failed reads in a row
+    uint8_t repeatRun_;       // exact repeats in a row
+    uint8_t skipRun_;         // skipped samples in a row
+    uint8_t healthCount_;     // samples since the last health check
+    uint8_t noiseCount_;
+    uint8_t accelShift_;      // log2(lsbPerG_): 14 - AFS_SEL
+    uint16_t pendingFlags_;
+    uint16_t lastDropped_;
+    Mpu6050Raw prev_;         // the previous sample, raw
+    uint32_t lastSample_us_;  // when the last sample was taken
+    uint32_t lastSlot_us_;    // when the last result (sample or held) was made
+    uint32_t gap_us_;         // kGapPeriods, kPolledLostPeriods and 2 periods in us
+    uint32_t twoPeriods_us_;
+    uint32_t processed_;
     FifoHook fifo_;           // nullptr: AutoRead mode
     PaperStep paperStep_;     // Paper mode only
+    uint32_t (*clock_us_)();
+    uint16_t lsbPerG_;
+    bangle_t yawOffset_;      // yaw carried over attitude restarts
+    uint32_t t_ms_;
+    uint16_t t_frac_us_;
+    uint16_t periodWhole_ms_; // period_us_ split for advanceTime()
+    uint16_t periodRem_us_;
+
+    // The rest of what begin() keeps of the configuration, and the fault
+    // handling's slower state.
+    bool muFromYaw_;
     MpuStatus fifoStatus_;    // what the last FifoStart returned
     uint8_t fifoFramesPerRead_;
-    uint32_t (*clock_us_)();
+    uint8_t lostCalls_;       // update() calls since the last re-init try (no clock)
+    uint32_t period_us_;
+    uint32_t polledLost_us_;
+    uint16_t droppedBase_;    // dropped samples of earlier interrupt sessions
+    uint32_t lastProbe_us_;   // last probe, poll or re-init try
+    uint32_t warmStart_us_;
+
     MPU6050Device device_;
     AngleEstimator estimator_;
     MotionIntegrator integrator_;
     GcResult comp_;
     int32_t feedLinear_[3];   // Paper mode: gravity-free acceleration (sensor axes) fed to the next estimate
-    bool haveFeed_;
-    uint16_t lsbPerG_;
-    uint8_t accelShift_;      // log2(lsbPerG_): 14 - AFS_SEL
-    uint32_t period_us_;
-    uint32_t processed_;
-    uint32_t t_ms_;
-    uint16_t t_frac_us_;
-    uint16_t periodWhole_ms_; // period_us_ split for advanceTime()
-    uint16_t periodRem_us_;
-    uint32_t gap_us_;         // kGapPeriods, kPolledLostPeriods and 2 periods in us
-    uint32_t polledLost_us_;
-    uint32_t twoPeriods_us_;
-    uint16_t pendingFlags_;
-    uint16_t lastDropped_;
     MotionResult result_;
-
-    // Fault handling.
     PipelineFaults faults_;
-    PipelineState state_;
-    bool haveClock_;
-    bool noiseSeen_;          // the sensor has shown noise: the repeat rule is on
-    uint8_t noiseCount_;
-    uint8_t errorRun_;        // failed reads in a row
-    uint8_t repeatRun_;       // exact repeats in a row
-    uint8_t skipRun_;         // skipped samples in a row
-    uint8_t healthCount_;     // samples since the last health check
-    uint8_t lostCalls_;       // update() calls since the last re-init try (no clock)
-    uint8_t skipCalls_;       // fast-path update() calls since the last sample taken
-    bool restartPending_;     // restart the attitude with the next good sample
-    bool pendingSeen_;        // a burst was found in flight by the previous probe
-    bangle_t yawOffset_;      // yaw carried over attitude restarts
-    uint16_t droppedBase_;    // dropped samples of earlier interrupt sessions
-    uint32_t lastSample_us_;  // when the last sample was taken
-    uint32_t lastSlot_us_;    // when the last result (sample or held) was made
-    uint32_t lastProbe_us_;   // last probe, poll or re-init try
-    uint32_t warmStart_us_;
-    Mpu6050Raw prev_;         // the previous sample, raw
 
     // FIFO mode.
     uint32_t fifoDropped_;    // samples lost to FIFO overflows

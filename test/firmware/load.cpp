@@ -129,10 +129,14 @@ int main(void)
     const MpuStatus ss = imu.device().setSleep(true);
     fw_mark(5);
     // 2 ms: the last burst or FIFO frames, and less than the 3 periods after
-    // which the fault rules would start probing the sleeping part.
+    // which the fault rules would start probing the sleeping part. Without
+    // sleeping: a read that ends between update() and sleep_mode() would
+    // leave the loop asleep until the next 1 ms tick (measured: a FIFO
+    // frame read started after the window), and 2 ms leave no room for
+    // that.
     const uint32_t stopAt = fw_millis() + 2;
     while ((int32_t)(fw_millis() - stopAt) < 0) {
-        if (!step(n)) sleep_mode();
+        step(n);
     }
     fw_mark(6);
     if (ss != MpuStatus::Ok) {
