@@ -236,7 +236,7 @@ public:
     // BadArgument when an estimator setting is out of range.
     //
     // begin() takes the defaults and links only what they use: not the
-    // FIFO mode's code (about 1.9 KB of flash) nor the paper model's
+    // FIFO mode's code (about 1.7 KB of flash) nor the paper model's
     // (GcMode::Paper, about 2.3 KB), which begin(config) brings in for
     // config.useFifo and config.mode (make bench: the flash_config_bytes
     // and flash_paper_bytes sketches against flash_bytes).
