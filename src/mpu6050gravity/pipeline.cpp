@@ -3,6 +3,7 @@
 
 #include <avr/interrupt.h>
 #include <avr/pgmspace.h>
+#include <avr/sleep.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -446,6 +447,39 @@ bool MPU6050Gravity::update()
         probe(now);
     }
     return heldResult(now, state_ == PipelineState::Lost ? MG_SENSOR_ERROR : 0);
+}
+
+// Work for update() now (interrupts off: nothing changes during the test):
+// AutoRead, a sample queued or a failed read to report; FIFO mode, frames in
+// the buffer, a read that has ended, or a pulse not yet taken.
+inline bool MPU6050Gravity::workPending() const
+{
+    if (!fifo_) return device_.queuedSamples() != 0 || device_.asyncErrorPending();
+    if (fifoPos_ < fifoFill_) return true;
+    if (fifoIo_ != FifoIoNone) return !device_.readPending();
+    return device_.dataReadyCount() != fifoTaken_;
+}
+
+void MPU6050Gravity::sleepIdle()
+{
+    if (state_ != PipelineState::Running) return;
+    set_sleep_mode(SLEEP_MODE_IDLE);
+    cli();
+    if (!workPending()) {
+        for (uint8_t wakes = 0;;) {
+            sleep_enable();
+            sei();   // the instruction after SEI runs before any pending interrupt (AVR instruction set: SEI)
+            sleep_cpu();
+            sleep_disable();
+            cli();
+            // Woken. A read still on the bus: most likely one of its own TWI
+            // interrupts, and nothing else can be ready before it ends (the
+            // read itself is what brings the work); sleep on, a bounded
+            // number of times. One volatile byte per wake.
+            if (!device_.readPending() || ++wakes >= kBurstSkipCalls) break;
+        }
+    }
+    sei();
 }
 
 // A result without a new sample, once per sample period after the last one

@@ -256,6 +256,24 @@ public:
     // loop is too slow for are counted as dropped.
     bool update();
 
+    // Sleep (idle mode: the timers, the TWI, the UART and the INT pin keep
+    // running) until there is work for update(); call it when update()
+    // returned false and the sketch has nothing else to do:
+    //     void loop() { if (imu.update()) { ... } else imu.sleepIdle(); }
+    // It checks for work and sleeps with interrupts off (the AVR takes no
+    // interrupt between SEI and the SLEEP after it), so a read that ends or
+    // a sample that arrives after update() returned cannot be slept
+    // through; set_sleep_mode() and sleep_mode() after update() can miss it
+    // and sleep to the next interrupt. While a read is on the bus and
+    // nothing is ready, it sleeps through the read's own TWI interrupts (a
+    // 14-byte read has 19) instead of returning to the sketch for each:
+    // timer interrupts meanwhile do not return either (a read takes about
+    // 0.4 ms at 400 kHz), and after 24 wakes it returns anyway, so that
+    // update() finds a read that never ends. Returns at once before
+    // a successful begin() and while the data-ready pulse is missing (polled
+    // samples need update() often). Call it with interrupts on.
+    void sleepIdle();
+
     // Run one sample through the arithmetic (calibration, estimator,
     // compensation, integrator) without the bus: for samples taken by other
     // means after begin() (e.g. read from the FIFO by your own code), and
@@ -308,6 +326,7 @@ private:
     // One sample through the chain; the caller has screened it for full
     // scale (takeSample() sets such samples aside, processSample() flags them).
     void process(const Mpu6050Raw &s);
+    bool workPending() const;
     bool takeSample(const Mpu6050Raw &s, uint32_t now, bool polled);
     bool heldResult(uint32_t now, uint16_t flags);
     void advanceTime();

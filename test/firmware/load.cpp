@@ -97,15 +97,7 @@ int main(void)
     const uint32_t start = fw_millis();
     uint32_t nextBlock = start + LOAD_BLOCK_EVERY_MS;
     uint8_t n = 0;
-    set_sleep_mode(SLEEP_MODE_IDLE);
     for (;;) {
-        // A burst is shifting and nothing is queued: nothing for update()
-        // to do until the next interrupt (its 19 TWI interrupts would
-        // otherwise each wake the loop into a full update() call).
-        if (imu.device().readPending() && imu.device().queuedSamples() == 0) {
-            sleep_mode();
-            continue;
-        }
         const uint32_t now = fw_millis();
         if (now - start >= LOAD_RUN_MS) break;
 #if LOAD_BLOCK_MS
@@ -117,26 +109,28 @@ int main(void)
 #else
         (void)nextBlock;
 #endif
-        if (!step(n)) sleep_mode();
+        // Nothing to do: sleep until update() has work (sleepIdle() also
+        // sleeps through a read's own TWI interrupts).
+        if (!step(n)) imu.sleepIdle();
     }
     // End: right after a sample (most of a period before the next pulse),
     // put the sensor to sleep (PWR_MGMT_1.SLEEP, RM 4.28: no more samples),
     // then take what is still queued.
     const uint32_t last = imu.processedSamples();
     while (imu.processedSamples() == last) {
-        if (!step(n)) sleep_mode();
+        if (!step(n)) imu.sleepIdle();
     }
     const MpuStatus ss = imu.device().setSleep(true);
     fw_mark(5);
     // 2 ms: the last burst or FIFO frames, and less than the 3 periods after
-    // which the fault rules would start probing the sleeping part. Without
-    // sleeping: a read that ends between update() and sleep_mode() would
-    // leave the loop asleep until the next 1 ms tick (measured: a FIFO
-    // frame read started after the window), and 2 ms leave no room for
-    // that.
+    // which the fault rules would start probing the sleeping part.
+    // sleepIdle(), not sleep_mode(): a read that ends between update() and
+    // sleep_mode() leaves the loop asleep until the next 1 ms tick, which
+    // 2 ms leave no room for (measured with sleep_mode(): a FIFO frame read
+    // started after the window).
     const uint32_t stopAt = fw_millis() + 2;
     while ((int32_t)(fw_millis() - stopAt) < 0) {
-        step(n);
+        if (!step(n)) imu.sleepIdle();
     }
     fw_mark(6);
     if (ss != MpuStatus::Ok) {

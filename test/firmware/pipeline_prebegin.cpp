@@ -16,6 +16,11 @@ static MPU6050Gravity absent;
 
 static void report(const char *tag, MPU6050Gravity &p)
 {
+    // Not begun: sleepIdle() returns at once (GPIOR0 brackets it: the test
+    // reads the cycles between the two marks).
+    fw_mark(0x10);
+    p.sleepIdle();
+    fw_mark(0x11);
     fw_puts(tag);
     fw_line("_update", p.update());
     const MotionResult r = p.result();
