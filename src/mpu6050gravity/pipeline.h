@@ -269,7 +269,9 @@ public:
     // 14-byte read has 19) instead of returning to the sketch for each:
     // timer interrupts meanwhile do not return either (a read takes about
     // 0.4 ms at 400 kHz), and after 24 wakes it returns anyway, so that
-    // update() finds a read that never ends. Returns at once before
+    // update() finds a read that never ends: that needs an interrupt that
+    // keeps coming, such as the Arduino core's millis() timer (a bare-metal
+    // sketch without a timer must not rely on it). Returns at once before
     // a successful begin() and while the data-ready pulse is missing (polled
     // samples need update() often). Call it with interrupts on.
     void sleepIdle();
