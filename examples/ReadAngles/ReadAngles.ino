@@ -78,7 +78,10 @@ void setup()
 
 void loop()
 {
-    imu.update();   // call as often as possible: a sample every 1 or 2 ms
+    // Call update() as often as possible: a sample every 1 or 2 ms. With
+    // nothing to do, sleep (idle mode) until there is: the next sample,
+    // or millis()'s timer, which wakes the loop every millisecond.
+    if (!imu.update()) imu.sleepIdle();
 
     if (millis() - lastPrint_ms >= 100) {
         lastPrint_ms += 100;
