@@ -58,12 +58,14 @@ struct TwiState {
     TwiCallback done;
     void *context;
     uint16_t checks;
-    uint8_t lastHw;
-    TwiClock clock;
+    uint8_t lastHwX;       // twiLastHardwareStatus() XOR kStNoInfo (0: no error yet)
+    TwiClock clock;        // Standard100kHz until twiBegin(): the longer time-out bound
 };
 
+// Every byte zero, so the state needs no initial data in flash (it is placed
+// with the zeroed variables): hence lastHwX.
 TwiState s = {PhIdle, TwiStatus::Ok, 0, 0, false, false, 0, 0, nullptr,
-              nullptr, nullptr, 0, kStNoInfo, TwiClock::Fast400kHz};
+              nullptr, nullptr, 0, 0, TwiClock::Standard100kHz};
 
 // TWBR for a given SCL frequency with TWPS = 0 (datasheet 22.5.2):
 // SCL = F_CPU / (16 + 2 TWBR)  =>  TWBR = (F_CPU / SCL - 16) / 2.
@@ -102,7 +104,7 @@ void finish(TwiStatus result)
 
 void fail(TwiStatus result, uint8_t hw)
 {
-    s.lastHw = hw;
+    s.lastHwX = static_cast<uint8_t>(hw ^ kStNoInfo);
     finish(result);
 }
 
@@ -615,7 +617,7 @@ TwiStatus twiAbort()
     return r;
 }
 
-uint8_t twiLastHardwareStatus() { return s.lastHw; }
+uint8_t twiLastHardwareStatus() { return static_cast<uint8_t>(s.lastHwX ^ kStNoInfo); }
 
 uint16_t twiTimeoutBound_us(uint8_t length)
 {

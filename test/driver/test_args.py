@@ -72,9 +72,15 @@ expect = {
     "kept_div": "9",
     "kept_period": "10000",
     "kept_lsb": "16384",
+    # twiLastHardwareStatus(): 0xF8 before any error (twi_master.h).
+    "twi_hw_before": str(0xF8),
 }
 for k, v in expect.items():
     check("args_%s" % k, d.get(k) == v, "%s=%s, expected %s" % (k, d.get(k), v))
+# The absent part NACKs its address: TWSR 0x20 after SLA+W (Table 22-2);
+# simavr 1.6 reports 0x30 there instead (its issue 137, twi_master.cpp).
+check("args_twi_hw_absent", d.get("twi_hw_absent") in (str(0x20), str(0x30)),
+      "twi_hw_absent=%s, expected 32 (0x20) or 48 (0x30 from simavr)" % d.get("twi_hw_absent"))
 marks = [int(r["cycle"]) / 16e6 for r in read_csv(mk) if r["value"] == "1"] if os.path.exists(mk) else []
 check("args_setters_inside_fault_window", len(marks) == 1 and 0.8 < marks[0] < 1.15,
       "setters called at %r s, fault window 0.8..1.2 s" % marks)

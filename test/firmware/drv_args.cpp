@@ -27,6 +27,7 @@ int main()
     fw_newline();
 
     // Before anything is started.
+    fw_line("twi_hw_before", twiLastHardwareStatus());
     tst("twi_before_begin", twiStartRead(0x68, 0x75, b, 1));
     tst("twi_blocking_before_begin", twiReadByte(0x68, 0x75, b[0]));
     drv_line("setter_before_begin", imu.setAccelRange(MpuAccelRange::G4));
@@ -87,6 +88,7 @@ int main()
     drv_line("absent_gyro", imu.setGyroRange(MpuGyroRange::Dps2000));
     drv_line("absent_dlpf", imu.setDlpf(0));
     drv_line("absent_div", imu.setSampleRateDivider(0));
+    fw_line("twi_hw_absent", twiLastHardwareStatus());
     fw_line("kept_accel", (uint8_t)imu.accelRange());
     fw_line("kept_gyro", (uint8_t)imu.gyroRange());
     fw_line("kept_dlpf", imu.dlpf());
