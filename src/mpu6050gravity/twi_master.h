@@ -127,8 +127,9 @@ TwiStatus twiReadByte(uint8_t address, uint8_t reg, uint8_t &value);
 // Time-out bound of the blocking wrappers for a transaction of `length` data
 // bytes, in microseconds: TWI_TIMEOUT_BASE_US + (length + 4) bytes of 9 SCL
 // periods each at the configured clock (100 kHz before twiBegin()),
-// doubled (2 * 90 us per byte at 100 kHz, 2 * 22.5 us at 400 kHz). A 14-byte read at 400 kHz: 500 + 18 * 45
-// = 1310 us; a 1-byte write at 100 kHz: 500 + 5 * 180 = 1400 us.
+// doubled (2 * 90 us per byte at 100 kHz, 2 * 22.5 us at 400 kHz). A
+// 14-byte read at 400 kHz: 500 + 18 * 45 = 1310 us; a 1-byte write at
+// 100 kHz: 500 + 5 * 180 = 1400 us.
 uint16_t twiTimeoutBound_us(uint8_t length);
 
 #define TWI_TIMEOUT_BASE_US 500u
