@@ -444,8 +444,18 @@ MpuStatus MPU6050Device::readSampleIfReady(Mpu6050Raw &out)
     if (st != MpuStatus::Ok) return st;
     if (b[0] & MPU6050_INT_FIFO_OFLOW) fifoOverflowSeen_ = true;
     if (!(b[0] & MPU6050_INT_DATA_RDY)) return MpuStatus::NoData;
-    decode(b + 1, out);
-    last_ = out;
+    Mpu6050Raw got;
+    decode(b + 1, got);
+    if (sameRaw(got, last_)) {
+        // The flag of a sample whose data were held back by this read
+        // (RM 4.17: the user-facing registers copy the internal ones only
+        // while the bus is idle): they are in the registers now.
+        const MpuStatus again = fromTwi(twiRead(address_, MPU6050_REG_ACCEL_XOUT_H, b + 1, 14));
+        if (again != MpuStatus::Ok) return again;
+        decode(b + 1, got);
+    }
+    out = got;
+    last_ = got;
     return MpuStatus::Ok;
 }
 

@@ -137,6 +137,15 @@ inline void copyRaw(Mpu6050Raw &d, const Mpu6050Raw &s)
     d.gz = s.gz;
 }
 
+// All seven words equal. A real part never repeats them from one sample to
+// the next (noise), so an equal pair is one sample read twice, or a frozen
+// part.
+inline bool sameRaw(const Mpu6050Raw &a, const Mpu6050Raw &b)
+{
+    return a.ax == b.ax && a.ay == b.ay && a.az == b.az && a.temp == b.temp && a.gx == b.gx &&
+           a.gy == b.gy && a.gz == b.gz;
+}
+
 // At-rest calibration, in counts at the ranges it was taken at. Save and
 // restore it as a whole (e.g. to EEPROM). samples == 0 means "none".
 struct Mpu6050Calibration {
@@ -278,7 +287,13 @@ public:
     // 15-byte burst from INT_STATUS (0x3A): Ok with a sample when
     // DATA_RDY_INT was set, NoData (out untouched) when it was not. Reading
     // INT_STATUS clears it; a FIFO overflow flag seen here is kept for
-    // readFifoOverflow(), not lost.
+    // readFifoOverflow(), not lost. A sample that comes while the burst's
+    // address bytes are on the bus sets DATA_RDY_INT before it is read, but
+    // its data reach the registers only after the STOP (they are updated
+    // while the bus is idle): the burst then returns the flag with the
+    // previous sample. So a result equal in all seven words to the last
+    // sample read (sameRaw) is read again, 14 bytes after the STOP, and
+    // that second read is what out gets (on a frozen part, the same again).
     MpuStatus readSampleIfReady(Mpu6050Raw &out);
     // Subtract the calibration from a raw sample, saturating at the int16
     // limits. Ok (also when there is no calibration: samples == 0), or

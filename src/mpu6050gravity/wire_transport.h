@@ -217,7 +217,10 @@ public:
     // 15-byte burst from INT_STATUS (0x3A, RM 4.17): Ok with a sample when
     // DATA_RDY_INT was set, NoData (out untouched) when it was not, so a
     // loop can poll for new samples without the INT pin. Reading INT_STATUS
-    // clears it.
+    // clears it. A result equal in all seven words to the last sample read
+    // is read again after the STOP, as MPU6050Device::readSampleIfReady()
+    // does (mpu6050.h): the flag of a sample that came during the address
+    // bytes, with the data it replaces.
     MpuStatus readSampleIfReady(Mpu6050Raw &out)
     {
         if (!ready_) return MpuStatus::NotReady;
@@ -225,8 +228,15 @@ public:
         const MpuStatus st = read(MPU6050_REG_INT_STATUS, b, 15);
         if (st != MpuStatus::Ok) return st;
         if (!(b[0] & MPU6050_INT_DATA_RDY)) return MpuStatus::NoData;
-        decode(b + 1, out);
-        last_ = out;
+        Mpu6050Raw got;
+        decode(b + 1, got);
+        if (sameRaw(got, last_)) {
+            const MpuStatus again = read(MPU6050_REG_ACCEL_XOUT_H, b + 1, 14);
+            if (again != MpuStatus::Ok) return again;
+            decode(b + 1, got);
+        }
+        out = got;
+        last_ = got;
         return MpuStatus::Ok;
     }
 

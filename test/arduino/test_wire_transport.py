@@ -15,7 +15,11 @@ brings the part up at +-4 g, +-500 deg/s, DLPF 0, divider 7 on wire_tilt.csv
   - counts from the scenario: specific force R^T g, body rates by the
     Euler-rate kinematics of sim/README.md, temperature (T - 36.53) x 340;
     units from the datasheet scale factors;
-  - readSampleIfReady() for 50 ms at 1 kHz: 50 samples (+-1), each once.
+  - readSampleIfReady() for 50 ms at 1 kHz: 50 samples (+-1), each once:
+    a second run on the same motion with the datasheet's noise
+    (wire_tilt_noisy.csv) must see no sample twice (all seven words equal),
+    although polling back to back puts a sample inside about one poll in
+    four's address bytes, where its flag comes before its data.
 """
 import math
 import os
@@ -86,4 +90,10 @@ poll = [d for d in kv_lines(out) if "got" in d]
 check("wire_poll_rate", poll and abs(int(poll[0]["got"]) - 50) <= 1 and int(poll[0]["nodata"]) > 0,
       "poll %r: want about 50 samples in 50 ms at 1 kHz, and NoData between them" % poll)
 check("wire_poll_no_error", "poll_error" not in out, "errors while polling: %r" % out[-200:])
+
+rc, out, err = mpusim(elf, "--scenario", os.path.join(HERE, "wire_tilt_noisy.csv"), "--seconds", "1")
+poll = [d for d in kv_lines(out) if "got" in d]
+check("wire_poll_noisy_ran", rc == 0 and "done" in out and poll, "rc=%d out=%r err=%r" % (rc, out[-300:], err[-300:]))
+check("wire_poll_no_sample_twice", poll and abs(int(poll[0]["got"]) - 50) <= 1 and poll[0].get("repeats") == "0",
+      "poll %r: want about 50 samples in 50 ms, none equal to the one before" % poll)
 finish()

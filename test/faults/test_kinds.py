@@ -189,6 +189,36 @@ if common("no_int", run, F1):
     check("no_int: polled samples keep the estimate accurate", worst <= ACCURACY_DEG,
           "worst angle error %.2f deg in the window" % worst)
 
+# ---- no INT wire at all ---------------------------------------------------------
+# A board with only SDA and SCL wired: the pulse never comes, so every sample
+# is polled (INT_STATUS, then the data, in one burst). A sample that comes
+# during a poll's address bytes sets DATA_RDY_INT before it is read while
+# its data wait for the STOP: the driver reads the data again instead of
+# passing the previous sample on (which the pipeline would skip as a repeat
+# and flag MG_STALE: about one row in seven before). So: rows flagged
+# MG_NO_INT and nothing of MG_BAD once settled, no repeat, every sample
+# polled, the estimate as accurate as with the pulse.
+sc = fl.write_scenario("fk_no_wire.csv", ["noise datasheet", "seed 11",
+                                          "fault 0 %g no_int" % (END + 1)], KEYS)
+run = fl.FaultRun("fk_no_wire", sc, END)
+if check("no INT wire: ran", run.ok(), run.why()):
+    c = last(run)
+    rows = run.between(2.0, END)
+    bad = [r for r in rows if (r["flags"] & fl.MG_BAD) or not (r["flags"] & fl.MG_NO_INT)]
+    check("no INT wire: rows flagged MG_NO_INT only, once settled", len(rows) >= 100 and not bad,
+          "%d rows, %d others, first %s" % (len(rows), len(bad), fl.describe(bad[0]) if bad else "-"))
+    check("no INT wire: no sample read twice or lost, all polled",
+          c["repeats"] == 0 and c["dropped"] == 0 and c["noint"] == 1 and c["polled"] >= c["samples"] - 10,
+          "repeats %d dropped %d noint %d polled %d of %d" % (c["repeats"], c["dropped"], c["noint"],
+                                                             c["polled"], c["samples"]))
+    span = (rows[-1]["t_ms"] - rows[0]["t_ms"]) / 1000.0 if rows else 0.0
+    took = rows[-1]["samples"] - rows[0]["samples"] if rows else 0
+    check("no INT wire: a sample every period", rows and abs(took - span / T) <= 2,
+          "%d samples in %.3f s (%.0f periods)" % (took, span, span / T))
+    worst = max([fl.row_error(r)[0] for r in rows] or [99.0])
+    check("no INT wire: the estimate as accurate as with the pulse", worst <= ACCURACY_DEG,
+          "worst angle error %.2f deg" % worst)
+
 # ---- controls -------------------------------------------------------------------
 sc = fl.write_scenario("fk_none.csv", ["noise datasheet", "seed 5"], KEYS)
 run = fl.FaultRun("fk_none", sc, END)

@@ -105,13 +105,19 @@ void setup()
     Serial.print(F(" temp_cdegC="));
     Serial.println(mpu.temperature_cdegC());
 
-    // Poll for 50 ms: about 50 samples at 1 kHz, each reported once.
-    uint16_t got = 0, none = 0;
+    // Poll for 50 ms: about 50 samples at 1 kHz, each reported once (a
+    // repeat of all seven words is one sample read twice, on a noisy
+    // scenario).
+    uint16_t got = 0, none = 0, repeats = 0;
+    Mpu6050Raw prev = s;
     const uint32_t t0 = millis();
     while (millis() - t0 < 50) {
         const MpuStatus st = mpu.readSampleIfReady(s);
-        if (st == MpuStatus::Ok) ++got;
-        else if (st == MpuStatus::NoData) ++none;
+        if (st == MpuStatus::Ok) {
+            if (sameRaw(s, prev)) ++repeats;
+            prev = s;
+            ++got;
+        } else if (st == MpuStatus::NoData) ++none;
         else {
             step(F("poll_error"), st);
             Serial.println();
@@ -120,7 +126,9 @@ void setup()
     Serial.print(F("poll got="));
     Serial.print(got);
     Serial.print(F(" nodata="));
-    Serial.println(none);
+    Serial.print(none);
+    Serial.print(F(" repeats="));
+    Serial.println(repeats);
     Serial.println(F("done"));
 }
 
