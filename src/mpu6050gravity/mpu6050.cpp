@@ -445,17 +445,17 @@ MpuStatus MPU6050Device::readSampleIfReady(Mpu6050Raw &out)
     if (b[0] & MPU6050_INT_FIFO_OFLOW) fifoOverflowSeen_ = true;
     if (!(b[0] & MPU6050_INT_DATA_RDY)) return MpuStatus::NoData;
     Mpu6050Raw got;
-    decode(b + 1, got);
-    if (sameRaw(got, last_)) {
-        // The flag of a sample whose data were held back by this read
-        // (RM 4.17: the user-facing registers copy the internal ones only
-        // while the bus is idle): they are in the registers now.
-        const MpuStatus again = fromTwi(twiRead(address_, MPU6050_REG_ACCEL_XOUT_H, b + 1, 14));
-        if (again != MpuStatus::Ok) return again;
+    for (bool again = false;; again = true) {
         decode(b + 1, got);
+        if (again || !sameRaw(got, last_)) break;
+        // The flag of a sample whose data this read held back (RM 4.17: the
+        // user-facing registers copy the internal ones only while the bus
+        // is idle): they are in the registers now.
+        const MpuStatus st2 = fromTwi(twiRead(address_, MPU6050_REG_ACCEL_XOUT_H, b + 1, 14));
+        if (st2 != MpuStatus::Ok) return st2;
     }
-    out = got;
-    last_ = got;
+    copyRaw(out, got);
+    copyRaw(last_, got);
     return MpuStatus::Ok;
 }
 

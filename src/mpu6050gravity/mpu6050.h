@@ -21,6 +21,7 @@
 #define MPU6050GRAVITY_MPU6050_H
 
 #include <stdint.h>
+#include <string.h>
 #include <avr/interrupt.h>
 
 #include "mpu6050gravity/twi_master.h"
@@ -140,10 +141,11 @@ inline void copyRaw(Mpu6050Raw &d, const Mpu6050Raw &s)
 // All seven words equal. A real part never repeats them from one sample to
 // the next (noise), so an equal pair is one sample read twice, or a frozen
 // part.
+// (The seven words fill the 14 bytes: a byte compare is the same test.)
+static_assert(sizeof(Mpu6050Raw) == 14, "Mpu6050Raw: seven int16 words, no padding");
 inline bool sameRaw(const Mpu6050Raw &a, const Mpu6050Raw &b)
 {
-    return a.ax == b.ax && a.ay == b.ay && a.az == b.az && a.temp == b.temp && a.gx == b.gx &&
-           a.gy == b.gy && a.gz == b.gz;
+    return memcmp(&a, &b, sizeof a) == 0;
 }
 
 // At-rest calibration, in counts at the ranges it was taken at. Save and
