@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """Sum an `mpusim --profile` file by function.
 
-usage: tools/profile.py FIRMWARE.elf PROFILE.csv [--top N]
+usage: tools/profile.py FIRMWARE.elf PROFILE.csv [--top N] [--per COUNT]
 
 Reads the function symbols (text, with sizes) of the ELF with avr-nm and
 prints, for the N functions with the most awake cycles, the cycles and
-their share of the total. Addresses no function covers (vectors, the C
+their share of the total; with --per, also the cycles divided by COUNT
+(e.g. the samples the window took: cycles a sample). Addresses no function covers (vectors, the C
 start-up, code without a sized symbol) are listed as '?'. Exit status 2 on
 bad input, with the file and line that is wrong."""
 import bisect
@@ -75,20 +76,27 @@ def by_function(syms, rows):
 
 def main(argv):
     top = 25
+    per = None
     args = []
     i = 0
     while i < len(argv):
-        if argv[i] == "--top" and i + 1 < len(argv):
+        if argv[i] in ("--top", "--per") and i + 1 < len(argv):
             try:
-                top = int(argv[i + 1])
+                v = int(argv[i + 1])
             except ValueError:
-                fail("--top: '%s' is not a number" % argv[i + 1])
+                fail("%s: '%s' is not a number" % (argv[i], argv[i + 1]))
+            if argv[i] == "--per":
+                if v <= 0:
+                    fail("--per: the count must be at least 1, got %d" % v)
+                per = v
+            else:
+                top = v
             i += 2
             continue
         args.append(argv[i])
         i += 1
     if len(args) != 2:
-        fail("usage: profile.py FIRMWARE.elf PROFILE.csv [--top N]")
+        fail("usage: profile.py FIRMWARE.elf PROFILE.csv [--top N] [--per COUNT]")
     elf, path = args
     syms = functions(elf)
     try:
@@ -96,10 +104,16 @@ def main(argv):
     except ValueError as e:
         fail(str(e))
     by, total = by_function(syms, rows)
-    print("%12s %6s  %s" % ("cycles", "share", "function"))
-    for name, cyc in sorted(by.items(), key=lambda kv: -kv[1])[:top]:
-        print("%12d %5.1f%%  %s" % (cyc, 100.0 * cyc / total if total else 0.0, name))
-    print("%12d %5.1f%%  total awake" % (total, 100.0))
+    if per is None:
+        print("%12s %6s  %s" % ("cycles", "share", "function"))
+    else:
+        print("%12s %6s %10s  %s" % ("cycles", "share", "per %d" % per, "function"))
+    for name, cyc in sorted(by.items(), key=lambda kv: -kv[1])[:top] + [("total awake", total)]:
+        share = 100.0 * cyc / total if total else 0.0
+        if per is None:
+            print("%12d %5.1f%%  %s" % (cyc, share, name))
+        else:
+            print("%12d %5.1f%% %10.1f  %s" % (cyc, share, cyc / per, name))
 
 
 if __name__ == "__main__":

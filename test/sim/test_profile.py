@@ -57,6 +57,23 @@ def main():
     check("timer_handler_counted", WAKEUPS * 20 <= v <= WAKEUPS * 100,
           "__vector_11 %d cycles for %d interrupts" % (v, WAKEUPS))
 
+    # --per COUNT: a third column, the cycles divided by COUNT (here the
+    # Timer1 handler's cycles per interrupt).
+    rc, out, err = run([TOOL, FW, prof, "--top", "50", "--per", str(WAKEUPS)])
+    per = {}
+    for line in out.splitlines()[1:]:
+        f = line.split(None, 3)
+        if len(f) == 4:
+            per[f[3]] = (int(f[0]), float(f[2]))
+    c, p = per.get("__vector_11", (0, -1.0))
+    check("tool_per_column", rc == 0 and c == v and abs(p - v / WAKEUPS) < 0.06
+          and per.get("total awake", (0, 0))[0] == total,
+          "rc=%d __vector_11 %r, want %d / %d" % (rc, per.get("__vector_11"), v, WAKEUPS))
+    for bad_per in ("0", "-3", "x"):
+        rc, out, err = run([TOOL, FW, prof, "--per", bad_per])
+        check("tool_per_refused_%s" % bad_per, rc == 2 and "--per" in err and bad_per in err,
+              "rc=%d err=%s" % (rc, err))
+
     # A window: markers 1 and 2 bracket the busy wait alone (the cycles of
     # the instruction that writes 1 and of loading the 2 included).
     win = tmp("profile-window.csv")
