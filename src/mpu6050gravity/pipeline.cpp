@@ -324,7 +324,11 @@ bool MPU6050Gravity::fifoReadEnded(MpuStatus st, uint32_t now)
     if (io == FifoIoFrames) {
         fifoFill_ = fifoReading_;
         fifoPos_ = 0;
-        fifoTaken_ = (uint16_t)(fifoTaken_ + fifoReading_);
+        // One pulse per frame, while there are pulses. Polled (no pulse),
+        // frames are not pulses: counting them would make the count run
+        // ahead of dataReadyCount(), which fifoStartRead() would take for
+        // the pulse coming back.
+        if (state_ != PipelineState::Polled) fifoTaken_ = (uint16_t)(fifoTaken_ + fifoReading_);
         return fifoTakeFrame(now);
     }
     uint8_t *const buf = device_.scratch();
@@ -437,10 +441,7 @@ bool MPU6050Gravity::update()
         } else if (!fifo_ && !device_.readPending() && now - lastProbe_us_ >= period_us_ / 4u) {
             lastProbe_us_ = now;
             const MpuStatus ps = device_.readSampleIfReady(s);
-            if (ps == MpuStatus::Ok) {
-                ++faults_.polled;
-                return takeSample(s, now, true);
-            }
+            if (ps == MpuStatus::Ok) return takeSample(s, now, true);
             if (ps != MpuStatus::NoData) busError(now);
         }
     } else if (quiet >= gap_us_ && now - lastProbe_us_ >= period_us_) {
@@ -638,7 +639,11 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
     errorRun_ = 0;
     pendingSeen_ = false;
     ++processed_;
-    uint16_t flags = polled ? MG_NO_INT : 0;
+    uint16_t flags = 0;
+    if (polled) {
+        flags = MG_NO_INT;
+        ++faults_.polled;
+    }
     const uint16_t dropped = (uint16_t)(device_.overrunCount() + device_.droppedCount());
     if (dropped != lastDropped_) {
         flags |= MG_DROPPED;

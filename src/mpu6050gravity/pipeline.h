@@ -144,7 +144,7 @@ struct PipelineFaults {
     uint16_t repeats;      // samples skipped as exact repeats
     uint16_t outliers;     // samples skipped with an axis at full scale
     uint16_t noInt;        // times the data-ready pulse was found missing
-    uint16_t polled;       // samples taken by polling INT_STATUS
+    uint16_t polled;       // samples taken without the pulse (INT_STATUS polled; FIFO mode: FIFO_COUNT)
     uint16_t stale;        // held results made because no sample arrived in time
     uint16_t timeouts;     // bursts aborted by the pipeline
 };

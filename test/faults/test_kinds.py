@@ -176,47 +176,62 @@ if common("spikes", run, F1):
 # ---- no_int -------------------------------------------------------------------
 sc = fl.write_scenario("fk_no_int.csv", ["noise datasheet", "seed 11",
                                          "fault %g %g no_int" % (F0, F1)], KEYS)
-run = fl.FaultRun("fk_no_int", sc, END)
-if common("no_int", run, F1):
-    window_flagged("no_int", run, "no_int", F1)
-    c = last(run)
-    n = window_samples()
-    check("no_int: detected once, the window's samples polled",
-          c["noint"] == 1 and 0.9 * n <= c["polled"] <= n and c["lost"] == 0,
-          "noint %d polled %d (window %d samples) lost %d" % (c["noint"], c["polled"], n, c["lost"]))
-    rows = run.between(F0 + LATENCY["no_int"] + fl.ROW_PERIOD_S, F1)
-    worst = max([fl.row_error(r)[0] for r in rows] or [99.0])
-    check("no_int: polled samples keep the estimate accurate", worst <= ACCURACY_DEG,
-          "worst angle error %.2f deg in the window" % worst)
+# Both AutoRead and FIFO mode (which polls FIFO_COUNT while the pulse is
+# missing, and goes back to the pulse when it returns).
+for firmware, tag in (("pipeline.elf", ""), ("pipeline_fifo.elf", "fifo ")):
+    name = tag + "no_int"
+    run = fl.FaultRun("fk_" + name.replace(" ", "_"), sc, END, firmware=firmware)
+    if common(name, run, F1):
+        window_flagged(name, run, "no_int", F1)
+        c = last(run)
+        n = window_samples()
+        check(name + ": detected once, the window's samples polled",
+              c["noint"] == 1 and 0.9 * n <= c["polled"] <= n and c["lost"] == 0 and c["dropped"] == 0,
+              "noint %d polled %d (window %d samples) lost %d dropped %d" % (c["noint"], c["polled"], n,
+                                                                             c["lost"], c["dropped"]))
+        rows = run.between(F0 + LATENCY["no_int"] + fl.ROW_PERIOD_S, F1)
+        worst = max([fl.row_error(r)[0] for r in rows] or [99.0])
+        check(name + ": polled samples keep the estimate accurate", worst <= ACCURACY_DEG,
+              "worst angle error %.2f deg in the window" % worst)
 
 # ---- no INT wire at all ---------------------------------------------------------
 # A board with only SDA and SCL wired: the pulse never comes, so every sample
-# is polled (INT_STATUS, then the data, in one burst). A sample that comes
-# during a poll's address bytes sets DATA_RDY_INT before it is read while
-# its data wait for the STOP: the driver reads the data again instead of
-# passing the previous sample on (which the pipeline would skip as a repeat
-# and flag MG_STALE: about one row in seven before). So: rows flagged
-# MG_NO_INT and nothing of MG_BAD once settled, no repeat, every sample
-# polled, the estimate as accurate as with the pulse.
+# is polled. AutoRead polls INT_STATUS and the data in one burst: a sample
+# that comes during a poll's address bytes sets DATA_RDY_INT before it is
+# read while its data wait for the STOP, and the driver reads the data again
+# instead of passing the previous sample on (which the pipeline would skip
+# as a repeat and flag MG_STALE: 8 of 149 rows before). FIFO mode polls
+# FIFO_COUNT: its frames must not be taken for pulses (that made it flap
+# between polled and pulsed, inserting a held MG_STALE result for about
+# every third sample and running t_ms 30 % ahead of the clock). So, in
+# both: rows flagged MG_NO_INT and nothing of MG_BAD once settled, no
+# repeat, every sample polled and taken, t_ms keeping time with the rows,
+# the estimate as accurate as with the pulse.
 sc = fl.write_scenario("fk_no_wire.csv", ["noise datasheet", "seed 11",
                                           "fault 0 %g no_int" % (END + 1)], KEYS)
-run = fl.FaultRun("fk_no_wire", sc, END)
-if check("no INT wire: ran", run.ok(), run.why()):
+for firmware, tag in (("pipeline.elf", ""), ("pipeline_fifo.elf", "fifo ")):
+    name = tag + "no INT wire"
+    run = fl.FaultRun("fk_" + name.replace(" ", "_"), sc, END, firmware=firmware)
+    if not check(name + ": ran", run.ok(), run.why()):
+        continue
     c = last(run)
     rows = run.between(2.0, END)
     bad = [r for r in rows if (r["flags"] & fl.MG_BAD) or not (r["flags"] & fl.MG_NO_INT)]
-    check("no INT wire: rows flagged MG_NO_INT only, once settled", len(rows) >= 100 and not bad,
+    check(name + ": rows flagged MG_NO_INT only, once settled", len(rows) >= 100 and not bad,
           "%d rows, %d others, first %s" % (len(rows), len(bad), fl.describe(bad[0]) if bad else "-"))
-    check("no INT wire: no sample read twice or lost, all polled",
+    check(name + ": no sample read twice or lost, all polled",
           c["repeats"] == 0 and c["dropped"] == 0 and c["noint"] == 1 and c["polled"] >= c["samples"] - 10,
           "repeats %d dropped %d noint %d polled %d of %d" % (c["repeats"], c["dropped"], c["noint"],
                                                              c["polled"], c["samples"]))
     span = (rows[-1]["t_ms"] - rows[0]["t_ms"]) / 1000.0 if rows else 0.0
     took = rows[-1]["samples"] - rows[0]["samples"] if rows else 0
-    check("no INT wire: a sample every period", rows and abs(took - span / T) <= 2,
-          "%d samples in %.3f s (%.0f periods)" % (took, span, span / T))
+    check(name + ": a sample every period", rows and abs(took - span / T) <= 2,
+          "%d samples in %.3f s of t_ms (%.0f periods)" % (took, span, span / T))
+    clock = rows[-1]["t_row"] - rows[0]["t_row"] if rows else 0.0
+    check(name + ": t_ms keeps time with the clock", rows and abs(span - clock) <= fl.ROW_PERIOD_S,
+          "t_ms advanced %.3f s while the rows took %.3f s" % (span, clock))
     worst = max([fl.row_error(r)[0] for r in rows] or [99.0])
-    check("no INT wire: the estimate as accurate as with the pulse", worst <= ACCURACY_DEG,
+    check(name + ": the estimate as accurate as with the pulse", worst <= ACCURACY_DEG,
           "worst angle error %.2f deg" % worst)
 
 # ---- controls -------------------------------------------------------------------
