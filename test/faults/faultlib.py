@@ -44,6 +44,12 @@ COUNTERS = ("samples", "dropped", "errors", "lost", "recoveries", "resets", "bad
             "repeats", "outliers", "noint", "polled", "stale", "timeouts")
 
 
+# The firmware a FaultRun runs unless told otherwise; test_kinds_fifo.py
+# sets FAULT_FIRMWARE=pipeline_fifo.elf to run test_kinds.py again in FIFO
+# mode.
+DEFAULT_FIRMWARE = os.environ.get("FAULT_FIRMWARE", "pipeline.elf")
+
+
 def write_scenario(name, directives, keyframes):
     path = testlib.tmp(name)
     with open(path, "w") as f:
@@ -59,7 +65,10 @@ class FaultRun:
     """One run of the pipeline firmware; rows are dicts of ints plus
     't_row' (simulated time the row was printed) and 'truth'."""
 
-    def __init__(self, tag, scenario, seconds, firmware="pipeline.elf", seed=1, samples=False):
+    def __init__(self, tag, scenario, seconds, firmware=None, seed=1, samples=False):
+        firmware = firmware or DEFAULT_FIRMWARE
+        if firmware != "pipeline.elf":
+            tag = os.path.splitext(firmware)[0] + "_" + tag
         self.truth_path = testlib.tmp(tag + ".truth.csv")
         self.markers_path = testlib.tmp(tag + ".markers.csv")
         self.samples_path = testlib.tmp(tag + ".samples.csv") if samples else None

@@ -8,7 +8,8 @@ report the fault. The body tilts during every fault (roll 15 -> 25 deg), so
 an estimate carried over from before the fault would be wrong afterwards.
 Two controls: the same motion without a fault (no counter moves, no row
 flagged once settled), and a noise-free still run (the freeze rule stays off:
-identical samples are not taken for frozen data)."""
+identical samples are not taken for frozen data). test_kinds_fifo.py runs
+the same file in FIFO mode (FAULT_FIRMWARE=pipeline_fifo.elf)."""
 import os
 import sys
 
@@ -16,6 +17,9 @@ sys.path.insert(0, os.path.dirname(__file__))
 import faultlib as fl  # noqa: E402
 from testlib import check, finish  # noqa: E402
 
+# The sections that name both firmwares run them in the default pass only;
+# the FIFO pass (test_kinds_fifo.py) runs every other section in FIFO mode.
+BOTH = [("pipeline.elf", ""), ("pipeline_fifo.elf", "fifo ")] if fl.DEFAULT_FIRMWARE == "pipeline.elf" else []
 T = 1.0 / fl.RATE_HZ   # sample period
 F0, F1 = 3.5, 4.0  # fault window
 END = 5.0
@@ -68,8 +72,7 @@ def window_samples():
 # which takes each failed read's error first (pipeline_fifo_poke.elf): the
 # pipeline must still see a failed read, not wait for ever.
 for kind in ("absent", "nack_data"):
-    for firmware, tag in (("pipeline.elf", ""), ("pipeline_fifo.elf", "fifo "),
-                          ("pipeline_fifo_poke.elf", "fifo poke ")):
+    for firmware, tag in BOTH + ([("pipeline_fifo_poke.elf", "fifo poke ")] if BOTH else []):
         name = tag + kind
         sc = fl.write_scenario("fk_%s.csv" % kind, ["noise datasheet", "seed 5",
                                                      "fault %g %g %s" % (F0, F1, kind)], KEYS)
@@ -178,7 +181,7 @@ sc = fl.write_scenario("fk_no_int.csv", ["noise datasheet", "seed 11",
                                          "fault %g %g no_int" % (F0, F1)], KEYS)
 # Both AutoRead and FIFO mode (which polls FIFO_COUNT while the pulse is
 # missing, and goes back to the pulse when it returns).
-for firmware, tag in (("pipeline.elf", ""), ("pipeline_fifo.elf", "fifo ")):
+for firmware, tag in BOTH:
     name = tag + "no_int"
     run = fl.FaultRun("fk_" + name.replace(" ", "_"), sc, END, firmware=firmware)
     if common(name, run, F1):
@@ -209,7 +212,7 @@ for firmware, tag in (("pipeline.elf", ""), ("pipeline_fifo.elf", "fifo ")):
 # the estimate as accurate as with the pulse.
 sc = fl.write_scenario("fk_no_wire.csv", ["noise datasheet", "seed 11",
                                           "fault 0 %g no_int" % (END + 1)], KEYS)
-for firmware, tag in (("pipeline.elf", ""), ("pipeline_fifo.elf", "fifo ")):
+for firmware, tag in BOTH:
     name = tag + "no INT wire"
     run = fl.FaultRun("fk_" + name.replace(" ", "_"), sc, END, firmware=firmware)
     if not check(name + ": ran", run.ok(), run.why()):
