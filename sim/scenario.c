@@ -162,6 +162,13 @@ static int directive(reader_t *r, scenario_t *sc, char *text)
 	} else if (!strcmp(name, "temp_c")) {
 		if (want_args(r, name, nargs, 1) || num_arg(r, name, w[1], &sc->temp_c))
 			return -1;
+	} else if (!strcmp(name, "clock_ppm")) {
+		/* PS 6.6: the internal oscillator is within -15 %..+10 % over
+		 * temperature, the gyro PLL within 1 %: 100000 ppm covers both. */
+		if (want_args(r, name, nargs, 1) || num_arg(r, name, w[1], &sc->clock_ppm))
+			return -1;
+		if (sc->clock_ppm < -200000.0 || sc->clock_ppm > 200000.0)
+			return fail(r, "directive 'clock_ppm': %s is out of range (-200000..200000)", w[1]);
 	} else if (!strcmp(name, "whoami")) {
 		uint64_t v;
 		if (want_args(r, name, nargs, 1))

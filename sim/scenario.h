@@ -42,6 +42,7 @@ typedef struct scenario {
 	double accel_bias_g[3];
 	double gyro_bias_dps[3];
 	double temp_c;
+	double clock_ppm;           /* the part's clock error: + runs fast */
 	uint8_t whoami;
 	keyframe_t *kf;
 	int nkf;

@@ -367,6 +367,18 @@ static uint64_t sample_period(const vmpu_t *m)
 	return base * (1 + (uint64_t)m->reg[R_SMPLRT_DIV]);
 }
 
+/* The next tick's distance in AVR cycles: sample_period() on the part's
+ * own clock (clock_ppm), the fractions carried from tick to tick so that
+ * the mean period is exact. At clock_ppm 0 every period is sample_period()
+ * itself. */
+static uint64_t next_period(vmpu_t *m)
+{
+	double p = (double)sample_period(m) / m->clock_scale + m->tick_frac;
+	uint64_t whole = (uint64_t)p;
+	m->tick_frac = p - (double)whole;
+	return whole ? whole : 1;
+}
+
 static int16_t sat16(double x)
 {
 	double r = floor(x + 0.5);
@@ -402,7 +414,9 @@ static void make_sample(vmpu_t *m, uint64_t when, const truth_t *tr)
 			double off = reg16(m, R_XA_OFFS_H + 2 * i) * (alsb / 2048.0);
 			m->accel_hold[i] = sat16(g * alsb + off);
 		}
-		m->next_accel_cycle = (when / (VMPU_CPU_HZ / 1000) + 1) * (VMPU_CPU_HZ / 1000);
+		/* The next 1 kHz instant of the part's clock. */
+		double q = (double)(VMPU_CPU_HZ / 1000) / m->clock_scale;
+		m->next_accel_cycle = (uint64_t)ceil((floor((double)when / q) + 1.0) * q);
 	}
 	for (int i = 0; i < 3; i++)
 		c[i] = m->accel_hold[i];
@@ -483,7 +497,7 @@ static avr_cycle_count_t tick(avr_t *avr, avr_cycle_count_t when, void *param)
 		m->samples++;
 		trace_sample(m->tr, t, m->internal);
 	}
-	return when + sample_period(m);
+	return when + next_period(m);
 }
 
 int vmpu_init(vmpu_t *m, avr_t *avr, const scenario_t *sc, uint8_t addr7,
@@ -515,6 +529,7 @@ int vmpu_init(vmpu_t *m, avr_t *avr, const scenario_t *sc, uint8_t addr7,
 	m->pin_level = -1;                  /* force the first drive */
 	device_reset(m);                    /* idles INT at its inactive level */
 
-	avr_cycle_timer_register(avr, sample_period(m), tick, m);
+	m->clock_scale = 1.0 + sc->clock_ppm * 1e-6;
+	avr_cycle_timer_register(avr, next_period(m), tick, m);
 	return 0;
 }

@@ -50,6 +50,8 @@ typedef struct vmpu {
 	int16_t accel_hold[3];
 	uint64_t samples;           /* samples produced while awake */
 	uint64_t ticks;
+	double clock_scale;         /* 1 + clock_ppm 1e-6: the part's clock against the AVR's */
+	double tick_frac;           /* the fraction of a cycle the last tick carried */
 
 	prng_t noise, spikes;
 	uint8_t *reset_done;        /* per fault: reset fault already applied */

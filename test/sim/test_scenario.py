@@ -18,6 +18,8 @@ BAD = [
     ("malformed directive number", "#! gyro_bias_dps 1 2 x3\n" + HDR + "0,0,0,0,0,0,0\n", 1, ["x3"]),
     ("unknown noise model", "#! noise loud\n" + HDR + "0,0,0,0,0,0,0\n", 1, ["loud"]),
     ("whoami not a byte", "#! whoami 0x168\n" + HDR + "0,0,0,0,0,0,0\n", 1, ["0x168"]),
+    ("clock_ppm out of range", HDR + "#! clock_ppm 250000\n0,0,0,0,0,0,0\n", 2, ["clock_ppm", "250000"]),
+    ("clock_ppm malformed", "#! clock_ppm 2%\n" + HDR + "0,0,0,0,0,0,0\n", 1, ["clock_ppm", "2%"]),
     ("number 1.2.3", HDR + "0,0,0,0,0,0,0\n1,1.2.3,0,0,0,0,0\n", 3, ["1.2.3", "roll"]),
     ("number abc", HDR + "0,0,0,abc,0,0,0\n", 2, ["abc", "yaw"]),
     ("empty field", HDR + "0,0,0,0,0,,0\n", 2, ["ay"]),
@@ -74,4 +76,20 @@ ok = (rc == 0 and float(at(0.001)["roll"]) == 0 and abs(float(at(0.003)["roll"])
       and float(at(0.005)["wx"]) == 0)
 check("keyframes interpolate linearly and hold outside (rate 10 deg / 2 ms inside, 0 outside)", ok,
       "roll %s %s %s wx %s" % (at(0.001)["roll"], at(0.003)["roll"], at(0.005)["roll"], at(0.003)["wx"]))
+
+# clock_ppm: the part's sample clock against the AVR's. After reset the
+# part ticks at 8 kHz (DLPF 0, SMPLRT_DIV 0; the truth has a row per tick,
+# asleep or not), the first tick one period in: in 0.5 s 4000 ticks at
+# 0 ppm, 4000 x 1.02 = 4080 at +20000 (fast), 4000 x 0.9525 = 3810 less the
+# last, 3809, at -47500 (slow). The fractions of a cycle are carried, so
+# each gap is the period to a cycle (the truth's times print to 0.1 us).
+for ppm, want in ((0, 4000), (20000, 4080), (-47500, 3809)):
+    p = scenario("clock_%d.csv" % ppm, "#! clock_ppm %d\n" % ppm + HDR + "0,0,0,0,0,0,0\n")
+    rc, out, err = sim(ELF, "--scenario", p, "--seconds", 0.5, "--truth", tr)
+    T = read_csv(tr)
+    gaps = [float(b["t"]) - float(a["t"]) for a, b in zip(T, T[1:])]
+    nominal = 125e-6 / (1 + ppm * 1e-6)
+    check("clock_ppm %d: %d ticks in 0.5 s, each %.4f us apart" % (ppm, want, nominal * 1e6),
+          rc == 0 and abs(len(T) - want) <= 1 and gaps and max(abs(g - nominal) for g in gaps) < 1.0 / 16e6 + 1.01e-7,
+          "rc=%d %d ticks, gaps %.6f..%.6f us" % (rc, len(T), min(gaps or [0]) * 1e6, max(gaps or [0]) * 1e6))
 finish()
