@@ -454,8 +454,12 @@ MpuStatus MPU6050Device::readSampleIfReady(Mpu6050Raw &out)
         const MpuStatus st2 = fromTwi(twiRead(address_, MPU6050_REG_ACCEL_XOUT_H, b + 1, 14));
         if (st2 != MpuStatus::Ok) return st2;
     }
-    copyRaw(out, got);
-    copyRaw(last_, got);
+    // Struct copies, not copyRaw(): two more calls of that inline function
+    // in this file make -Os emit it out of line, and the per-sample
+    // pollSample() would pay the call (about 30 cycles a sample, make
+    // profile).
+    out = got;
+    last_ = got;
     return MpuStatus::Ok;
 }
 
