@@ -319,4 +319,38 @@ if len(rows) >= 4:
     check("BusyLoopFifo_roll30", near(int(last["roll_cdeg"]) / 100.0, 30, 0.5) and
           near(int(last["pitch_cdeg"]) / 100.0, 0, 0.5), "last line %r" % last)
 
+# ---- WireAngles: the per-sample modules fed from MPU6050Wire ----------------
+# roll30.csv: still until 2 s (the bias is measured over the first second
+# after begin()), rolled to 30 deg by 3 s. A line every 10 samples of the
+# part's default 100 a second: 10 a second after "ready"; the last second's
+# lines at roll 30, pitch 0 (within 0.5 deg, as the pipeline's examples),
+# yaw near 0 and no acceleration left once gravity is taken out (within
+# 30 mg: datasheet noise, 44 Hz DLPF, a single sample each).
+out = sim("WireAngles", "roll30.csv", "6")
+lines = out.splitlines()
+rows = [kv(l) for l in lines if l.startswith("roll_cdeg=")]
+check("WireAngles_ready", "ready" in lines and not any("mpu " in l for l in lines), "output %r" % out[:200])
+check("WireAngles_rate", 40 <= len(rows) <= 52, "%d lines in 6 s, want about 10 a second after about 1.2 s" % len(rows))
+if len(rows) >= 10:
+    bad = []
+    for r in rows[-10:]:
+        lin = [abs(int(v)) for v in r["lin_mg"].split(",")]
+        if not (near(int(r["roll_cdeg"]) / 100.0, 30, 0.5) and near(int(r["pitch_cdeg"]) / 100.0, 0, 0.5)
+                and abs(int(r["yaw_cdeg"])) <= 100 and max(lin) <= 30 and r["still"] == "1"):
+            bad.append(r)
+    check("WireAngles_roll30_levelled", not bad, "lines %r" % bad[:3])
+# push_x.csv: flat, then 0.3 g along world X for 0.5 s and -0.3 g for 0.5 s
+# from 2 s: lin_mg X reads about +300 then -300 (lines 10 samples apart
+# catch the plateaus), Y and Z stay near 0. Within 30 mg, not less: the
+# first sample of each 10 ms step reaches the tilt correction before the
+# rejection sees it (its test is the previous sample's acceleration), and
+# at 100 Hz one correction moves pitch by 4T / (tau + 4T) = 7.4 % of the
+# 17 deg the push leans the reading: 1.3 deg, 22 mg at 1 g.
+out = sim("WireAngles", "push_x.csv", "4")
+rows = [kv(l) for l in out.splitlines() if l.startswith("roll_cdeg=")]
+lx = [int(r["lin_mg"].split(",")[0]) for r in rows]
+check("WireAngles_push_x", lx and near(max(lx), 300, 30) and near(min(lx), -300, 30)
+      and all(abs(int(v)) <= 20 for r in rows for v in r["lin_mg"].split(",")[1:]),
+      "lin_mg X from %s to %s, lines %r" % (min(lx or [0]), max(lx or [0]), [r["lin_mg"] for r in rows][-25:]))
+
 finish()
