@@ -33,6 +33,31 @@ static bool takeOne()
     return false;
 }
 
+// Phases B and C: kPhaseSamples times, take a sample, wait for the next
+// pulse to start a read (B: and for the read to end, its sample queued),
+// then sleepIdle() between the marks `mark` and mark + 1; then update()
+// must take the sample. Prints <tag>_taken and <tag>_missed.
+static void sleepPhase(const char *tag, uint8_t mark, bool readEnded)
+{
+    uint16_t taken = 0, missed = 0;
+    for (uint16_t n = 0; n < kPhaseSamples; ++n) {
+        if (!takeOne()) break;
+        while (!imu.device().readPending()) {}
+        if (readEnded) {
+            while (imu.device().readPending()) {}
+        }
+        fw_mark(mark);
+        imu.sleepIdle();
+        fw_mark((uint8_t)(mark + 1));
+        if (imu.update()) ++taken;
+        else ++missed;
+    }
+    fw_puts(tag);
+    fw_line("_taken", taken);
+    fw_puts(tag);
+    fw_line("_missed", missed);
+}
+
 int main()
 {
     fw_uart_begin(1000000);
@@ -55,34 +80,8 @@ int main()
     }
     fw_line("a_taken", taken);
 
-    // B. The read ends between update() and sleepIdle().
-    uint16_t bTaken = 0, bMissed = 0;
-    for (uint16_t n = 0; n < kPhaseSamples; ++n) {
-        if (!takeOne()) break;
-        while (!imu.device().readPending()) {}   // the next pulse starts a read
-        while (imu.device().readPending()) {}    // ... and it ends: a sample queued
-        fw_mark(0x31);
-        imu.sleepIdle();
-        fw_mark(0x32);
-        if (imu.update()) ++bTaken;
-        else ++bMissed;
-    }
-    fw_line("b_taken", bTaken);
-    fw_line("b_missed", bMissed);
-
-    // C. sleepIdle() while the read is on the bus.
-    uint16_t cTaken = 0, cMissed = 0;
-    for (uint16_t n = 0; n < kPhaseSamples; ++n) {
-        if (!takeOne()) break;
-        while (!imu.device().readPending()) {}
-        fw_mark(0x33);
-        imu.sleepIdle();
-        fw_mark(0x34);
-        if (imu.update()) ++cTaken;
-        else ++cMissed;
-    }
-    fw_line("c_taken", cTaken);
-    fw_line("c_missed", cMissed);
+    sleepPhase("b", 0x31, true);    // B. the read ends between update() and sleepIdle()
+    sleepPhase("c", 0x33, false);   // C. sleepIdle() while the read is on the bus
 
     const PipelineFaults &f = imu.faults();
     fw_line("dropped", (int32_t)imu.droppedSamples());
