@@ -164,7 +164,7 @@ static int directive(reader_t *r, scenario_t *sc, char *text)
 			return -1;
 	} else if (!strcmp(name, "clock_ppm")) {
 		/* PS 6.6: the internal oscillator is within -15 %..+10 % over
-		 * temperature, the gyro PLL within 1 %: 100000 ppm covers both. */
+		 * temperature, the gyro PLL within 1 %; +-20 % covers both. */
 		if (want_args(r, name, nargs, 1) || num_arg(r, name, w[1], &sc->clock_ppm))
 			return -1;
 		if (sc->clock_ppm < -200000.0 || sc->clock_ppm > 200000.0)

@@ -295,7 +295,8 @@ public:
     // while the bus is idle): the burst then returns the flag with the
     // previous sample. So a result equal in all seven words to the last
     // sample read (sameRaw) is read again, 14 bytes after the STOP, and
-    // that second read is what out gets (on a frozen part, the same again).
+    // that second read is what out gets (on a frozen part, the same again;
+    // if it fails, its error, out untouched).
     MpuStatus readSampleIfReady(Mpu6050Raw &out);
     // Subtract the calibration from a raw sample, saturating at the int16
     // limits. Ok (also when there is no calibration: samples == 0), or
