@@ -690,6 +690,41 @@ void MPU6050Device::handleDataReady()
     }
 }
 
+MpuStatus MPU6050Device::startPolledRead()
+{
+    if (!ready_) return MpuStatus::NotReady;
+    if (intMode_ != 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return MpuStatus::BadArgument;
+    const uint8_t sreg = SREG;
+    cli();   // a pulse that comes back meanwhile must find the read pending
+    TwiStatus st = TwiStatus::Busy;
+    if (!readPending_) {
+        st = twiStartRead(address_, MPU6050_REG_INT_STATUS, &pollStatus_, 1, &MPU6050Device::pollStatusDone,
+                          this);
+        if (st == TwiStatus::Ok) readPending_ = true;
+    }
+    SREG = sreg;
+    return fromTwi(st);
+}
+
+void MPU6050Device::pollStatusDone(TwiStatus result, void *context)
+{
+    MPU6050Device *d = static_cast<MPU6050Device *>(context);
+    d->readPending_ = false;
+    if (result != TwiStatus::Ok) {
+        d->asyncError_ = result;
+        d->errorCount_ = static_cast<uint16_t>(d->errorCount_ + 1u);
+        return;
+    }
+    const uint8_t s = d->pollStatus_;
+    if (s & MPU6050_INT_FIFO_OFLOW) d->fifoOverflowSeen_ = true;
+    if (s & MPU6050_INT_DATA_RDY) {
+        // The burst a pulse would start (the read is over, so it starts),
+        // without counting a pulse: one copy of that code, not two.
+        d->drdyCount_ = static_cast<uint16_t>(d->drdyCount_ - 1u);
+        d->handleDataReady();
+    }
+}
+
 void MPU6050Device::burstDone(TwiStatus result, void *context)
 {
     MPU6050Device *d = static_cast<MPU6050Device *>(context);

@@ -191,7 +191,7 @@ public:
           dlpf_(0), divider_(0), pwrMgmt1_(0), clock_(MpuClock::Internal8MHz), fifoFrame_(0),
           fifoOverflowSeen_(false), pollTimeoutX_(0), calibration_(), last_(), intMode_(0),
           readPending_(false), fifoReadOk_(false), queueHead_(0), queueCount_(0), asyncError_(TwiStatus::Ok), drdyCount_(0),
-          overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0),
+          overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0), pollStatus_(0),
           queue_()
     {
     }
@@ -346,6 +346,26 @@ public:
     // While a read is pending each call counts one check for the time-out:
     // after setPollTimeout() checks (default 2000) it is aborted (Timeout).
     MpuStatus pollSample(Mpu6050Raw &out);
+    // AutoRead without the data-ready pulse (INT not wired): start one poll
+    // on the interrupt-driven TWI and return at once, so the CPU is free
+    // while the bytes shift. The poll is a 1-byte read of INT_STATUS (RM
+    // 4.18, which clears it); when DATA_RDY_INT was set, its completion
+    // interrupt starts the 14-byte burst into the queue, as a pulse would,
+    // and pollSample() takes the sample (dataReadyCount() does not count it:
+    // that counts pulses). Two transactions, not one 15-byte burst from
+    // INT_STATUS: a sample that comes during the status read's address bytes
+    // sets the flag at once but reaches the data registers only after the
+    // STOP (they are updated while the bus is idle), which a burst started
+    // after that STOP reads. A sample that comes in the few microseconds
+    // between the two transactions is read by this burst and flagged again
+    // for the next poll, which then reads it a second time (the sample
+    // before it was overwritten unread): a poll late by a whole period, not
+    // a schedule of a few polls a period, runs into that.
+    // A FIFO overflow flag seen in INT_STATUS is kept for
+    // readFifoOverflow(). A failed read is reported by pollSample(), once.
+    // Ok (started), NotReady, BadArgument (AutoRead not enabled: the queue
+    // is AutoRead's), Busy (a read in flight, or the bus held).
+    MpuStatus startPolledRead();
     void setPollTimeout(uint16_t maxChecks) { pollTimeoutX_ = maxChecks ^ kDefaultPollTimeout; }
     uint16_t pollTimeout() const { return pollTimeoutX_ ^ kDefaultPollTimeout; }
     // Counters since enableDataReadyInterrupt() (wrap at 65536):
@@ -444,6 +464,7 @@ public:
 
 private:
     static void burstDone(TwiStatus result, void *context);
+    static void pollStatusDone(TwiStatus result, void *context);
     static void fifoReadDone(TwiStatus result, void *context);
     MpuStatus startFifoTransfer(uint8_t reg, uint8_t *buffer, uint8_t length);
     MpuStatus fromTwi(TwiStatus st);
@@ -484,6 +505,7 @@ private:
     volatile uint16_t droppedCount_;
     volatile uint16_t completedCount_;
     volatile uint16_t errorCount_;
+    uint8_t pollStatus_;              // INT_STATUS, as startPolledRead() read it
     Mpu6050Raw queue_[MPU6050_SAMPLE_QUEUE];
 };
 

@@ -431,8 +431,14 @@ bool MPU6050Gravity::update()
     } else {
         const MpuStatus st = device_.pollSample(s);
         if (st == MpuStatus::Ok) {
-            if (state_ == PipelineState::Polled) state_ = PipelineState::Running;   // the pulse is back
-            return takeSample(s, now, false);
+            bool polled = false;
+            if (state_ == PipelineState::Polled) {
+                // A pulse since polling began started this read: the pulse
+                // is back. Else a poll's burst brought it.
+                if (device_.dataReadyCount() != pulsesAtPoll_) state_ = PipelineState::Running;
+                else polled = pollFound_ = true;
+            }
+            return takeSample(s, now, polled);
         }
         if (st != MpuStatus::NoData) {
             if (st == MpuStatus::Timeout) ++faults_.timeouts;
@@ -447,11 +453,19 @@ bool MPU6050Gravity::update()
     if (state_ == PipelineState::Polled) {
         if (quiet >= polledLost_us_) {
             enterLost(now);
-        } else if (!fifo_ && !device_.readPending() && now - lastProbe_us_ >= period_us_ / 4u) {
+        } else if (!fifo_ && !device_.readPending() &&
+                   now - lastProbe_us_ >= (pollFound_ ? period_us_ / 2u : period_us_ / 4u)) {
+            // A poll every quarter period, on the interrupt-driven TWI: the
+            // sample it finds is queued by its burst and taken by a later
+            // call, so the loop keeps the CPU while the bytes shift. After a
+            // poll that found one, the next waits half a period: that sample
+            // came after the poll before (T/4 earlier), so the next comes at
+            // least T / 1.1 - T/4 = 0.66 T after this poll (the part's
+            // clock is at most 10 % fast: PS 6.6, -15 %..+10 %). Three polls
+            // a sample, not four.
+            pollFound_ = false;
             lastProbe_us_ = now;
-            const MpuStatus ps = device_.readSampleIfReady(s);
-            if (ps == MpuStatus::Ok) return takeSample(s, now, true);
-            if (ps != MpuStatus::NoData) busError(now);
+            if (device_.startPolledRead() != MpuStatus::Ok) busError(now);
         }
     } else if (quiet >= gap_us_ && now - lastProbe_us_ >= period_us_) {
         probe(now);
@@ -606,6 +620,7 @@ void MPU6050Gravity::probe(uint32_t now)
     }
     if (state_ == PipelineState::Warmup) return;
     ++faults_.noInt;
+    pulsesAtPoll_ = device_.dataReadyCount();
     state_ = PipelineState::Polled;
 }
 

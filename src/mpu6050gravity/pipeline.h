@@ -73,10 +73,13 @@ static const uint16_t MG_FAULT = MG_SENSOR_ERROR | MG_STALE | MG_NO_INT;
 //    two in a row, or a failed probe, and the sensor is "lost".
 //  - Missing samples: no sample for 3 T -> probe: PWR_MGMT_1 read back (a
 //    value other than expectedPwrMgmt1(), e.g. the 0x40 reset default:
-//    sensor reset -> lost) and INT_STATUS polled (DATA_RDY set without a
-//    pulse: no interrupt -> polled mode, MG_NO_INT, the sample is taken).
-//    Polled mode ends when a pulse-started read completes again; no sample
-//    for 10 T in polled mode -> lost.
+//    sensor reset -> lost; as written: the part runs, the pulse is
+//    missing -> polled mode, each sample flagged MG_NO_INT).
+//    Polled mode: a poll every T/4 on the interrupt-driven TWI (a 1-byte
+//    INT_STATUS read, and when DATA_RDY_INT is set the 14-byte burst from
+//    its completion interrupt: MPU6050Device::startPolledRead()), so
+//    update() never waits for the bus. It ends when a pulse-started read
+//    completes again; no sample for 10 T in polled mode -> lost.
 //  - Health check every 25 samples (50 ms), right after a burst so it never
 //    meets the next one: WHO_AM_I (not accepted: lost) and PWR_MGMT_1 (not
 //    as written: reset, lost).
@@ -216,13 +219,13 @@ public:
     // MG_INITIALISING.
     constexpr MPU6050Gravity()
         : state_(PipelineState::Idle), paperMode_(false), haveClock_(false), haveFeed_(false),
-          noiseSeen_(false), restartPending_(false), pendingSeen_(false), skipCalls_(0), errorRun_(0),
+          noiseSeen_(false), restartPending_(false), pendingSeen_(false), pollFound_(false), skipCalls_(0), errorRun_(0),
           repeatRun_(0), skipRun_(0), healthCount_(0), noiseCount_(0), accelShift_(0), pendingFlags_(0),
           lastDropped_(0), prev_(), lastSample_us_(0), lastSlot_us_(0), gap_us_(0), twoPeriods_us_(0),
           processed_(0), fifo_(nullptr), paperStep_(nullptr), clock_us_(nullptr), lsbPerG_(0), yawOffset_(0),
           t_ms_(0), t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), muFromYaw_(false),
           fifoStatus_(MpuStatus::Ok), fifoFramesPerRead_(0), lostCalls_(0), period_us_(0), polledLost_us_(0),
-          droppedBase_(0), lastProbe_us_(0), warmStart_us_(0), device_(), estimator_(), integrator_(), comp_(),
+          droppedBase_(0), lastProbe_us_(0), pulsesAtPoll_(0), warmStart_us_(0), device_(), estimator_(), integrator_(), comp_(),
           feedLinear_(), result_(), faults_(), fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0),
           fifoIo_(FifoIoNone), fifoReading_(0), fifoPulses_(0)
     {
@@ -395,6 +398,7 @@ private:
     bool noiseSeen_;          // the sensor has shown noise: the repeat rule is on
     bool restartPending_;     // restart the attitude with the next good sample
     bool pendingSeen_;        // a burst was found in flight by the previous probe
+    bool pollFound_;          // polled mode: the last poll found a sample
     uint8_t skipCalls_;       // fast-path update() calls since the last sample taken
     uint8_t errorRun_;        // failed reads in a row
     uint8_t repeatRun_;       // exact repeats in a row
@@ -430,6 +434,7 @@ private:
     uint32_t polledLost_us_;
     uint16_t droppedBase_;    // dropped samples of earlier interrupt sessions
     uint32_t lastProbe_us_;   // last probe, poll or re-init try
+    uint16_t pulsesAtPoll_;   // dataReadyCount() when polling began (a pulse since: it is back)
     uint32_t warmStart_us_;
 
     MPU6050Device device_;

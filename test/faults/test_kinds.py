@@ -199,11 +199,12 @@ for firmware, tag in BOTH:
 
 # ---- no INT wire at all ---------------------------------------------------------
 # A board with only SDA and SCL wired: the pulse never comes, so every sample
-# is polled. AutoRead polls INT_STATUS and the data in one burst: a sample
-# that comes during a poll's address bytes sets DATA_RDY_INT before it is
-# read while its data wait for the STOP, and the driver reads the data again
-# instead of passing the previous sample on (which the pipeline would skip
-# as a repeat and flag MG_STALE: 8 of 149 rows before). FIFO mode polls
+# is polled. AutoRead polls INT_STATUS on the interrupt-driven TWI and
+# reads the data in a burst started when DATA_RDY_INT is set: a sample that
+# comes during the poll's address bytes sets the flag at once while its data
+# wait for the STOP, which the burst after it reads (a burst that passed the
+# previous sample on would be skipped as a repeat and flagged MG_STALE: 8 of
+# 149 rows with an earlier one-burst poll). FIFO mode polls
 # FIFO_COUNT: its frames must not be taken for pulses (that made it flap
 # between polled and pulsed, inserting a held MG_STALE result for about
 # every third sample and running t_ms 30 % ahead of the clock). So, in

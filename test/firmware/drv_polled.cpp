@@ -1,0 +1,116 @@
+// MPU6050Device::startPolledRead(): AutoRead without the data-ready pulse.
+//  1. Refusals: before begin() (NotReady), with the interrupt off and in
+//     CountOnly mode (BadArgument: the queue is AutoRead's), and while a
+//     poll is in flight (Busy): " refuse_<case>=STATUS".
+//  2. Polled at 1 kHz for 200 ms (Timer1 window), no pulse wired: start a
+//     poll whenever none is in flight, take samples with pollSample().
+//     Prints the counters and then " p ay= az=" for each of the first 200
+//     samples taken (kept in RAM: printing must not slow the polls).
+//  3. The part gone (the scenario's 'absent' window from 1.0 s): polls go
+//     on until pollSample() reports an error (" absent_err=STATUS
+//     absent_errors=N"), then until 20 samples come again after the window
+//     (" back=N"), each within 2 s of Timer1 (a guard, not a measure).
+#include <avr/interrupt.h>
+
+#include "drv_check.h"
+#include "fw_support.h"
+#include "mpu6050gravity/mpu6050.h"
+
+static MPU6050Device imu;
+MPU6050_DATA_READY_ISR(imu)
+
+static const uint16_t kKeep = 200;
+static int16_t g_ay[kKeep], g_az[kKeep];
+
+// One step of the polling loop: a poll when none is in flight, then the
+// queue. Ok with a sample, NoData, or the error pollSample() reports.
+static MpuStatus step(Mpu6050Raw &s)
+{
+    if (!imu.readPending()) {
+        const MpuStatus st = imu.startPolledRead();
+        if (st != MpuStatus::Ok) return st;
+    }
+    return imu.pollSample(s);
+}
+
+int main()
+{
+    fw_uart_begin(1000000);
+    sei();
+    TCCR1A = 0;
+    TCCR1B = _BV(CS12);   // 16 us per tick
+
+    drv_kv("refuse_before_begin", imu.startPolledRead());
+    Mpu6050Config c;
+    c.dlpf = 1;
+    c.sampleRateDivider = 0;   // 1 kHz
+    c.gyroRange = MpuGyroRange::Dps2000;
+    drv_ok(imu.begin(c), "begin");
+    drv_kv("refuse_interrupt_off", imu.startPolledRead());
+    drv_ok(imu.enableDataReadyInterrupt(MpuIntMode::CountOnly), "count_only");
+    drv_kv("refuse_count_only", imu.startPolledRead());
+    drv_ok(imu.enableDataReadyInterrupt(MpuIntMode::AutoRead), "auto_read");
+    drv_kv("first", imu.startPolledRead());
+    drv_kv("refuse_in_flight", imu.startPolledRead());
+    fw_newline();
+
+    // 2. 200 ms of polling.
+    uint16_t got = 0, other = 0;
+    Mpu6050Raw s;
+    TCNT1 = 0;
+    while (TCNT1 < 12500) {   // 200 ms
+        const MpuStatus st = step(s);
+        if (st == MpuStatus::Ok) {
+            if (got < kKeep) {
+                g_ay[got] = s.ay;
+                g_az[got] = s.az;
+            }
+            ++got;
+        } else if (st != MpuStatus::NoData) {
+            ++other;
+        }
+    }
+    fw_puts("case=polled");
+    fw_kv("drdy", imu.dataReadyCount());
+    fw_kv("completed", imu.completedCount());
+    fw_kv("overrun", imu.overrunCount());
+    fw_kv("dropped", imu.droppedCount());
+    fw_kv("errors", imu.errorCount());
+    fw_kv("got", got);
+    fw_kv("other", other);
+    fw_newline();
+    for (uint16_t i = 0; i < kKeep && i < got; ++i) {
+        fw_puts("p");
+        fw_kv("ay", g_ay[i]);
+        fw_kv("az", g_az[i]);
+        fw_newline();
+    }
+
+    // 3. The part disappears, then comes back.
+    MpuStatus err = MpuStatus::Ok;
+    const uint16_t errors0 = imu.errorCount();
+    for (uint8_t ms = 0; ms < 125 && err == MpuStatus::Ok; ++ms) {   // 125 x 16 ms = 2 s
+        TCNT1 = 0;
+        while (TCNT1 < 1000) {
+            const MpuStatus st = step(s);
+            if (st != MpuStatus::Ok && st != MpuStatus::NoData) {
+                err = st;
+                break;
+            }
+        }
+    }
+    drv_kv("absent_err", err);
+    fw_kv("absent_errors", (uint16_t)(imu.errorCount() - errors0));
+    uint16_t back = 0;
+    for (uint8_t ms = 0; ms < 125 && back < 20; ++ms) {
+        TCNT1 = 0;
+        while (TCNT1 < 1000 && back < 20) {
+            if (step(s) == MpuStatus::Ok) ++back;
+        }
+    }
+    fw_kv("back", back);
+    fw_newline();
+    fw_puts("done=1");
+    fw_newline();
+    fw_stop();
+}

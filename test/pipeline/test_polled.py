@@ -1,0 +1,98 @@
+#!/usr/bin/python3
+"""Without the INT wire the sketch keeps the CPU: the pipeline's polls of
+INT_STATUS and the bursts they start run on the interrupt-driven TWI, so no
+update() call waits for the bus (test/firmware/pipeline_polled.cpp: 1 kHz,
+a loop of update() and 1,000 cycles of its own work for 2 s).
+
+Run twice on the same still, noisy part: with the pulse (the reference) and
+with no pulse at all (scenario fault no_int over the whole run). Without
+the pulse:
+- every sample the part made is taken, polled, none twice (no repeat),
+  none dropped, no held result;
+- no update() call that returns false lasts longer than 100 us (measured:
+  65 us, and 72 us with the pulse: interrupts that meet the call. A
+  blocking poll waits for its 15-byte read: 282 us here, with simavr's
+  9 us a byte; 410 us on a 400 kHz bus);
+- the sketch's work gets at least 30 % of the CPU (measured 36.6 %;
+  blocking polls left it 13.3 %), and at least 70 % of what it gets with
+  the pulse (48.0 %): polls cost interrupt cycles, not waits;
+- the bus carries at most 2.5 INT_STATUS polls and exactly one burst per
+  sample (mpusim --vcd, one simulated second: 1.95 polls measured), the
+  figure the README's bus time for boards without the wire rests on.
+The figures of both runs are printed.
+"""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
+from testlib import check, finish, mpusim, kv_lines, tmp  # noqa: E402
+
+CYCLES = 2.0 * 16e6      # the measured window
+UNIT = 1000              # cycles of work per loop pass
+RATE_HZ = 1000
+
+
+def run(tag, directives, vcd=None):
+    sc = tmp("polled_%s.csv" % tag)
+    with open(sc, "w") as f:
+        for d in directives:
+            f.write("#! %s\n" % d)
+        f.write("t,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n")
+    opts = ["--vcd", vcd] if vcd else []
+    rc, out, err = mpusim("pipeline_polled.elf", "--scenario", sc, "--seconds", "4", *opts)
+    d = {}
+    for x in kv_lines(out):
+        d.update(x)
+    ok = rc == 0 and d.get("done") == "1" and d.get("begin") == "Ok"
+    check(tag + ": ran", ok, "rc=%d out=%r err=%r" % (rc, out[-300:], err[-300:]))
+    return {k: int(v) for k, v in d.items() if k != "begin" and v.lstrip("-").isdigit()} if ok else None
+
+
+base = ["noise datasheet", "seed 3"]
+wired = run("pulse", base)
+VCD = tmp("polled_no_wire.vcd")
+polled = run("no_wire", base + ["fault 0 100 no_int"], VCD)
+
+
+def register_reads(path, t0_s, t1_s):
+    """Register addresses written after SLA+W to 0x68 between t0 and t1 (s):
+    {register: count}. The VCD has the address on D and each byte on E."""
+    counts, t, after_sla = {}, 0, False
+    with open(path) as f:
+        for line in f:
+            if line.startswith("#"):
+                t = int(line[1:])
+            elif line.endswith(" D\n"):
+                after_sla = int(line[1:-3], 2) == 0xD0
+            elif line.endswith(" E\n") and after_sla:
+                after_sla = False
+                if t0_s * 1e9 <= t < t1_s * 1e9:
+                    reg = int(line[1:-3], 2)
+                    counts[reg] = counts.get(reg, 0) + 1
+    return counts
+if wired and polled:
+    share_w = wired["units"] * UNIT / CYCLES
+    share_p = polled["units"] * UNIT / CYCLES
+    print("# with the pulse: sketch %.1f %% of the CPU, longest update() without a result %d us" %
+          (100 * share_w, wired["max_false_us"]))
+    print("# without it: sketch %.1f %% of the CPU, longest update() without a result %d us" %
+          (100 * share_p, polled["max_false_us"]))
+    check("pulse: every sample taken by the pulse", wired["state"] == 1 and wired["polled"] == 0 and
+          abs(wired["samples"] - 2 * RATE_HZ) <= 2, str(wired))
+    check("no wire: polled mode, every sample taken once",
+          polled["state"] == 2 and abs(polled["samples"] - 2 * RATE_HZ) <= 2 and
+          polled["polled"] == polled["samples"] and polled["repeats"] == 0 and
+          polled["dropped"] == 0 and polled["stale"] == 0, str(polled))
+    check("no wire: no update() call waits for the bus", polled["max_false_us"] <= 100,
+          "longest call without a result: %d us" % polled["max_false_us"])
+    check("no wire: the sketch keeps at least 30 % of the CPU", share_p >= 0.30,
+          "%.1f %%" % (100 * share_p))
+    check("no wire: at least 70 % of what it keeps with the pulse", share_p >= 0.70 * share_w,
+          "%.1f %% against %.1f %%" % (100 * share_p, 100 * share_w))
+    regs = register_reads(VCD, 2.0, 3.0)
+    polls, bursts = regs.get(0x3A, 0), regs.get(0x3B, 0)
+    print("# no wire, 2..3 s: %d INT_STATUS polls, %d bursts" % (polls, bursts))
+    check("no wire: one burst a sample", abs(bursts - RATE_HZ) <= 1, "%d bursts in 1 s" % bursts)
+    check("no wire: at most 2.5 polls a sample", bursts and polls <= 2.5 * bursts,
+          "%d polls for %d bursts" % (polls, bursts))
+finish()
