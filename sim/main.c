@@ -28,8 +28,10 @@ static const char usage_text[] =
 "  --markers FILE.csv every firmware write to GPIOR0 as cycle,value\n"
 "  --seed N           noise seed, overrides the scenario's '#! seed'\n"
 "  --addr 0x68|0x69   I2C address of the part (AD0 pin), default 0x68\n"
-"  --second-part FILE a second MPU-6050 at the other address, INT on PD3\n"
-"                     (Arduino pin 3), scripted by its own scenario FILE\n"
+"  --int-pin 2|3      the pin the part's INT drives: PD2 (Arduino pin 2,\n"
+"                     INT0), the default, or PD3 (pin 3, INT1)\n"
+"  --second-part FILE a second MPU-6050 at the other address, its INT on the\n"
+"                     other pin (PD3 by default), scripted by its own scenario\n"
 "  --load             print 'load: cycles= asleep= awake= samples=' on stderr\n"
 "  --vcd FILE.vcd     TWI messages and INT pin as a VCD trace\n"
 "  --profile FILE.csv awake CPU cycles per flash address as pc,cycles\n"
@@ -147,6 +149,7 @@ int main(int argc, char **argv)
 	uint64_t seed = 0;
 	int have_seed = 0, load = 0;
 	uint8_t addr7 = 0x68;
+	int int_pin = 2;   /* --int-pin: PD2 or PD3 */
 
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i];
@@ -162,7 +165,7 @@ int main(int argc, char **argv)
 			static const char *const with_value[] = {
 				"--scenario", "--seconds", "--truth", "--seed", "--addr",
 				"--markers", "--samples", "--vcd", "--profile", "--profile-window",
-				"--serial-in", "--second-part", NULL
+				"--serial-in", "--second-part", "--int-pin", NULL
 			};
 			int known = 0;
 			for (int k = 0; with_value[k]; k++)
@@ -209,6 +212,10 @@ int main(int argc, char **argv)
 				if (parse_u64(v, &ad) || (ad != 0x68 && ad != 0x69))
 					usage_error("--addr: '%s' is not 0x68 or 0x69", v);
 				addr7 = (uint8_t)ad;
+			} else if (!strcmp(a, "--int-pin")) {
+				if (strcmp(v, "2") && strcmp(v, "3"))
+					usage_error("--int-pin: '%s' is not 2 or 3 (PD2, PD3)", v);
+				int_pin = v[0] - '0';
 			}
 			continue;
 		}
@@ -303,18 +310,19 @@ int main(int argc, char **argv)
 	avr_register_io_write(avr, 0x3E /* GPIOR0, data address */, gpior0_write, &tr);
 
 	static vmpu_t mpu;
-	if (vmpu_init(&mpu, avr, &sc, addr7, 2, &tr, sc.seed)) {
+	if (vmpu_init(&mpu, avr, &sc, addr7, int_pin, &tr, sc.seed)) {
 		fprintf(stderr, "mpusim: out of memory\n");
 		return EXIT_USAGE;
 	}
-	/* --second-part: the other address (AD0 the other way), INT on PD3, no
+	/* --second-part: the other address (AD0 the other way), INT on the other
+	 * pin of the two (PD3 unless --int-pin 3), no
 	 * trace files of its own; its noise seeded apart from the first's, so
 	 * two parts with the same scenario do not read the same noise. */
 	static vmpu_t mpu2;
 	static trace_t tr2;
 	if (second_path) {
 		trace_open(&tr2, NULL, NULL, NULL, NULL);
-		if (vmpu_init(&mpu2, avr, &sc2, (uint8_t)(addr7 ^ 1u), 3, &tr2, sc2.seed ^ 0x5345434F4E44ULL)) {
+		if (vmpu_init(&mpu2, avr, &sc2, (uint8_t)(addr7 ^ 1u), 5 - int_pin, &tr2, sc2.seed ^ 0x5345434F4E44ULL)) {
 			fprintf(stderr, "mpusim: out of memory\n");
 			return EXIT_USAGE;
 		}

@@ -5,6 +5,8 @@ INT on PD3 while the first drives PD2: with only one part's DATA_RDY_EN set
 at a time, only that part's pin pulses (test/firmware/drv_two_parts.cpp
 counts rising edges on both pins). Without --second-part nothing answers at
 0x69. With --addr 0x69 the first part moves to 0x69 and the second to 0x68.
+With --int-pin 3 the first part drives PD3 (alone, or with a second part,
+which then drives PD2).
 """
 import os
 import sys
@@ -43,6 +45,16 @@ check("two parts: the second part's pulses on PD3 only", int(b_on.get("pd3", 0))
 lines, d = run("one part")
 check("one part: nothing at 0x69, and no pulse on PD3", d.get("a") == "Ok" and d.get("b") == "NoAck"
       and lines.get("b_on", {}).get("pd3") == "0", str(d))
+
+lines, d = run("int pin 3", "--int-pin", "3")
+a_on = lines.get("a_on", {})
+check("--int-pin 3: the part's pulses on PD3 only", d.get("a") == "Ok" and int(a_on.get("pd3", 0)) >= 5
+      and a_on.get("pd2") == "0", str(a_on))
+lines, d = run("int pin 3, two parts", "--int-pin", "3", "--second-part", clone)
+a_on, b_on = lines.get("a_on", {}), lines.get("b_on", {})
+check("--int-pin 3 with a second part: the first on PD3, the second on PD2",
+      int(a_on.get("pd3", 0)) >= 5 and a_on.get("pd2") == "0" and int(b_on.get("pd2", 0)) >= 5
+      and b_on.get("pd3") == "0", "a %s b %s" % (a_on, b_on))
 
 lines, d = run("swapped", "--addr", "0x69", "--second-part", clone)
 # (At 0x68 now: the clone, which the firmware's genuine-only begin() refuses.)

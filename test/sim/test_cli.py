@@ -66,6 +66,9 @@ check("crashing firmware exits 1 with a message", rc == 1 and "crash" in err, "r
 cases = [
     (["--addr", "0x6a", SLEEPER], "--addr"),
     (["--addr", "68", SLEEPER], "--addr"),
+    (["--int-pin", "4", SLEEPER], "--int-pin"),
+    (["--int-pin", "2x", SLEEPER], "--int-pin"),
+    ([SLEEPER, "--int-pin"], "--int-pin"),
     (["--seconds", "abc", SLEEPER], "--seconds"),
     (["--seconds", "-1", SLEEPER], "--seconds"),
     (["--seconds", "1.2.3", SLEEPER], "--seconds"),
@@ -96,7 +99,7 @@ check("--second-part with a missing file: exit 3 naming it", rc == 3 and "/nonex
 rc, out, err = run([MPUSIM, "--help"])
 check("--help documents every option and exit status on stderr",
       rc == 0 and all(w in err for w in ("--scenario", "--seconds", "--truth", "--seed", "--addr",
-                                         "--markers", "--samples", "--load", "--vcd", "--second-part",
+                                         "--markers", "--samples", "--load", "--vcd", "--second-part", "--int-pin",
                                          "0 ", "1 ", "2 ", "3 ")),
       "rc=%d %r" % (rc, err[:200]))
 
