@@ -45,11 +45,12 @@ const char kNameNotReady[] PROGMEM = "NotReady";
 const char kNameBadArgument[] PROGMEM = "BadArgument";
 const char kNameCalibrationMismatch[] PROGMEM = "CalibrationMismatch";
 const char kNameInterruptsOff[] PROGMEM = "InterruptsOff";
+const char kNameNoHandler[] PROGMEM = "NoHandler";
 const char kNameUnknown[] PROGMEM = "Unknown";
 const char *const kNames[] PROGMEM = {
     kNameOk, kNameNoData, kNameNoAck, kNameBadWhoAmI, kNameResetFailed, kNameDataNack,
     kNameBusError, kNameTimeout, kNameBusy, kNameNotReady, kNameBadArgument,
-    kNameCalibrationMismatch, kNameInterruptsOff};
+    kNameCalibrationMismatch, kNameInterruptsOff, kNameNoHandler};
 
 inline uint8_t rangeIndex(uint8_t bits) { return static_cast<uint8_t>((bits >> 3) & 3u); }
 
@@ -101,59 +102,72 @@ bool idAccepted(uint8_t id, uint8_t acceptIds)
     return false;
 }
 
-// Put the INT pin's external interrupt in rising-edge mode without
-// unmasking it. The reset default (ISCn1:0 = 0) is the low-level mode, which
-// simavr evaluates on every cycle (about 2.7 times slower runs) and which
-// would fire continuously on silicon once unmasked with the pin idle low.
-void selectRisingEdge()
-{
+// The external interrupt of the INT wire's pin, Arduino pin 2 or 3: INT0
+// (PD2) or INT1 (PD3) on the UNO and Nano, sense bits in EICRA (ATmega328P
+// 13.2.1); INT4 (PE4) or INT5 (PE5) on the Mega, in EICRB. A flag bit in
+// EIFR sits where its mask bit sits in EIMSK.
 #if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
-    EICRB |= _BV(ISC41) | _BV(ISC40);
+#define MPU_INT_PIN3_VECT __vector_6   // INT5_vect
+#define MPU_INT_PIN2_VECT __vector_5   // INT4_vect
 #else
-    EICRA |= _BV(ISC01) | _BV(ISC00);
+#define MPU_INT_PIN3_VECT __vector_2   // INT1_vect
+#define MPU_INT_PIN2_VECT __vector_1   // INT0_vect
 #endif
-}
 
-// Pin 2 as an input, rising-edge mode, its flag cleared, still masked: done
-// before INT_ENABLE is written, so an edge from the first sample after that
-// write stays latched in the flag and is taken when the interrupt is
+// Everything below works on the pin's EIMSK bit (MPU6050Device::intMask_),
+// which begin() picks once: the pin's data-direction bit and its two sense
+// bits follow from it.
+#if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
+const uint8_t kIntMaskPin2 = _BV(INT4), kIntMaskPin3 = _BV(INT5);
+#define MPU_INT_DDR DDRE     // PE4, PE5: the same bit as the mask
+#define MPU_INT_EICR EICRB
+inline uint8_t ddrBit(uint8_t m) { return m; }
+#else
+const uint8_t kIntMaskPin2 = _BV(INT0), kIntMaskPin3 = _BV(INT1);
+#define MPU_INT_DDR DDRD     // PD2, PD3: two bits above the mask
+#define MPU_INT_EICR EICRA
+inline uint8_t ddrBit(uint8_t m) { return static_cast<uint8_t>(m << 2); }
+#endif
+// ISCn1:ISCn0 = 3, rising edge: bits 1:0 of the EICR register for the
+// pin-2 interrupt (INT0, INT4), bits 3:2 for the pin-3 one (INT1, INT5).
+inline uint8_t risingEdgeBits(uint8_t m) { return m == kIntMaskPin3 ? 0x0C : 0x03; }
+
+// Put the pin's external interrupt in rising-edge mode without unmasking
+// it. The reset default (ISCn1:0 = 0) is the low-level mode, which simavr
+// evaluates on every cycle (about 2.7 times slower runs) and which would
+// fire continuously on silicon once unmasked with the pin idle low.
+void selectRisingEdge(uint8_t m) { MPU_INT_EICR |= risingEdgeBits(m); }
+
+// The pin as an input, rising-edge mode, its flag cleared, still masked:
+// done before INT_ENABLE is written, so an edge from the first sample after
+// that write stays latched in the flag and is taken when the interrupt is
 // unmasked (clearing the flag after the write could lose it silently).
-void armAvrInterrupt()
+void armAvrInterrupt(uint8_t m)
 {
-#if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
-    // Arduino pin 2 = PE4 = INT4; rising edge: EICRB ISC41:ISC40 = 3.
-    EIMSK &= static_cast<uint8_t>(~_BV(INT4));
-    DDRE &= static_cast<uint8_t>(~_BV(PE4));
-    EICRB |= _BV(ISC41) | _BV(ISC40);
-    EIFR = _BV(INTF4);
-#else
-    // Arduino pin 2 = PD2 = INT0; rising edge: EICRA ISC01:ISC00 = 3
-    // (ATmega328P 13.2.1). Never left in low-level mode.
-    EIMSK &= static_cast<uint8_t>(~_BV(INT0));
-    DDRD &= static_cast<uint8_t>(~_BV(PD2));
-    EICRA |= _BV(ISC01) | _BV(ISC00);
-    EIFR = _BV(INTF0);
-#endif
+    EIMSK &= static_cast<uint8_t>(~m);
+    MPU_INT_DDR &= static_cast<uint8_t>(~ddrBit(m));
+    selectRisingEdge(m);
+    EIFR = m;
 }
 
-void enableAvrInterrupt(bool on)
+void enableAvrInterrupt(uint8_t m, bool on)
 {
-#if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
     if (on) {
-        EIMSK |= _BV(INT4);
+        EIMSK |= m;
     } else {
-        EIMSK &= static_cast<uint8_t>(~_BV(INT4));
+        EIMSK &= static_cast<uint8_t>(~m);
     }
-#else
-    if (on) {
-        EIMSK |= _BV(INT0);
-    } else {
-        EIMSK &= static_cast<uint8_t>(~_BV(INT0));
-    }
-#endif
 }
 
 }  // namespace
+
+// avr-libc's start-up code makes every vector a program does not define a
+// weak alias of __bad_interrupt (which jumps to the reset vector): the
+// vector of the INT wire's pin without a handler is that address. Weak
+// here too, so the compiler cannot assume the addresses differ.
+extern "C" void __bad_interrupt(void) __attribute__((weak));
+extern "C" void MPU_INT_PIN2_VECT(void) __attribute__((weak));
+extern "C" void MPU_INT_PIN3_VECT(void) __attribute__((weak));
 
 const char *mpuStatusName(MpuStatus status)
 {
@@ -204,12 +218,14 @@ MpuStatus MPU6050Device::begin(const Mpu6050Config &config)
         config.dlpf > 6) {
         return MpuStatus::BadArgument;
     }
+    if (config.intPin != 2 && config.intPin != 3) return MpuStatus::BadArgument;
     if (intMode_ != 0) {
         intMode_ = 0;
-        enableAvrInterrupt(false);
+        enableAvrInterrupt(intMask_, false);
     }
+    intMask_ = config.intPin == 3 ? kIntMaskPin3 : kIntMaskPin2;
     twiAbort();   // nothing of a previous life may still be on the bus
-    selectRisingEdge();
+    selectRisingEdge(intMask_);
     twiBegin(config.busClock, config.internalPullups);
     address_ = config.address;
     acceptIds_ = config.acceptIds;
@@ -265,7 +281,7 @@ MpuStatus MPU6050Device::restoreWith(MpuClock clock, uint8_t divider, uint8_t dl
 {
     if (intMode_ != 0) {
         intMode_ = 0;
-        enableAvrInterrupt(false);
+        enableAvrInterrupt(intMask_, false);
     }
     twiAbort();   // a burst left running by the fault
     uint8_t v = 0;
@@ -628,9 +644,13 @@ MpuStatus MPU6050Device::correctAxes(const Mpu6050Raw &s, int16_t accel[3], int1
 MpuStatus MPU6050Device::enableDataReadyInterrupt(MpuIntMode mode)
 {
     if (!ready_) return MpuStatus::NotReady;
+    // An edge on a pin whose vector has no handler would reset the board,
+    // again and again: refuse instead (MPU6050_DATA_READY_ISR or
+    // MPU6050_DATA_READY_ISR_PIN3 defines it; attachInterrupt() does too).
+    if ((intMask_ == kIntMaskPin3 ? &MPU_INT_PIN3_VECT : &MPU_INT_PIN2_VECT) == &__bad_interrupt) return MpuStatus::NoHandler;
     MpuStatus st = writeRegister(MPU6050_REG_INT_PIN_CFG, kIntPinCfg);
     if (st != MpuStatus::Ok) return st;
-    armAvrInterrupt();
+    armAvrInterrupt(intMask_);
     st = writeRegister(MPU6050_REG_INT_ENABLE, kIntEnableDataReady);
     if (st != MpuStatus::Ok) return st;
     const uint8_t sreg = SREG;
@@ -645,7 +665,7 @@ MpuStatus MPU6050Device::enableDataReadyInterrupt(MpuIntMode mode)
     queueCount_ = 0;
     asyncError_ = TwiStatus::Ok;
     intMode_ = static_cast<uint8_t>(1u + static_cast<uint8_t>(mode));
-    enableAvrInterrupt(true);
+    enableAvrInterrupt(intMask_, true);
     SREG = sreg;
     return MpuStatus::Ok;
 }
@@ -655,7 +675,7 @@ MpuStatus MPU6050Device::disableDataReadyInterrupt()
     if (!ready_) return MpuStatus::NotReady;
     const uint8_t sreg = SREG;
     cli();
-    enableAvrInterrupt(false);
+    enableAvrInterrupt(intMask_, false);
     intMode_ = 0;
     SREG = sreg;
     // Let a burst still in flight end before the register write.

@@ -93,7 +93,9 @@ enum class MpuStatus : uint8_t {
     NotReady,             // begin() has not succeeded yet
     BadArgument,          // a parameter out of its documented range; nothing was written
     CalibrationMismatch,  // the calibration was taken at other full-scale ranges
-    InterruptsOff         // a blocking call with global interrupts disabled
+    InterruptsOff,        // a blocking call with global interrupts disabled
+    NoHandler             // the INT pin's interrupt vector has no handler (MPU6050_DATA_READY_ISR,
+                          // MPU6050_DATA_READY_ISR_PIN3, or attachInterrupt() defines one)
 };
 
 // Name of a status ("Ok", "NoAck", ...), a string in flash (PROGMEM) for
@@ -173,10 +175,13 @@ struct Mpu6050Config {
     MpuClock clock;
     TwiClock busClock;
     bool internalPullups;
+    // The Arduino pin the INT wire goes to: 2 (INT0 on the UNO and Nano,
+    // INT4 on the Mega) or 3 (INT1, INT5); anything else: BadArgument. [2]
+    uint8_t intPin;
     constexpr Mpu6050Config()
         : address(MPU6050_ADDRESS_AD0_LOW), acceptIds(0), accelRange(MpuAccelRange::G2),
           gyroRange(MpuGyroRange::Dps250), dlpf(3), sampleRateDivider(9),
-          clock(MpuClock::PllGyroX), busClock(TwiClock::Fast400kHz), internalPullups(false) {}
+          clock(MpuClock::PllGyroX), busClock(TwiClock::Fast400kHz), internalPullups(false), intPin(2) {}
 };
 
 class MPU6050Device {
@@ -189,7 +194,7 @@ public:
         : address_(0), acceptIds_(0), whoAmI_(0), lastRegValue_(0), ready_(false),
           lastTwi_(TwiStatus::Ok), accelRange_(MpuAccelRange::G2), gyroRange_(MpuGyroRange::Dps250),
           dlpf_(0), divider_(0), pwrMgmt1_(0), clock_(MpuClock::Internal8MHz), fifoFrame_(0),
-          fifoOverflowSeen_(false), pollTimeoutX_(0), calibration_(), last_(), intMode_(0),
+          fifoOverflowSeen_(false), intMask_(0), pollTimeoutX_(0), calibration_(), last_(), intMode_(0),
           readPending_(false), fifoReadOk_(false), queueHead_(0), queueCount_(0), asyncError_(TwiStatus::Ok), drdyCount_(0),
           overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0), pollStatus_(0),
           queue_()
@@ -325,10 +330,14 @@ public:
     // flag is not cleared by the data reads. INT_ENABLE = DATA_RDY_EN.
     // AVR side: INT0 on PD2 (UNO pin 2), rising edge (EICRA ISC01:0 = 3),
     // never the low-level reset mode; on the ATmega2560 pin 2 is INT4
-    // (EICRB ISC41:0 = 3). The vector is yours to define, once, with
-    // MPU6050_DATA_READY_ISR(device), or call handleDataReady() from your
-    // own handler (e.g. attachInterrupt(digitalPinToInterrupt(2), f, RISING)).
-    // Resets the counters. Ok, NotReady, or a bus error.
+    // (EICRB ISC41:0 = 3). With Mpu6050Config::intPin = 3: INT1 on PD3
+    // (ISC11:0), INT5 on PE5 (ISC51:0). The vector is yours to define,
+    // once, with MPU6050_DATA_READY_ISR(device) (pin 2) or
+    // MPU6050_DATA_READY_ISR_PIN3(device), or call handleDataReady() from
+    // your own handler (e.g. attachInterrupt(digitalPinToInterrupt(2), f,
+    // RISING)). Resets the counters. Ok, NotReady, NoHandler (the pin's
+    // vector is not defined in the program: its first edge would reset the
+    // board; nothing written), or a bus error.
     MpuStatus enableDataReadyInterrupt(MpuIntMode mode);
     // INT_ENABLE = 0 and the AVR interrupt masked. Ok, NotReady, bus error.
     MpuStatus disableDataReadyInterrupt();
@@ -487,6 +496,7 @@ private:
     MpuClock clock_;                  // the clock source last written (restore(wasAsleep))
     uint8_t fifoFrame_;
     bool fifoOverflowSeen_;
+    uint8_t intMask_;                 // EIMSK bit of the INT wire's pin (Mpu6050Config::intPin)
     // pollTimeout() XOR its default: 0 in a zeroed device means 2000.
     static const uint16_t kDefaultPollTimeout = 2000;
     uint16_t pollTimeoutX_;
@@ -520,5 +530,14 @@ private:
 // Define the data-ready interrupt handler for one device, at file scope.
 #define MPU6050_DATA_READY_ISR(device) \
     ISR(MPU6050_INT_vect) { (device).handleDataReady(); }
+// The same for the INT wire on pin 3 (Mpu6050Config::intPin = 3): INT1 on
+// the UNO and Nano (PD3), INT5 on the Mega (PE5).
+#if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
+#define MPU6050_INT_PIN3_vect INT5_vect
+#else
+#define MPU6050_INT_PIN3_vect INT1_vect
+#endif
+#define MPU6050_DATA_READY_ISR_PIN3(device) \
+    ISR(MPU6050_INT_PIN3_vect) { (device).handleDataReady(); }
 
 #endif

@@ -25,7 +25,10 @@
 // Resources: the TWI unit and TWI_vect (no Wire in the same sketch), the
 // external interrupt of pin 2 (INT0 on the UNO and Nano, INT4 on the Mega),
 // whose vector this file defines: a sketch using this class cannot also
-// attachInterrupt() that pin. No timer. No heap.
+// attachInterrupt() that pin. With the INT wire on pin 3
+// (config.sensor.intPin = 3) the sketch defines that pin's vector, once:
+// MPU6050_DATA_READY_ISR_PIN3(imu.device()) (begin() returns NoHandler
+// without it). No timer. No heap.
 #ifndef MPU6050GRAVITY_PIPELINE_H
 #define MPU6050GRAVITY_PIPELINE_H
 

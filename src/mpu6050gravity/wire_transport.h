@@ -310,6 +310,7 @@ public:
         case MpuStatus::BadArgument: return PSTR("BadArgument");
         case MpuStatus::CalibrationMismatch: return PSTR("CalibrationMismatch");
         case MpuStatus::InterruptsOff: return PSTR("InterruptsOff");
+        case MpuStatus::NoHandler: return PSTR("NoHandler");
         }
         return PSTR("Unknown");
     }

@@ -21,6 +21,7 @@
 #include "mpu6050gravity/mpu6050.h"
 
 static MPU6050Device imu;
+MPU6050_DATA_READY_ISR(imu)   // enableDataReadyInterrupt() refuses a pin without a handler (NoHandler)
 
 // Wait until TCNT1 >= ticks (Timer1 counts by hardware; the guard bounds it).
 static void waitTicks(uint16_t ticks)

@@ -1,0 +1,52 @@
+// The INT wire on Arduino pin 3 (Mpu6050Config::intPin = 3). This firmware
+// defines the pin-3 handler only (MPU6050_DATA_READY_ISR_PIN3), so:
+//  " pin4=STATUS"      begin() with intPin 4 (BadArgument)
+//  " pin2=STATUS"      begin() with intPin 2, then enableDataReadyInterrupt():
+//                      no handler for INT0 (NoHandler)
+//  " pin3=STATUS"      begin() with intPin 3 and AutoRead enabled (Ok)
+//  "case=pin3 drdy= completed= got="  200 ms of AutoRead at 1 kHz (Timer1)
+//  "done=1"
+#include <avr/interrupt.h>
+
+#include "drv_check.h"
+#include "fw_support.h"
+#include "mpu6050gravity/mpu6050.h"
+
+static MPU6050Device imu;
+MPU6050_DATA_READY_ISR_PIN3(imu)
+
+int main()
+{
+    fw_uart_begin(1000000);
+    sei();
+    TCCR1A = 0;
+    TCCR1B = _BV(CS12);   // 16 us per tick
+
+    Mpu6050Config c;
+    c.dlpf = 1;
+    c.sampleRateDivider = 0;   // 1 kHz
+    c.intPin = 4;
+    drv_kv("pin4", imu.begin(c));
+    c.intPin = 2;
+    drv_ok(imu.begin(c), "begin2");
+    drv_kv("pin2", imu.enableDataReadyInterrupt(MpuIntMode::AutoRead));
+    c.intPin = 3;
+    drv_ok(imu.begin(c), "begin3");
+    drv_kv("pin3", imu.enableDataReadyInterrupt(MpuIntMode::AutoRead));
+    fw_newline();
+
+    uint16_t got = 0;
+    Mpu6050Raw s;
+    TCNT1 = 0;
+    while (TCNT1 < 12500) {   // 200 ms
+        if (imu.pollSample(s) == MpuStatus::Ok) ++got;
+    }
+    fw_puts("case=pin3");
+    fw_kv("drdy", imu.dataReadyCount());
+    fw_kv("completed", imu.completedCount());
+    fw_kv("got", got);
+    fw_newline();
+    fw_puts("done=1");
+    fw_newline();
+    fw_stop();
+}
