@@ -4,7 +4,8 @@
 //   bus          a device at 0x68 (AD0 low) or 0x69 (AD0 high), or nothing
 //   WHO_AM_I     a genuine MPU-6050 (0x68), a relative or clone, or unknown
 //   self-test    the part's factory self-test (genuine parts only)
-//   INT wire     data-ready pulses on pin 2 (the pipeline needs them)
+//   INT wire     data-ready pulses on pin 2 (the pipeline needs them), or
+//                else on pin 3 (then set cfg.sensor.intPin = 3)
 //   sample rate  samples in one second at 1 kHz: the part's clock
 //   at rest      noise and gravity, against the datasheet
 //   temperature  the die temperature
@@ -182,9 +183,25 @@ static void pulseAndRate()
         Serial.print(pulses);
         Serial.println(F(" data-ready pulses in 100 ms on pin 2: connected"));
     } else {
+        // Pin 3 is the other choice (Mpu6050Config::intPin): its rising
+        // edges counted by reading the pin (a pulse is 50 us wide).
+        uint16_t on3 = 0;
+        bool was = digitalRead(3) == HIGH;
+        for (const uint32_t t = millis(); millis() - t < 100;) {
+            const bool now = digitalRead(3) == HIGH;
+            if (now && !was) ++on3;
+            was = now;
+        }
         mpu.disableDataReadyInterrupt();
-        Serial.print(F("no pulse on pin 2 in 100 ms: "));
-        problem(F("INT not wired to pin 2 (MPU6050Gravity then polls and flags MG_NO_INT)"));
+        if (on3 > 0) {
+            Serial.print(on3);
+            Serial.println(F(" data-ready pulses in 100 ms on pin 3, none on pin 2:"));
+            label(F(""));
+            Serial.println(F("wired to pin 3: set cfg.sensor.intPin = 3 (example IntOnPin3)"));
+        } else {
+            Serial.print(F("no pulse on pin 2 or 3 in 100 ms: "));
+            problem(F("INT not wired (MPU6050Gravity then polls and flags MG_NO_INT)"));
+        }
     }
 
     // About one second from one sample to another, timed by micros().

@@ -10,6 +10,8 @@ from the scenario and the datasheet, not from a run:
     1000 mg within 2; the temperature the scenario sets;
   - no INT wire (fault no_int for the whole run): the INT line is a
     PROBLEM, the rate still measured (by polling);
+  - INT wired to pin 3 (mpusim --int-pin 3): its pulses counted there and
+    cfg.sensor.intPin = 3 named, not a problem, all good;
   - the part's clock 5 % slow (clock_ppm -50000): the rate -5.0 % and a
     PROBLEM (more than 2 % off);
   - AD0 high (mpusim --addr 0x69): found at 0x69, all good;
@@ -94,12 +96,22 @@ check("good: a character runs it again", out.count("MPU-6050 diagnosis") == 2 an
 
 # no INT wire
 d, out = run("no_int", "#! fault 0 100 no_int\n")
-check("no INT wire: the INT line is a PROBLEM", "no pulse on pin 2" in d.get("INT wire", "")
+check("no INT wire: the INT line is a PROBLEM", "no pulse on pin 2 or 3" in d.get("INT wire", "")
       and "PROBLEM" in d.get("INT wire", ""), d.get("INT wire"))
 r = rate(d.get("sample rate"))
 check("no INT wire: the rate still measured by polling, within 0.1 %", r and abs(r[2]) <= 0.1,
       d.get("sample rate"))
 check("no INT wire: 1 problem", d.get("diagnosis") == "1 problem(s)", d.get("diagnosis"))
+
+# INT wired to pin 3: named, with what to set, and not a problem
+d, out = run("pin3", "", "--int-pin", "3")
+m = re.match(r"(\d+) data-ready pulses in 100 ms on pin 3, none on pin 2", d.get("INT wire", ""))
+check("INT on pin 3: its pulses counted (100 in 100 ms, +-1 by the millis() window) and the setting named",
+      m and abs(int(m.group(1)) - 100) <= 1 and "cfg.sensor.intPin = 3" in d.get("INT wire", "")
+      and "PROBLEM" not in d.get("INT wire", ""), d.get("INT wire"))
+r = rate(d.get("sample rate"))
+check("INT on pin 3: the rate measured by polling, within 0.1 %", r and abs(r[2]) <= 0.1, d.get("sample rate"))
+check("INT on pin 3: all good", d.get("diagnosis") == "all good", d.get("diagnosis"))
 
 # the part's clock 5 % slow
 d, out = run("slow", "#! clock_ppm -50000\n")
