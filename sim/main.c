@@ -32,6 +32,7 @@ static const char usage_text[] =
 "                     INT0), the default, or PD3 (pin 3, INT1)\n"
 "  --second-part FILE a second MPU-6050 at the other address, its INT on the\n"
 "                     other pin (PD3 by default), scripted by its own scenario\n"
+"                     FILE\n"
 "  --load             print 'load: cycles= asleep= awake= samples=' on stderr\n"
 "  --vcd FILE.vcd     TWI messages and INT pin as a VCD trace\n"
 "  --profile FILE.csv awake CPU cycles per flash address as pc,cycles\n"

@@ -31,7 +31,7 @@ void trace_marker(trace_t *tr, uint64_t cycle, uint8_t value);
 
 /* VCD signals (one-character identifiers in the file). */
 enum {
-	VCD_INT_PIN = 0,    /* 1 bit: level of the part's INT pin (PD2) */
+	VCD_INT_PIN = 0,    /* 1 bit: level of the part's INT pin (PD2, or PD3: --int-pin) */
 	VCD_TWI_START,      /* 1 bit: pulses at each START (and repeated START) */
 	VCD_TWI_STOP,       /* 1 bit: pulses at each STOP */
 	VCD_TWI_ADDR,       /* 8 bits: SLA+R/W byte after a START */

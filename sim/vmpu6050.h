@@ -23,7 +23,7 @@ typedef struct vmpu {
 	trace_t *tr;
 	motion_t motion;
 	avr_irq_t *irq;             /* our two TWI IRQs (input, output) */
-	avr_irq_t *int_pin;         /* PD2 (or PD3 for a second part) */
+	avr_irq_t *int_pin;         /* PD2 or PD3 (--int-pin; a second part the other) */
 	uint8_t addr7;
 
 	uint8_t reg[VMPU_NREGS];

@@ -184,7 +184,11 @@ static void pulseAndRate()
         Serial.println(F(" data-ready pulses in 100 ms on pin 2: connected"));
     } else {
         // Pin 3 is the other choice (Mpu6050Config::intPin): its rising
-        // edges counted by reading the pin (a pulse is 50 us wide).
+        // edges counted by reading the pin (a pulse is 50 us wide), with
+        // the pull-up on so that a pin left open reads steady high (the
+        // part's INT drives both levels). At 1 kHz a wired INT gives about
+        // 100 edges; far fewer is something else on the pin.
+        pinMode(3, INPUT_PULLUP);
         uint16_t on3 = 0;
         bool was = digitalRead(3) == HIGH;
         for (const uint32_t t = millis(); millis() - t < 100;) {
@@ -192,8 +196,9 @@ static void pulseAndRate()
             if (now && !was) ++on3;
             was = now;
         }
+        pinMode(3, INPUT);
         mpu.disableDataReadyInterrupt();
-        if (on3 > 0) {
+        if (on3 >= 50) {
             Serial.print(on3);
             Serial.println(F(" data-ready pulses in 100 ms on pin 3, none on pin 2:"));
             label(F(""));

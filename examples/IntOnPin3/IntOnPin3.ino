@@ -1,5 +1,6 @@
 // IntOnPin3: the MPU-6050's INT wire on Arduino pin 3 instead of pin 2 (when
-// pin 2 is taken, by a shield or another interrupt).
+// pin 2 is wired to something else, used as a plain pin: MPU6050Gravity still
+// defines pin 2's interrupt handler, so no other code can take INT0 here).
 //
 // Wiring (UNO/Nano): VCC, GND, SDA A4, SCL A5, INT pin 3 (INT1). Mega: SDA
 // 20, SCL 21, INT pin 3 (INT5). Two things select the pin, and both are

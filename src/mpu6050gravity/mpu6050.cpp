@@ -51,6 +51,8 @@ const char *const kNames[] PROGMEM = {
     kNameOk, kNameNoData, kNameNoAck, kNameBadWhoAmI, kNameResetFailed, kNameDataNack,
     kNameBusError, kNameTimeout, kNameBusy, kNameNotReady, kNameBadArgument,
     kNameCalibrationMismatch, kNameInterruptsOff, kNameNoHandler};
+static_assert(sizeof kNames / sizeof kNames[0] == static_cast<uint8_t>(MpuStatus::NoHandler) + 1u,
+              "one name per MpuStatus, in order");
 
 inline uint8_t rangeIndex(uint8_t bits) { return static_cast<uint8_t>((bits >> 3) & 3u); }
 
@@ -106,13 +108,6 @@ bool idAccepted(uint8_t id, uint8_t acceptIds)
 // (PD2) or INT1 (PD3) on the UNO and Nano, sense bits in EICRA (ATmega328P
 // 13.2.1); INT4 (PE4) or INT5 (PE5) on the Mega, in EICRB. A flag bit in
 // EIFR sits where its mask bit sits in EIMSK.
-#if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
-#define MPU_INT_PIN3_VECT __vector_6   // INT5_vect
-#define MPU_INT_PIN2_VECT __vector_5   // INT4_vect
-#else
-#define MPU_INT_PIN3_VECT __vector_2   // INT1_vect
-#define MPU_INT_PIN2_VECT __vector_1   // INT0_vect
-#endif
 
 // Everything below works on the pin's EIMSK bit (MPU6050Device::intMask_),
 // which begin() picks once: the pin's data-direction bit and its two sense
@@ -166,8 +161,10 @@ void enableAvrInterrupt(uint8_t m, bool on)
 // vector of the INT wire's pin without a handler is that address. Weak
 // here too, so the compiler cannot assume the addresses differ.
 extern "C" void __bad_interrupt(void) __attribute__((weak));
-extern "C" void MPU_INT_PIN2_VECT(void) __attribute__((weak));
-extern "C" void MPU_INT_PIN3_VECT(void) __attribute__((weak));
+// (MPU6050_INT_vect and MPU6050_INT_PIN3_vect, mpu6050.h, are avr-libc's
+// vector names: __vector_1 and __vector_2, __vector_5 and __vector_6.)
+extern "C" void MPU6050_INT_vect(void) __attribute__((weak));
+extern "C" void MPU6050_INT_PIN3_vect(void) __attribute__((weak));
 
 const char *mpuStatusName(MpuStatus status)
 {
@@ -647,7 +644,7 @@ MpuStatus MPU6050Device::enableDataReadyInterrupt(MpuIntMode mode)
     // An edge on a pin whose vector has no handler would reset the board,
     // again and again: refuse instead (MPU6050_DATA_READY_ISR or
     // MPU6050_DATA_READY_ISR_PIN3 defines it; attachInterrupt() does too).
-    if ((intMask_ == kIntMaskPin3 ? &MPU_INT_PIN3_VECT : &MPU_INT_PIN2_VECT) == &__bad_interrupt) return MpuStatus::NoHandler;
+    if ((intMask_ == kIntMaskPin3 ? &MPU6050_INT_PIN3_vect : &MPU6050_INT_vect) == &__bad_interrupt) return MpuStatus::NoHandler;
     MpuStatus st = writeRegister(MPU6050_REG_INT_PIN_CFG, kIntPinCfg);
     if (st != MpuStatus::Ok) return st;
     armAvrInterrupt(intMask_);
@@ -687,7 +684,9 @@ void MPU6050Device::handleDataReady()
     drdyCount_ = static_cast<uint16_t>(drdyCount_ + 1u);
     if (intMode_ != 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return;
     if (readPending_) {
-        overrunCount_ = static_cast<uint16_t>(overrunCount_ + 1u);
+        // A poll's INT_STATUS read in flight: that poll (DATA_RDY_INT set)
+        // or the next one reads this sample. Anything else: not read.
+        if (!polling_) overrunCount_ = static_cast<uint16_t>(overrunCount_ + 1u);
         return;
     }
     // The burst lands straight in the next queue slot (no staging buffer,
@@ -714,13 +713,24 @@ MpuStatus MPU6050Device::startPolledRead()
 {
     if (!ready_) return MpuStatus::NotReady;
     if (intMode_ != 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return MpuStatus::BadArgument;
+    return startAsyncRead(MPU6050_REG_INT_STATUS, &pollStatus_, 1, &MPU6050Device::pollStatusDone, true);
+}
+
+// One read on the interrupt-driven TWI, unless one is in flight (Busy).
+// Interrupts off from the test to readPending_ = true: the completion, or a
+// data-ready pulse that would start a burst, must not come in between.
+MpuStatus MPU6050Device::startAsyncRead(uint8_t reg, uint8_t *buffer, uint8_t length, TwiCallback done,
+                                        bool poll)
+{
     const uint8_t sreg = SREG;
-    cli();   // a pulse that comes back meanwhile must find the read pending
+    cli();
     TwiStatus st = TwiStatus::Busy;
     if (!readPending_) {
-        st = twiStartRead(address_, MPU6050_REG_INT_STATUS, &pollStatus_, 1, &MPU6050Device::pollStatusDone,
-                          this);
-        if (st == TwiStatus::Ok) readPending_ = true;
+        st = twiStartRead(address_, reg, buffer, length, done, this);
+        if (st == TwiStatus::Ok) {
+            readPending_ = true;
+            polling_ = poll;
+        }
     }
     SREG = sreg;
     return fromTwi(st);
@@ -730,6 +740,7 @@ void MPU6050Device::pollStatusDone(TwiStatus result, void *context)
 {
     MPU6050Device *d = static_cast<MPU6050Device *>(context);
     d->readPending_ = false;
+    d->polling_ = false;
     if (result != TwiStatus::Ok) {
         d->asyncError_ = result;
         d->errorCount_ = static_cast<uint16_t>(d->errorCount_ + 1u);
@@ -899,17 +910,10 @@ MpuStatus MPU6050Device::startFifoTransfer(uint8_t reg, uint8_t *buffer, uint8_t
     if (buffer == nullptr || length == 0) return MpuStatus::BadArgument;
     // In AutoRead mode the data-ready interrupt starts its own bursts.
     if (intMode_ == 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return MpuStatus::Busy;
-    const uint8_t sreg = SREG;
-    cli();   // the completion must not come before readPending_ is set
-    if (readPending_) {
-        SREG = sreg;
-        return MpuStatus::Busy;
-    }
+    // Cleared before the start: a read still in flight (Busy below) has
+    // not set it yet, and one that ended was reported.
     fifoReadOk_ = false;
-    const TwiStatus st = twiStartRead(address_, reg, buffer, length, &MPU6050Device::fifoReadDone, this);
-    if (st == TwiStatus::Ok) readPending_ = true;
-    SREG = sreg;
-    return fromTwi(st);
+    return startAsyncRead(reg, buffer, length, &MPU6050Device::fifoReadDone, false);
 }
 
 void MPU6050Device::fifoReadDone(TwiStatus result, void *context)

@@ -196,7 +196,7 @@ public:
           dlpf_(0), divider_(0), pwrMgmt1_(0), clock_(MpuClock::Internal8MHz), fifoFrame_(0),
           fifoOverflowSeen_(false), intMask_(0), pollTimeoutX_(0), calibration_(), last_(), intMode_(0),
           readPending_(false), fifoReadOk_(false), queueHead_(0), queueCount_(0), asyncError_(TwiStatus::Ok), drdyCount_(0),
-          overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0), pollStatus_(0),
+          overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0), pollStatus_(0), polling_(false),
           queue_()
     {
     }
@@ -205,12 +205,14 @@ public:
     // DEVICE_RESET, wait 100 ms, check PWR_MGMT_1 == 0x40, WHO_AM_I,
     // clock source, SIGNAL_PATH_RESET, SMPLRT_DIV, CONFIG (DLPF), ranges,
     // interrupts off, then clear SLEEP (wake last) and wait 30 ms for the
-    // gyro to start (PS 6.1 start-up time). Also puts the AVR's INT pin
-    // interrupt (INT0, INT4 on the Mega) in rising-edge mode, still masked,
-    // so it never sits in the low-level reset mode.
+    // gyro to start (PS 6.1 start-up time). Also puts the AVR's interrupt
+    // of the INT wire's pin (Mpu6050Config::intPin: INT0 or INT1, INT4 or
+    // INT5 on the Mega) in rising-edge mode, still masked, so it never sits
+    // in the low-level reset mode.
     // Returns Ok, NoAck (nothing at the address: returns after the first
     // transaction, within twiTimeoutBound_us(1)), BadWhoAmI (whoAmI() has
-    // the value), ResetFailed, BadArgument (dlpf > 6, address not 0x68/0x69),
+    // the value), ResetFailed, BadArgument (dlpf > 6, address not 0x68/0x69,
+    // intPin not 2 or 3),
     // DataNack, BusError, Timeout, InterruptsOff (global interrupts must be
     // on). Takes about 130 ms when the part answers.
     MpuStatus begin(uint8_t address = MPU6050_ADDRESS_AD0_LOW, uint8_t acceptIds = 0);
@@ -242,7 +244,8 @@ public:
     // the X gyro, awake): a different value read back means the part was
     // reset or reconfigured behind the driver's back.
     uint8_t expectedPwrMgmt1() const { return pwrMgmt1_; }
-    // true while an AutoRead burst is in flight.
+    // true while an AutoRead burst, a startPolledRead() poll (its INT_STATUS
+    // read and the burst it starts) or a FIFO read is in flight.
     bool readPending() const { return readPending_; }
     // Completed AutoRead samples waiting for pollSample() (0..MPU6050_SAMPLE_QUEUE):
     // one volatile byte, a cheap test before the full pollSample().
@@ -379,10 +382,12 @@ public:
     uint16_t pollTimeout() const { return pollTimeoutX_ ^ kDefaultPollTimeout; }
     // Counters since enableDataReadyInterrupt() (wrap at 65536):
     uint16_t dataReadyCount() const;   // interrupts seen
-    uint16_t overrunCount() const;     // interrupts that found a read still pending / the bus busy: sample not read
+    uint16_t overrunCount() const;     // interrupts that found a burst or FIFO read still pending / the bus busy:
+                                       // sample not read (a pulse during a poll's INT_STATUS read is not counted:
+                                       // that poll or the next reads its sample)
     uint16_t droppedCount() const;     // completed samples pushed out of the full queue before pollSample() took them
     uint16_t completedCount() const;   // burst reads completed Ok
-    uint16_t errorCount() const;       // burst reads that ended in error
+    uint16_t errorCount() const;       // burst reads and polls (startPolledRead) that ended in error
 
     // ---- FIFO (RM 4.7 FIFO_EN, 4.27 USER_CTRL, 4.30-4.31) ----
     // Select the sources (MPU6050_FIFO_* bits; others: BadArgument), reset
@@ -416,7 +421,7 @@ public:
     static const uint8_t scratchBytes = MPU6050_SAMPLE_QUEUE * 14u;
     uint8_t *scratch();
     // Reads INT_STATUS (clearing it): overflow = FIFO_OFLOW_INT, or an
-    // overflow seen earlier by readSampleIfReady()/calibrate().
+    // overflow seen earlier by readSampleIfReady(), calibrate() or startPolledRead().
     MpuStatus readFifoOverflow(bool &overflow);
     uint8_t fifoFrameSize() const { return fifoFrame_; }
 
@@ -476,6 +481,7 @@ private:
     static void pollStatusDone(TwiStatus result, void *context);
     static void fifoReadDone(TwiStatus result, void *context);
     MpuStatus startFifoTransfer(uint8_t reg, uint8_t *buffer, uint8_t length);
+    MpuStatus startAsyncRead(uint8_t reg, uint8_t *buffer, uint8_t length, TwiCallback done, bool poll);
     MpuStatus fromTwi(TwiStatus st);
     MpuStatus configure(MpuClock clock, uint8_t divider, uint8_t dlpf, MpuGyroRange gyroRange,
                         MpuAccelRange accelRange, bool waitGyro);
@@ -495,7 +501,7 @@ private:
     uint8_t pwrMgmt1_;
     MpuClock clock_;                  // the clock source last written (restore(wasAsleep))
     uint8_t fifoFrame_;
-    bool fifoOverflowSeen_;
+    volatile bool fifoOverflowSeen_;  // also set by a poll's completion interrupt
     uint8_t intMask_;                 // EIMSK bit of the INT wire's pin (Mpu6050Config::intPin)
     // pollTimeout() XOR its default: 0 in a zeroed device means 2000.
     static const uint16_t kDefaultPollTimeout = 2000;
@@ -516,6 +522,7 @@ private:
     volatile uint16_t completedCount_;
     volatile uint16_t errorCount_;
     uint8_t pollStatus_;              // INT_STATUS, as startPolledRead() read it
+    volatile bool polling_;           // the read in flight is a poll's INT_STATUS read
     Mpu6050Raw queue_[MPU6050_SAMPLE_QUEUE];
 };
 

@@ -465,7 +465,11 @@ bool MPU6050Gravity::update()
             // a sample, not four.
             pollFound_ = false;
             lastProbe_us_ = now;
-            if (device_.startPolledRead() != MpuStatus::Ok) busError(now);
+            // Busy: a pulse came back and started its burst since the test
+            // above, or another read holds the bus: no poll this time, not
+            // a fault.
+            const MpuStatus ps = device_.startPolledRead();
+            if (ps != MpuStatus::Ok && ps != MpuStatus::Busy) busError(now);
         }
     } else if (quiet >= gap_us_ && now - lastProbe_us_ >= period_us_) {
         probe(now);
@@ -621,6 +625,7 @@ void MPU6050Gravity::probe(uint32_t now)
     if (state_ == PipelineState::Warmup) return;
     ++faults_.noInt;
     pulsesAtPoll_ = device_.dataReadyCount();
+    pollFound_ = false;   // the first poll a quarter period from now
     state_ = PipelineState::Polled;
 }
 

@@ -106,8 +106,8 @@ check("no INT wire: 1 problem", d.get("diagnosis") == "1 problem(s)", d.get("dia
 # INT wired to pin 3: named, with what to set, and not a problem
 d, out = run("pin3", "", "--int-pin", "3")
 m = re.match(r"(\d+) data-ready pulses in 100 ms on pin 3, none on pin 2", d.get("INT wire", ""))
-check("INT on pin 3: its pulses counted (100 in 100 ms, +-1 by the millis() window) and the setting named",
-      m and abs(int(m.group(1)) - 100) <= 1 and "cfg.sensor.intPin = 3" in d.get("INT wire", "")
+check("INT on pin 3: its pulses counted (100 in 100 ms, +-3: millis() steps by 1 or 2 ms) and the setting named",
+      m and abs(int(m.group(1)) - 100) <= 3 and "cfg.sensor.intPin = 3" in d.get("INT wire", "")
       and "PROBLEM" not in d.get("INT wire", ""), d.get("INT wire"))
 r = rate(d.get("sample rate"))
 check("INT on pin 3: the rate measured by polling, within 0.1 %", r and abs(r[2]) <= 0.1, d.get("sample rate"))

@@ -11,7 +11,8 @@
 //   max_false_us  the longest update() call that returned false (micros():
 //              0.5 us resolution), interrupts that came during it included
 //   state      PipelineState at the end (1 Running, 2 Polled)
-//   dropped, stale, repeats  over the window
+//   dropped, stale, repeats, errors (faults().busErrors), noint (pulse
+//              found missing)  over the window
 //   done=1 last.
 #include <avr/interrupt.h>
 #include <util/delay_basic.h>
@@ -60,6 +61,8 @@ int main()
     fw_line("dropped", (int32_t)(imu.droppedSamples() - dropped0));
     fw_line("stale", (uint16_t)(f1.stale - f0.stale));
     fw_line("repeats", (uint16_t)(f1.repeats - f0.repeats));
+    fw_line("errors", (uint16_t)(f1.busErrors - f0.busErrors));
+    fw_line("noint", (uint16_t)(f1.noInt - f0.noInt));
     fw_line("done", 1);
     fw_stop();
 }

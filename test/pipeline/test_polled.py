@@ -10,16 +10,25 @@ the pulse:
 - every sample the part made is taken, polled, none twice (no repeat),
   none dropped, no held result;
 - no update() call that returns false lasts longer than 100 us (measured:
-  65 us, and 72 us with the pulse: interrupts that meet the call. A
+  66 us, and 71 us with the pulse: interrupts that meet the call. A
   blocking poll waits for its 15-byte read: 282 us here, with simavr's
   9 us a byte; 410 us on a 400 kHz bus);
-- the sketch's work gets at least 30 % of the CPU (measured 36.6 %;
+- the sketch's work gets at least 30 % of the CPU (measured 36.4 %;
   blocking polls left it 13.3 %), and at least 70 % of what it gets with
-  the pulse (48.0 %): polls cost interrupt cycles, not waits;
+  the pulse (48.1 %): polls cost interrupt cycles, not waits;
 - the bus carries at most 2.5 INT_STATUS polls and exactly one burst per
-  sample (mpusim --vcd, one simulated second: 1.95 polls measured), the
+  sample (mpusim --vcd, one simulated second: 1.94 polls measured), the
   figure the README's bus time for boards without the wire rests on.
-The figures of both runs are printed.
+And the pulse leaving and coming back, 50 times a run (test/firmware/
+pipeline.elf, the fault tests' firmware, at its 500 Hz: no pulse for 50 ms
+every 150 ms, each window a little longer than the one before, by 0.37 ms
+times the run's number, 1, 2, 3 or 5, so the pulse returns at every phase
+of the polls): every loss of the pulse is found (noint 50), and neither a pulse
+back in the middle of a poll nor a pulse during a poll's INT_STATUS read is
+taken for a fault: no bus error, no dropped sample (before those were
+handled, such runs counted 3 to 6 bus errors, and run 5 a dropped sample,
+none of them real).
+The figures of the first two runs are printed.
 """
 import os
 import sys
@@ -95,4 +104,32 @@ if wired and polled:
     check("no wire: one burst a sample", abs(bursts - RATE_HZ) <= 1, "%d bursts in 1 s" % bursts)
     check("no wire: at most 2.5 polls a sample", bursts and polls <= 2.5 * bursts,
           "%d polls for %d bursts" % (polls, bursts))
+
+# The pulse leaves and comes back, 60 times a run.
+def last_row(text):
+    lines = text.splitlines()
+    header = [l for l in lines if l.startswith("t_ms,")]
+    if not header:
+        return None
+    keys = header[0].split(",")
+    rows = [l.split(",") for l in lines if l[:1].isdigit() and len(l.split(",")) == len(keys)]
+    return dict(zip(keys, (int(v) for v in rows[-1]))) if rows else None
+
+
+for k in (1, 2, 3, 5):
+    sc = tmp("polled_flap%d.csv" % k)
+    with open(sc, "w") as f:
+        f.write("#! noise datasheet\n#! seed %d\n" % k)
+        for i in range(50):
+            t0 = 2.0 + 0.15 * i
+            f.write("#! fault %.5f %.5f no_int\n" % (t0, t0 + 0.05 + 0.00037 * i * k))
+        f.write("t,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n")
+    rc, out, err = mpusim("pipeline.elf", "--scenario", sc, "--seconds", "10")
+    last = last_row(out)
+    tag = "pulse back and forth, run %d" % k
+    check(tag + ": ran", rc == 0 and last is not None, "rc=%d err=%r" % (rc, err[-200:]))
+    if last:
+        check(tag + ": every loss of the pulse found", last["noint"] == 50, "noint %d" % last["noint"])
+        check(tag + ": no bus error, no dropped sample", last["errors"] == 0 and last["dropped"] == 0,
+              "errors %d dropped %d" % (last["errors"], last["dropped"]))
 finish()
