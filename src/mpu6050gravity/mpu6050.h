@@ -374,7 +374,9 @@ public:
     // before it was overwritten unread): a poll late by a whole period, not
     // a schedule of a few polls a period, runs into that.
     // A FIFO overflow flag seen in INT_STATUS is kept for
-    // readFifoOverflow(). A failed read is reported by pollSample(), once.
+    // readFifoOverflow(). A failed read is reported by pollSample(), once:
+    // take that before starting the next poll (a failure not yet taken is
+    // replaced by the next one's).
     // Ok (started), NotReady, BadArgument (AutoRead not enabled: the queue
     // is AutoRead's), Busy (a read in flight, or the bus held).
     MpuStatus startPolledRead();

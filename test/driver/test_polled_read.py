@@ -12,9 +12,13 @@ test_burst.py). The part is absent from 1.0 s to 1.2 s.
 - 200 ms of polls: 200 samples (+-1), none from a pulse (drdy 0), every
   completed burst taken, nothing dropped, overrun or failed; each sample
   one instant; every roll step 1 deg.
+- A FIFO overflow flag that a poll read (and so cleared) in INT_STATUS is
+  kept for readFifoOverflow(): false before the FIFO runs, true after it
+  overflowed during the polls and was stopped.
 - The part gone: pollSample() reports NoAck (the poll's failed status
-  read), counted in errorCount(); when the part is back, samples come
-  again.
+  read), counted in errorCount(), each failed poll exactly once (over
+  100 ms of failing polls, the errors reported equal errorCount()'s rise);
+  when the part is back, samples come again.
 """
 import math
 import os
@@ -55,7 +59,11 @@ off = [(i, round(st, 3)) for i, st in enumerate(steps) if abs(st - 1.0) > 0.05]
 check("polled_each_sample_once", steps and not off,
       "%d steps not 1 deg (0: read twice, 2: lost): %s" % (len(off), off[:5]))
 
-check("polled_absent_reported", d.get("absent_err") == "NoAck" and int(d.get("absent_errors", 0)) >= 1,
+check("polled_fifo_overflow_kept", d.get("oflow_before") == "0" and d.get("oflow_kept") == "1",
+      "oflow_before=%r oflow_kept=%r" % (d.get("oflow_before"), d.get("oflow_kept")))
+check("polled_absent_reported", d.get("absent_err") == "NoAck" and int(d.get("absent_errors", 0)) >= 10,
       "absent_err=%r absent_errors=%r" % (d.get("absent_err"), d.get("absent_errors")))
+check("polled_absent_each_failure_reported_once", d.get("absent_reported") == d.get("absent_errors"),
+      "reported %r, errorCount() rose by %r" % (d.get("absent_reported"), d.get("absent_errors")))
 check("polled_back_after_absent", d.get("back") == "20", "back=%r" % d.get("back"))
 finish()
