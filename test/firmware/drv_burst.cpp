@@ -50,11 +50,7 @@ static void autoRun(const char *name, uint8_t dlpf, uint16_t ticks)
     }
     fw_puts("case=");
     fw_puts(name);
-    fw_kv("drdy", imu.dataReadyCount());
-    fw_kv("completed", imu.completedCount());
-    fw_kv("overrun", imu.overrunCount());
-    fw_kv("dropped", imu.droppedCount());
-    fw_kv("errors", imu.errorCount());
+    drv_counters(imu);
     fw_kv("got", got);
     fw_kv("bad", bad);
     fw_kv("other", other);

@@ -7,6 +7,7 @@
 //   where reported counts DataNack results returned by pollSample().
 #include <avr/interrupt.h>
 
+#include "drv_check.h"
 #include "fw_support.h"
 #include "mpu6050gravity/mpu6050.h"
 
@@ -70,10 +71,7 @@ int main()
     imu.disableDataReadyInterrupt();
     fw_mark(0x21);
     fw_puts("auto");
-    fw_kv("drdy", imu.dataReadyCount());
-    fw_kv("completed", imu.completedCount());
-    fw_kv("overrun", imu.overrunCount());
-    fw_kv("errors", imu.errorCount());
+    drv_counters(imu);
     fw_kv("reported", reported);
     fw_kv("other", other);
     fw_kv("got", got);

@@ -81,11 +81,7 @@ int main()
         }
     }
     fw_puts("case=polled");
-    fw_kv("drdy", imu.dataReadyCount());
-    fw_kv("completed", imu.completedCount());
-    fw_kv("overrun", imu.overrunCount());
-    fw_kv("dropped", imu.droppedCount());
-    fw_kv("errors", imu.errorCount());
+    drv_counters(imu);
     fw_kv("got", got);
     fw_kv("other", other);
     fw_newline();

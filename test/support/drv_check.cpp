@@ -32,3 +32,12 @@ void drv_line(const char *key, MpuStatus st)
     fw_puts_P(mpuStatusName(st));
     fw_newline();
 }
+
+void drv_counters(const MPU6050Device &d)
+{
+    fw_kv("drdy", d.dataReadyCount());
+    fw_kv("completed", d.completedCount());
+    fw_kv("overrun", d.overrunCount());
+    fw_kv("dropped", d.droppedCount());
+    fw_kv("errors", d.errorCount());
+}

@@ -13,5 +13,8 @@ void drv_ok(MpuStatus st, const char *what);
 void drv_line(const char *key, MpuStatus st);
 // " key=<status name>", for several on one line.
 void drv_kv(const char *key, MpuStatus st);
+// " drdy= completed= overrun= dropped= errors=": the interrupt path's
+// counters (MPU6050Device::dataReadyCount() ... errorCount()).
+void drv_counters(const MPU6050Device &d);
 
 #endif
