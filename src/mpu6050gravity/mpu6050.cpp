@@ -644,7 +644,8 @@ MpuStatus MPU6050Device::enableDataReadyInterrupt(MpuIntMode mode)
     // An edge on a pin whose vector has no handler would reset the board,
     // again and again: refuse instead (MPU6050_DATA_READY_ISR or
     // MPU6050_DATA_READY_ISR_PIN3 defines it; attachInterrupt() does too).
-    if ((intMask_ == kIntMaskPin3 ? &MPU6050_INT_PIN3_vect : &MPU6050_INT_vect) == &__bad_interrupt) return MpuStatus::NoHandler;
+    void (*const handler)(void) = intMask_ == kIntMaskPin3 ? &MPU6050_INT_PIN3_vect : &MPU6050_INT_vect;
+    if (handler == &__bad_interrupt) return MpuStatus::NoHandler;
     MpuStatus st = writeRegister(MPU6050_REG_INT_PIN_CFG, kIntPinCfg);
     if (st != MpuStatus::Ok) return st;
     armAvrInterrupt(intMask_);
