@@ -622,7 +622,17 @@ void MPU6050Gravity::probe(uint32_t now)
         enterLost(now);
         return;
     }
-    if (state_ == PipelineState::Warmup) return;
+    // Re-initialised after a reset: samples in the gyro's start-up time are
+    // dropped anyway. Past it, a part that answers but sends no pulse has
+    // no INT wire (or lost it) like any other: poll it, or the warm-up,
+    // which ends at the first sample taken, would never end.
+    if (state_ == PipelineState::Warmup) {
+        if (now - warmStart_us_ < kWarmup_us) return;
+        // Polled mode's 10 T to find a sample count from here, not from the
+        // re-initialisation (the 30 ms warm-up is longer than 10 T at
+        // 500 Hz: the part would be declared lost again).
+        lastSample_us_ = now;
+    }
     ++faults_.noInt;
     pulsesAtPoll_ = device_.dataReadyCount();
     pollFound_ = false;   // the first poll a quarter period from now

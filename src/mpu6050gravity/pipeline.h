@@ -91,7 +91,9 @@ static const uint16_t MG_FAULT = MG_SENSOR_ERROR | MG_STALE | MG_NO_INT;
 //    succeeds the attitude restarts from the accelerometer (MG_INITIALISING
 //    on the next result; yaw continues from its last value), after a 30 ms
 //    gyro start-up (PS 6.1) when the part had been asleep (reset). The
-//    first good result follows the fault's end within 10 ms + 30 ms + 2 T.
+//    first good result follows the fault's end within 10 ms + 30 ms + 2 T
+//    (without the pulse: polled mode begins when the 30 ms are over, and
+//    the first polled sample follows within 3 T more).
 //  - Outliers: a sample with one of the six axes at -32768 or +32767 (a
 //    spike, or a saturated sensor) is kept out of the estimator and the
 //    integrator (MG_STALE plus MG_SATURATED or MG_GYRO_SATURATED).

@@ -238,6 +238,33 @@ for firmware, tag in BOTH:
     check(name + ": the estimate as accurate as with the pulse", worst <= ACCURACY_DEG,
           "worst angle error %.2f deg" % worst)
 
+# ---- no INT wire, and the part resets -----------------------------------------
+# Re-initialised after a reset, the pipeline waits out the gyro's start-up
+# (Warmup) until a sample comes; without the pulse none came, so it stayed
+# there, every row held and MG_STALE, for good. Now the probe puts a part
+# that answers into polled mode once the warm-up time is over, and counts
+# polled mode's time from there (the 30 ms warm-up is longer than 10 T): one
+# loss, one recovery, and good rows again, in both modes.
+sc = fl.write_scenario("fk_no_wire_reset.csv", ["noise datasheet", "seed 5", "fault 0 %g no_int" % (END + 1),
+                                                "fault %g %g reset" % (F0, F0 + 0.01)], KEYS)
+for firmware, tag in BOTH:
+    name = tag + "no INT wire, reset"
+    run = fl.FaultRun("fk_" + name.replace(" ", "_").replace(",", ""), sc, END, firmware=firmware)
+    if not check(name + ": ran", run.ok(), run.why()):
+        continue
+    c = last(run)
+    check(name + ": counted once, lost and recovered once", c["resets"] == 1 and c["recoveries"] == 1
+          and c["lost"] == 1, "resets %d recoveries %d lost %d" % (c["resets"], c["recoveries"], c["lost"]))
+    rows = run.between(F0 + fl.RECOVERY_S, END)
+    bad = [r for r in rows if (r["flags"] & fl.MG_BAD) or fl.row_error(r)[0] > ACCURACY_DEG]
+    check(name + ": good polled rows from %.0f ms after the reset" % (fl.RECOVERY_S * 1e3),
+          len(rows) >= 40 and not bad and all(r["flags"] & fl.MG_NO_INT for r in rows),
+          "%d rows, %d bad, first %s" % (len(rows), len(bad), fl.describe(bad[0]) if bad else "-"))
+    took = rows[-1]["samples"] - rows[0]["samples"] if rows else 0
+    span = (rows[-1]["t_ms"] - rows[0]["t_ms"]) / 1000.0 if rows else 0.0
+    check(name + ": a sample every period after it", rows and abs(took - span / T) <= 2,
+          "%d samples in %.3f s of t_ms" % (took, span))
+
 # ---- controls -------------------------------------------------------------------
 sc = fl.write_scenario("fk_none.csv", ["noise datasheet", "seed 5"], KEYS)
 run = fl.FaultRun("fk_none", sc, END)
