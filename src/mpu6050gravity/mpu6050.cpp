@@ -124,8 +124,12 @@ const uint8_t kIntMaskPin2 = _BV(INT0), kIntMaskPin3 = _BV(INT1);
 inline uint8_t ddrBit(uint8_t m) { return static_cast<uint8_t>(m << 2); }
 #endif
 // ISCn1:ISCn0 = 3, rising edge: bits 1:0 of the EICR register for the
-// pin-2 interrupt (INT0, INT4), bits 3:2 for the pin-3 one (INT1, INT5).
-inline uint8_t risingEdgeBits(uint8_t m) { return m == kIntMaskPin3 ? 0x0C : 0x03; }
+// pin-2 interrupt (INT0, INT4), bits 3:2 for the pin-3 one (INT1, INT5);
+// none for mask 0 (INT not wired: every step below is then a no-op).
+inline uint8_t risingEdgeBits(uint8_t m)
+{
+    return m == kIntMaskPin3 ? 0x0C : m ? 0x03 : 0x00;
+}
 
 // Put the pin's external interrupt in rising-edge mode without unmasking
 // it. The reset default (ISCn1:0 = 0) is the low-level mode, which simavr
@@ -215,12 +219,12 @@ MpuStatus MPU6050Device::begin(const Mpu6050Config &config)
         config.dlpf > 6) {
         return MpuStatus::BadArgument;
     }
-    if (config.intPin != 2 && config.intPin != 3) return MpuStatus::BadArgument;
+    if (config.intPin != 0 && config.intPin != 2 && config.intPin != 3) return MpuStatus::BadArgument;
     if (intMode_ != 0) {
         intMode_ = 0;
         enableAvrInterrupt(intMask_, false);
     }
-    intMask_ = config.intPin == 3 ? kIntMaskPin3 : kIntMaskPin2;
+    intMask_ = config.intPin == 3 ? kIntMaskPin3 : config.intPin ? kIntMaskPin2 : 0;
     twiAbort();   // nothing of a previous life may still be on the bus
     selectRisingEdge(intMask_);
     twiBegin(config.busClock, config.internalPullups);
@@ -645,7 +649,7 @@ MpuStatus MPU6050Device::enableDataReadyInterrupt(MpuIntMode mode)
     // again and again: refuse instead (MPU6050_DATA_READY_ISR or
     // MPU6050_DATA_READY_ISR_PIN3 defines it; attachInterrupt() does too).
     void (*const handler)(void) = intMask_ == kIntMaskPin3 ? &MPU6050_INT_PIN3_vect : &MPU6050_INT_vect;
-    if (handler == &__bad_interrupt) return MpuStatus::NoHandler;
+    if (intMask_ && handler == &__bad_interrupt) return MpuStatus::NoHandler;
     MpuStatus st = writeRegister(MPU6050_REG_INT_PIN_CFG, kIntPinCfg);
     if (st != MpuStatus::Ok) return st;
     armAvrInterrupt(intMask_);

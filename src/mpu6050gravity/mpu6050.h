@@ -176,7 +176,9 @@ struct Mpu6050Config {
     TwiClock busClock;
     bool internalPullups;
     // The Arduino pin the INT wire goes to: 2 (INT0 on the UNO and Nano,
-    // INT4 on the Mega) or 3 (INT1, INT5); anything else: BadArgument. [2]
+    // INT4 on the Mega) or 3 (INT1, INT5), or 0: INT not wired (no AVR
+    // interrupt is armed: samples are polled, startPolledRead()); anything
+    // else: BadArgument. [2]
     uint8_t intPin;
     constexpr Mpu6050Config()
         : address(MPU6050_ADDRESS_AD0_LOW), acceptIds(0), accelRange(MpuAccelRange::G2),
@@ -212,7 +214,7 @@ public:
     // Returns Ok, NoAck (nothing at the address: returns after the first
     // transaction, within twiTimeoutBound_us(1)), BadWhoAmI (whoAmI() has
     // the value), ResetFailed, BadArgument (dlpf > 6, address not 0x68/0x69,
-    // intPin not 2 or 3),
+    // intPin not 0, 2 or 3),
     // DataNack, BusError, Timeout, InterruptsOff (global interrupts must be
     // on). Takes about 130 ms when the part answers.
     MpuStatus begin(uint8_t address = MPU6050_ADDRESS_AD0_LOW, uint8_t acceptIds = 0);
@@ -247,6 +249,8 @@ public:
     // true while an AutoRead burst, a startPolledRead() poll (its INT_STATUS
     // read and the burst it starts) or a FIFO read is in flight.
     bool readPending() const { return readPending_; }
+    // false when begin() was told the INT wire is not there (intPin 0).
+    bool intWired() const { return intMask_ != 0; }
     // Completed AutoRead samples waiting for pollSample() (0..MPU6050_SAMPLE_QUEUE):
     // one volatile byte, a cheap test before the full pollSample().
     uint8_t queuedSamples() const { return queueCount_; }
@@ -338,9 +342,11 @@ public:
     // once, with MPU6050_DATA_READY_ISR(device) (pin 2) or
     // MPU6050_DATA_READY_ISR_PIN3(device), or call handleDataReady() from
     // your own handler (e.g. attachInterrupt(digitalPinToInterrupt(2), f,
-    // RISING)). Resets the counters. Ok, NotReady, NoHandler (the pin's
-    // vector is not defined in the program: its first edge would reset the
-    // board; nothing written), or a bus error.
+    // RISING)). With intPin 0 no AVR interrupt is armed and no handler is
+    // needed: the part still sets DATA_RDY_INT for polls, and
+    // dataReadyCount() stays 0. Resets the counters. Ok, NotReady,
+    // NoHandler (the pin's vector is not defined in the program: its first
+    // edge would reset the board; nothing written), or a bus error.
     MpuStatus enableDataReadyInterrupt(MpuIntMode mode);
     // INT_ENABLE = 0 and the AVR interrupt masked. Ok, NotReady, bus error.
     MpuStatus disableDataReadyInterrupt();

@@ -196,7 +196,9 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     st = startSampling();
     lastDropped_ = 0;
     if (st != MpuStatus::Ok) return st;
-    state_ = PipelineState::Running;
+    // No INT wire (config.sensor.intPin 0): polled from the first sample.
+    if (device_.intWired()) state_ = PipelineState::Running;
+    else startPolling();
     const uint32_t now = now_us();
     lastSample_us_ = lastSlot_us_ = lastProbe_us_ = now;
     return st;
@@ -590,7 +592,9 @@ void MPU6050Gravity::tryRestore(uint32_t now)
     lastSample_us_ = t;
     lastProbe_us_ = t;
     warmStart_us_ = t;
-    state_ = wasAsleep ? PipelineState::Warmup : PipelineState::Running;
+    if (wasAsleep) state_ = PipelineState::Warmup;
+    else if (device_.intWired()) state_ = PipelineState::Running;
+    else startPolling();
 }
 
 // No sample for kGapPeriods: find out why.
@@ -633,7 +637,14 @@ void MPU6050Gravity::probe(uint32_t now)
         // 500 Hz: the part would be declared lost again).
         lastSample_us_ = now;
     }
-    ++faults_.noInt;
+    if (device_.intWired()) ++faults_.noInt;   // intPin 0: no pulse was expected
+    startPolling();
+}
+
+// One copy for begin(), the re-initialisation and the probe: inlined in
+// each it cost 44 bytes more in the smallest sketch (make bench).
+__attribute__((noinline)) void MPU6050Gravity::startPolling()
+{
     pulsesAtPoll_ = device_.dataReadyCount();
     pollFound_ = false;   // the first poll a quarter period from now
     state_ = PipelineState::Polled;
@@ -680,7 +691,7 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
     ++processed_;
     uint16_t flags = 0;
     if (polled) {
-        flags = MG_NO_INT;
+        if (device_.intWired()) flags = MG_NO_INT;   // intPin 0: polling is the plan, not a fault
         ++faults_.polled;
     }
     const uint16_t dropped = (uint16_t)(device_.overrunCount() + device_.droppedCount());

@@ -56,7 +56,9 @@ static const uint16_t MG_STALE = 0x0400;           // no new valid sample went i
                                                    // for a sample period, or it was an exact repeat (frozen
                                                    // data) or an outlier (an axis at full scale); outputs held
 static const uint16_t MG_NO_INT = 0x0800;          // the data-ready pulse is missing: samples are polled over
-                                                   // the bus (valid data, timing within a quarter period)
+                                                   // the bus (valid data, timing within a quarter period);
+                                                   // never with sensor.intPin 0 (no INT wire: polling is the
+                                                   // configuration there, not a fault)
 // A result with any of these is not a measurement to trust.
 static const uint16_t MG_BAD = MG_INITIALISING | MG_GIMBAL | MG_GYRO_SATURATED | MG_CLAMPED |
                                MG_SATURATED | MG_SENSOR_ERROR | MG_STALE;
@@ -354,6 +356,7 @@ private:
     void process(const Mpu6050Raw &s);
     bool workPending() const;
     bool takeSample(const Mpu6050Raw &s, uint32_t now, bool polled);
+    void startPolling();   // polled mode (no pulse, or no INT wire) from now
     bool heldResult(uint32_t now, uint16_t flags);
     void advanceTime();
     // A failure path: one copy, not one inlined into every caller.

@@ -3,6 +3,10 @@
 //  " pin4=STATUS"      begin() with intPin 4 (BadArgument)
 //  " pin2=STATUS"      begin() with intPin 2, then enableDataReadyInterrupt():
 //                      no handler for INT0 (NoHandler)
+//  " pin0=STATUS pin0_drdy=N"  begin() with intPin 0 (INT not wired) and
+//                      AutoRead enabled: Ok without any handler, and 50 ms
+//                      later no pulse counted (none armed; an armed INT0
+//                      without a handler would reset the board)
 //  " pin3=STATUS"      begin() with intPin 3 and AutoRead enabled (Ok)
 //  "case=pin3 drdy= completed= got="  200 ms of AutoRead at 1 kHz (Timer1)
 //  "done=1"
@@ -30,6 +34,12 @@ int main()
     c.intPin = 2;
     drv_ok(imu.begin(c), "begin2");
     drv_kv("pin2", imu.enableDataReadyInterrupt(MpuIntMode::AutoRead));
+    c.intPin = 0;
+    drv_ok(imu.begin(c), "begin0");
+    drv_kv("pin0", imu.enableDataReadyInterrupt(MpuIntMode::AutoRead));
+    TCNT1 = 0;
+    while (TCNT1 < 3125) {}   // 50 ms
+    fw_kv("pin0_drdy", imu.dataReadyCount());
     c.intPin = 3;
     drv_ok(imu.begin(c), "begin3");
     drv_kv("pin3", imu.enableDataReadyInterrupt(MpuIntMode::AutoRead));
