@@ -205,7 +205,7 @@ static void pulseAndRate()
             Serial.println(F("wired to pin 3: set cfg.sensor.intPin = 3 (example IntOnPin3)"));
         } else {
             Serial.print(F("no pulse on pin 2 or 3 in 100 ms: "));
-            problem(F("INT not wired (MPU6050Gravity then polls and flags MG_NO_INT)"));
+            problem(F("INT not wired (MPU6050Gravity then polls; cfg.sensor.intPin = 0 says so, no MG_NO_INT)"));
         }
     }
 

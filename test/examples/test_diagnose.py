@@ -96,7 +96,8 @@ check("good: a character runs it again", out.count("MPU-6050 diagnosis") == 2 an
 
 # no INT wire
 d, out = run("no_int", "#! fault 0 100 no_int\n")
-check("no INT wire: the INT line is a PROBLEM", "no pulse on pin 2 or 3" in d.get("INT wire", "")
+check("no INT wire: the INT line is a PROBLEM naming intPin = 0", "no pulse on pin 2 or 3" in d.get("INT wire", "")
+      and "intPin = 0" in d.get("INT wire", "")
       and "PROBLEM" in d.get("INT wire", ""), d.get("INT wire"))
 r = rate(d.get("sample rate"))
 check("no INT wire: the rate still measured by polling, within 0.1 %", r and abs(r[2]) <= 0.1,
