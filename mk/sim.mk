@@ -17,6 +17,13 @@ $(BUILD)/sim-fw/%.elf: test/sim/fw/%.c | tools-check
 	@mkdir -p $(dir $@)
 	avr-gcc -mmcu=$(MCU) -DF_CPU=$(F_CPU) -Os -Wall -Wextra -std=gnu99 $< -o $@
 
+# The sleeper for two other MCUs: the ATmega32U4 (run with --mcu
+# atmega32u4) and the ATmega2560 (refused: not simulated).
+SIM_FWS += $(BUILD)/sim-fw-atmega32u4/sleeper.elf $(BUILD)/sim-fw-atmega2560/sleeper.elf
+$(BUILD)/sim-fw-%/sleeper.elf: test/sim/fw/sleeper.c | tools-check
+	@mkdir -p $(dir $@)
+	avr-gcc -mmcu=$* -DF_CPU=$(F_CPU) -Os -Wall -Wextra -std=gnu99 $< -o $@
+
 # Arduino Wire sketches (test/sim/sketches/NAME/NAME.ino), built as the IDE
 # would: the "third-party driver" the bench must serve unchanged.
 SIM_SKETCHES     := $(notdir $(wildcard test/sim/sketches/*))
@@ -30,7 +37,15 @@ $(BUILD)/sim-sketches/$(1)/$(1).ino.elf: $(wildcard test/sim/sketches/$(1)/*) mk
 endef
 $(foreach s,$(SIM_SKETCHES),$(eval $(call SIM_SKETCH_RULE,$(s))))
 
-.PHONY: sim-tests
-sim-tests: $(MPUSIM) $(SIM_FWS) $(SIM_SKETCH_ELFS)
+# The register-map sketch for the Leonardo too (ATmega32U4: Serial1, INT on
+# pin 7), run under mpusim --mcu atmega32u4.
+SIM_SKETCH_LEONARDO := $(BUILD)/sim-sketches-leonardo/regmap/regmap.ino.elf
+$(SIM_SKETCH_LEONARDO): $(wildcard test/sim/sketches/regmap/*) mk/arduino-build.sh | tools-check
+	@mkdir -p $(BUILD)/sim-sketches-leonardo
+	mk/arduino-build.sh test/sim/sketches/regmap $(CURDIR)/$(BUILD)/sim-sketches-leonardo/regmap arduino:avr:leonardo \
+	  >$(BUILD)/sim-sketches-leonardo/regmap.log 2>&1 || { cat $(BUILD)/sim-sketches-leonardo/regmap.log; exit 1; }
 
-TEST_EXTRA += $(SIM_FWS) $(SIM_SKETCH_ELFS)
+.PHONY: sim-tests
+sim-tests: $(MPUSIM) $(SIM_FWS) $(SIM_SKETCH_ELFS) $(SIM_SKETCH_LEONARDO)
+
+TEST_EXTRA += $(SIM_FWS) $(SIM_SKETCH_ELFS) $(SIM_SKETCH_LEONARDO)

@@ -1,5 +1,5 @@
-/* mpusim: run an ATmega328P firmware at 16 MHz under simavr with a virtual
- * MPU-6050 on its TWI bus. Command line and run loop. */
+/* mpusim: run an ATmega328P (or ATmega32U4) firmware at 16 MHz under simavr
+ * with a virtual MPU-6050 on its TWI bus. Command line and run loop. */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,6 +21,9 @@ enum { EXIT_OK = 0, EXIT_CRASH = 1, EXIT_USAGE = 2, EXIT_SCENARIO = 3 };
 static const char usage_text[] =
 "usage: mpusim [options] FIRMWARE.elf\n"
 "Run an ATmega328P firmware (16 MHz) with a virtual MPU-6050 on TWI.\n"
+"  --mcu NAME         atmega328p (UNO, Nano: the default) or atmega32u4\n"
+"                     (Leonardo, Micro); a firmware built for another MCU\n"
+"                     than NAME is refused (its interrupt vector count)\n"
 "  --scenario FILE    motion and sensor script (default: still, flat, no noise)\n"
 "  --seconds S        simulated time limit, decimal allowed (default 10)\n"
 "  --truth FILE.csv   true motion at every sample-clock tick\n"
@@ -28,21 +31,23 @@ static const char usage_text[] =
 "  --markers FILE.csv every firmware write to GPIOR0 as cycle,value\n"
 "  --seed N           noise seed, overrides the scenario's '#! seed'\n"
 "  --addr 0x68|0x69   I2C address of the part (AD0 pin), default 0x68\n"
-"  --int-pin 2|3      the pin the part's INT drives: PD2 (Arduino pin 2,\n"
-"                     INT0), the default, or PD3 (pin 3, INT1)\n"
+"  --int-pin N        the Arduino pin the part's INT drives: 2 (PD2, INT0),\n"
+"                     the default, or 3 (PD3, INT1); on the atmega32u4 7\n"
+"                     (PE6, INT6) only\n"
 "  --second-part FILE a second MPU-6050 at the other address, its INT on the\n"
 "                     other pin (PD3 by default), scripted by its own scenario\n"
-"                     FILE\n"
+"                     FILE (atmega328p only: the atmega32u4 has one INT pin)\n"
 "  --load             print 'load: cycles= asleep= awake= samples=' on stderr\n"
 "  --vcd FILE.vcd     TWI messages and INT pin as a VCD trace\n"
 "  --profile FILE.csv awake CPU cycles per flash address as pc,cycles\n"
 "                     (byte address; tools/profile.py sums them by function)\n"
 "  --profile-window A:B  profile only from a GPIOR0 write of A to the next\n"
 "                     write of B (marker values 0..255), any number of times\n"
-"  --serial-in FILE   bytes for UART0's receiver: 't,text' lines, each text\n"
+"  --serial-in FILE   bytes for the UART's receiver: 't,text' lines, each text\n"
 "                     sent from its time on (escapes \\n \\r \\t \\\\ \\xHH)\n"
 "  --help             this text\n"
-"UART0 output goes to stdout byte for byte.\n"
+"UART output (USART0; USART1 on the atmega32u4, Serial1) goes to stdout\n"
+"byte for byte.\n"
 "exit status: 0 time limit reached or firmware stopped (cli; sleep),\n"
 "             1 firmware crashed, 2 usage/argument error or unreadable ELF,\n"
 "             3 scenario or serial-input error (reported as FILE:LINE: message)\n";
@@ -53,6 +58,60 @@ static void usage_error(const char *fmt, const char *arg)
 	fprintf(stderr, fmt, arg);
 	fprintf(stderr, "\n%s", usage_text);
 	exit(EXIT_USAGE);
+}
+
+/* ---- the MCUs ------------------------------------------------------------ */
+
+/* What differs between the simulated MCUs, from their datasheets: the UART
+ * whose output is stdout (the ATmega32U4 has USART1 only: Arduino's Serial1)
+ * and its registers, the pins an INT wire can drive (the Arduino pin, its
+ * port and bit), and the number of interrupt vectors, which tells an
+ * avr-libc program's MCU: its flash starts with one 4-byte JMP per vector. */
+typedef struct mcu_pin {
+	int arduino;
+	char port;
+	int bit;
+} mcu_pin_t;
+
+typedef struct mcu {
+	const char *name;       /* simavr core and --mcu value */
+	const char *label;
+	char uart;              /* simavr UART name */
+	uint16_t ucsra;         /* UCSRnA's data address: UCSRnB +1, UBRRnL +4, UBRRnH +5 */
+	int vectors;
+	mcu_pin_t pins[2];      /* INT pins, the default first; arduino 0: none */
+} mcu_t;
+
+static const mcu_t mcus[] = {
+	{ "atmega328p", "ATmega328P", '0', 0xC0, 26, { { 2, 'D', 2 }, { 3, 'D', 3 } } },
+	{ "atmega32u4", "ATmega32U4", '1', 0xC8, 43, { { 7, 'E', 6 }, { 0, 0, 0 } } },
+};
+/* Vector counts of MCUs that are not simulated, for a clear refusal. */
+static const struct { int vectors; const char *label; } other_mcus[] = {
+	{ 57, "ATmega2560 or ATmega1280 (Mega)" },
+};
+
+static const mcu_t *mcu = &mcus[0];
+
+static const mcu_pin_t *mcu_pin(int arduino)
+{
+	for (int i = 0; i < 2; i++)
+		if (mcu->pins[i].arduino && mcu->pins[i].arduino == arduino)
+			return &mcu->pins[i];
+	return NULL;
+}
+
+/* Interrupt vectors at the start of the loaded flash: 4-byte JMPs
+ * (1001 010k kkkk 110k). */
+static int count_vectors(const avr_t *avr)
+{
+	int n = 0;
+	for (uint32_t a = 0; a + 3 <= avr->flashend; a += 4, n++) {
+		uint16_t w = (uint16_t)(avr->flash[a] | (avr->flash[a + 1] << 8));
+		if ((w & 0xFE0E) != 0x940C)
+			break;
+	}
+	return n;
 }
 
 /* ---- simavr hooks ------------------------------------------------------- */
@@ -101,9 +160,11 @@ typedef struct serial_feed {
 
 static avr_cycle_count_t byte_cycles(avr_t *avr)
 {
-	/* ATmega328P: UCSR0A 0xC0 (U2X0 bit 1), UBRR0L 0xC4, UBRR0H 0xC5. */
-	uint32_t ubrr = avr->data[0xC4] | ((uint32_t)(avr->data[0xC5] & 0x0F) << 8);
-	uint32_t div = (avr->data[0xC0] & 0x02) ? 8u : 16u;
+	/* ATmega328P: UCSR0A 0xC0 (U2X0 bit 1), UBRR0L 0xC4, UBRR0H 0xC5;
+	 * ATmega32U4: UCSR1A 0xC8 (U2X1), UBRR1L 0xCC, UBRR1H 0xCD. */
+	const uint16_t a = mcu->ucsra;
+	uint32_t ubrr = avr->data[a + 4] | ((uint32_t)(avr->data[a + 5] & 0x0F) << 8);
+	uint32_t div = (avr->data[a] & 0x02) ? 8u : 16u;
 	return (avr_cycle_count_t)10u * div * (ubrr + 1u);
 }
 
@@ -112,8 +173,8 @@ static avr_cycle_count_t serial_timer(avr_t *avr, avr_cycle_count_t when, void *
 	serial_feed_t *f = param;
 	if (f->next >= f->in->count)
 		return 0;
-	/* UCSR0B 0xC1: RXEN0 bit 4. */
-	if (!(avr->data[0xC1] & 0x10))
+	/* UCSRnB: RXENn bit 4. */
+	if (!(avr->data[mcu->ucsra + 1] & 0x10))
 		return when + (avr_cycle_count_t)(VMPU_CPU_HZ / 1000);   /* look again in 1 ms */
 	avr_raise_irq(f->irq, f->in->bytes[f->next].value);
 	f->next++;
@@ -150,7 +211,7 @@ int main(int argc, char **argv)
 	uint64_t seed = 0;
 	int have_seed = 0, load = 0;
 	uint8_t addr7 = 0x68;
-	int int_pin = 2;   /* --int-pin: PD2 or PD3 */
+	const char *int_pin_arg = NULL;   /* --int-pin, checked against --mcu */
 
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i];
@@ -166,7 +227,7 @@ int main(int argc, char **argv)
 			static const char *const with_value[] = {
 				"--scenario", "--seconds", "--truth", "--seed", "--addr",
 				"--markers", "--samples", "--vcd", "--profile", "--profile-window",
-				"--serial-in", "--second-part", "--int-pin", NULL
+				"--serial-in", "--second-part", "--int-pin", "--mcu", NULL
 			};
 			int known = 0;
 			for (int k = 0; with_value[k]; k++)
@@ -214,9 +275,15 @@ int main(int argc, char **argv)
 					usage_error("--addr: '%s' is not 0x68 or 0x69", v);
 				addr7 = (uint8_t)ad;
 			} else if (!strcmp(a, "--int-pin")) {
-				if (strcmp(v, "2") && strcmp(v, "3"))
-					usage_error("--int-pin: '%s' is not 2 or 3 (PD2, PD3)", v);
-				int_pin = v[0] - '0';
+				int_pin_arg = v;
+			} else if (!strcmp(a, "--mcu")) {
+				const mcu_t *m = NULL;
+				for (size_t k = 0; k < sizeof mcus / sizeof mcus[0]; k++)
+					if (!strcmp(v, mcus[k].name))
+						m = &mcus[k];
+				if (!m)
+					usage_error("--mcu: '%s' is not atmega328p or atmega32u4", v);
+				mcu = m;
 			}
 			continue;
 		}
@@ -228,6 +295,22 @@ int main(int argc, char **argv)
 	}
 	if (!elf)
 		usage_error("%s", "no firmware ELF given");
+	const mcu_pin_t *pin = &mcu->pins[0], *pin2 = NULL;
+	if (int_pin_arg) {
+		uint64_t n;
+		pin = parse_u64(int_pin_arg, &n) || n > 99 ? NULL : mcu_pin((int)n);
+		if (!pin) {
+			if (mcu->pins[1].arduino)
+				usage_error("--int-pin: '%s' is not 2 or 3 (PD2, PD3)", int_pin_arg);
+			usage_error("--int-pin: '%s' is not 7 (PE6): the atmega32u4's pins 2 and 3 are SDA and SCL",
+				    int_pin_arg);
+		}
+	}
+	if (second_path) {
+		pin2 = pin == &mcu->pins[0] ? &mcu->pins[1] : &mcu->pins[0];
+		if (!pin2->arduino)
+			usage_error("--second-part: the %s has no second INT pin for it", mcu->name);
+	}
 
 	static serial_in_t serial;
 	if (serial_path) {
@@ -279,20 +362,36 @@ int main(int argc, char **argv)
 		fprintf(stderr, "mpusim: %s is not a readable AVR ELF firmware\n", elf);
 		return EXIT_USAGE;
 	}
-	/* Always an ATmega328P at 16 MHz, whatever an .mmcu section says; the
+	/* Always the --mcu core at 16 MHz, whatever an .mmcu section says; the
 	 * section's trace and console requests are ignored too. */
 	fw.frequency = (uint32_t)VMPU_CPU_HZ;
 	fw.tracecount = 0;
 	fw.command_register_addr = 0;
 	fw.console_register_addr = 0;
-	avr_t *avr = avr_make_mcu_by_name("atmega328p");
+	avr_t *avr = avr_make_mcu_by_name(mcu->name);
 	if (!avr) {
-		fprintf(stderr, "mpusim: simavr has no atmega328p core\n");
+		fprintf(stderr, "mpusim: simavr has no %s core\n", mcu->name);
 		return EXIT_USAGE;
 	}
 	avr_init(avr);
 	avr->frequency = (uint32_t)VMPU_CPU_HZ;
 	avr_load_firmware(avr, &fw);
+	const int nvec = count_vectors(avr);
+	if (nvec != mcu->vectors) {
+		for (size_t k = 0; k < sizeof mcus / sizeof mcus[0]; k++)
+			if (nvec == mcus[k].vectors) {
+				fprintf(stderr, "mpusim: %s has %d interrupt vectors, as built for the %s, not the %s "
+					"this run simulates: use --mcu %s\n", elf, nvec, mcus[k].label, mcu->label,
+					mcus[k].name);
+				return EXIT_USAGE;
+			}
+		for (size_t k = 0; k < sizeof other_mcus / sizeof other_mcus[0]; k++)
+			if (nvec == other_mcus[k].vectors) {
+				fprintf(stderr, "mpusim: %s has %d interrupt vectors, as built for the %s, which mpusim "
+					"does not simulate\n", elf, nvec, other_mcus[k].label);
+				return EXIT_USAGE;
+			}
+	}
 	avr->frequency = (uint32_t)VMPU_CPU_HZ;
 	avr->sleep = sleep_hook;
 
@@ -303,15 +402,15 @@ int main(int argc, char **argv)
 	}
 
 	uint32_t flags = 0;
-	avr_ioctl(avr, AVR_IOCTL_UART_GET_FLAGS('0'), &flags);
+	avr_ioctl(avr, AVR_IOCTL_UART_GET_FLAGS(mcu->uart), &flags);
 	flags &= ~AVR_UART_FLAG_STDIO;
-	avr_ioctl(avr, AVR_IOCTL_UART_SET_FLAGS('0'), &flags);
-	avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT),
+	avr_ioctl(avr, AVR_IOCTL_UART_SET_FLAGS(mcu->uart), &flags);
+	avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ(mcu->uart), UART_IRQ_OUTPUT),
 				uart_hook, NULL);
 	avr_register_io_write(avr, 0x3E /* GPIOR0, data address */, gpior0_write, &tr);
 
 	static vmpu_t mpu;
-	if (vmpu_init(&mpu, avr, &sc, addr7, int_pin, &tr, sc.seed)) {
+	if (vmpu_init(&mpu, avr, &sc, addr7, pin->port, pin->bit, &tr, sc.seed)) {
 		fprintf(stderr, "mpusim: out of memory\n");
 		return EXIT_USAGE;
 	}
@@ -323,7 +422,8 @@ int main(int argc, char **argv)
 	static trace_t tr2;
 	if (second_path) {
 		trace_open(&tr2, NULL, NULL, NULL, NULL);
-		if (vmpu_init(&mpu2, avr, &sc2, (uint8_t)(addr7 ^ 1u), 5 - int_pin, &tr2, sc2.seed ^ 0x5345434F4E44ULL)) {
+		if (vmpu_init(&mpu2, avr, &sc2, (uint8_t)(addr7 ^ 1u), pin2->port, pin2->bit, &tr2,
+			      sc2.seed ^ 0x5345434F4E44ULL)) {
 			fprintf(stderr, "mpusim: out of memory\n");
 			return EXIT_USAGE;
 		}
@@ -343,7 +443,7 @@ int main(int argc, char **argv)
 	if (serial.count) {
 		feed.in = &serial;
 		feed.next = 0;
-		feed.irq = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT);
+		feed.irq = avr_io_getirq(avr, AVR_IOCTL_UART_GETIRQ(mcu->uart), UART_IRQ_INPUT);
 		avr_cycle_count_t at = (avr_cycle_count_t)(serial.bytes[0].t_s * (double)VMPU_CPU_HZ + 0.5);
 		avr_cycle_timer_register(avr, at > avr->cycle ? at - avr->cycle : 1, serial_timer, &feed);
 	}

@@ -531,8 +531,8 @@ static avr_cycle_count_t tick(avr_t *avr, avr_cycle_count_t when, void *param)
 	return when + next_period(m);
 }
 
-int vmpu_init(vmpu_t *m, avr_t *avr, const scenario_t *sc, uint8_t addr7, int int_pin,
-	      trace_t *tr, uint64_t seed)
+int vmpu_init(vmpu_t *m, avr_t *avr, const scenario_t *sc, uint8_t addr7, char int_port,
+	      int int_bit, trace_t *tr, uint64_t seed)
 {
 	memset(m, 0, sizeof(*m));
 	m->avr = avr;
@@ -556,7 +556,7 @@ int vmpu_init(vmpu_t *m, avr_t *avr, const scenario_t *sc, uint8_t addr7, int in
 	avr_connect_irq(avr_io_getirq(avr, AVR_IOCTL_TWI_GETIRQ(0), TWI_IRQ_OUTPUT),
 			m->irq + TWI_IRQ_OUTPUT);
 
-	m->int_pin = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('D'), int_pin);
+	m->int_pin = avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ(int_port), int_bit);
 	m->pin_level = -1;                  /* force the first drive */
 	device_reset(m);                    /* idles INT at its inactive level */
 

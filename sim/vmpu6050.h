@@ -23,7 +23,7 @@ typedef struct vmpu {
 	trace_t *tr;
 	motion_t motion;
 	avr_irq_t *irq;             /* our two TWI IRQs (input, output) */
-	avr_irq_t *int_pin;         /* PD2 or PD3 (--int-pin; a second part the other) */
+	avr_irq_t *int_pin;         /* PD2, PD3 or PE6 (--int-pin; a second part the other) */
 	uint8_t addr7;
 
 	uint8_t reg[VMPU_NREGS];
@@ -58,10 +58,11 @@ typedef struct vmpu {
 	uint8_t vcd_pulse;          /* start/stop VCD pulse to lower */
 } vmpu_t;
 
-/* Attach the part to the AVR's TWI 0 and its INT pin to PD<int_pin> (2:
- * Arduino pin 2, INT0; 3: pin 3, INT1), address 0x68 or 0x69, start its
- * sample clock. Returns 0, or -1 on allocation failure. */
-int vmpu_init(vmpu_t *m, avr_t *avr, const scenario_t *sc, uint8_t addr7, int int_pin,
-	      trace_t *tr, uint64_t seed);
+/* Attach the part to the AVR's TWI 0 and its INT pin to port int_port, bit
+ * int_bit (e.g. 'D', 2: Arduino pin 2 on the UNO, INT0; 'E', 6: pin 7 on the
+ * Leonardo, INT6), address 0x68 or 0x69, start its sample clock. Returns 0,
+ * or -1 on allocation failure. */
+int vmpu_init(vmpu_t *m, avr_t *avr, const scenario_t *sc, uint8_t addr7, char int_port,
+	      int int_bit, trace_t *tr, uint64_t seed);
 
 #endif

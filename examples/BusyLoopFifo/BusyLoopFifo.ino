@@ -11,8 +11,9 @@
 // never lost silently.
 //
 // Wiring (UNO/Nano): VCC 5V (or 3.3V, per your breakout), GND, SDA A4, SCL A5,
-// INT pin 2. Mega: SDA 20, SCL 21, INT pin 2. Keep the sensor still for the
-// first second: begin() calibrates at rest.
+// INT pin 2. Mega: SDA 20, SCL 21, INT pin 2. Leonardo, Micro: SDA 2, SCL 3,
+// INT pin 7. Keep the sensor still for the first second: begin() calibrates
+// at rest.
 //
 // Output (Serial Monitor at 115200 baud), one line a second:
 //   processed=500 dropped=0 roll_cdeg=-3 pitch_cdeg=12

@@ -5,7 +5,8 @@
 //   WHO_AM_I     a genuine MPU-6050 (0x68), a relative or clone, or unknown
 //   self-test    the part's factory self-test (genuine parts only)
 //   INT wire     data-ready pulses on pin 2 (the pipeline needs them), or
-//                else on pin 3 (then set cfg.sensor.intPin = 3)
+//                else on pin 3 (then set cfg.sensor.intPin = 3); on the
+//                Leonardo and Micro on pin 7
 //   sample rate  samples in one second at 1 kHz: the part's clock
 //   at rest      noise and gravity, against the datasheet
 //   temperature  the die temperature
@@ -181,8 +182,16 @@ static void pulseAndRate()
     const bool wired = pulses > 0;
     if (wired) {
         Serial.print(pulses);
-        Serial.println(F(" data-ready pulses in 100 ms on pin 2: connected"));
+        Serial.print(F(" data-ready pulses in 100 ms on pin "));
+        Serial.print(MPU6050_INT_PIN);
+        Serial.println(F(": connected"));
     } else {
+#ifdef __AVR_ATmega32U4__
+        // Leonardo, Micro: pin 7 is the only INT pin (2 and 3 are the bus).
+        mpu.disableDataReadyInterrupt();
+        Serial.print(F("no pulse on pin 7 in 100 ms: "));
+        problem(F("INT not wired (MPU6050Gravity then polls; cfg.sensor.intPin = 0 says so, no MG_NO_INT)"));
+#else
         // Pin 3 is the other choice (Mpu6050Config::intPin): its rising
         // edges counted by reading the pin (a pulse is 50 us wide), with
         // the pull-up on so that a pin left open reads steady high (the
@@ -207,6 +216,7 @@ static void pulseAndRate()
             Serial.print(F("no pulse on pin 2 or 3 in 100 ms: "));
             problem(F("INT not wired (MPU6050Gravity then polls; cfg.sensor.intPin = 0 says so, no MG_NO_INT)"));
         }
+#endif
     }
 
     // About one second from one sample to another, timed by micros().

@@ -1,8 +1,9 @@
 // ReadAngles: roll, pitch and yaw of an MPU-6050 in degrees, 10 times a second.
 //
 // Wiring (UNO/Nano): VCC 5V (or 3.3V, per your breakout), GND, SDA A4, SCL A5,
-// INT pin 2. Mega: SDA 20, SCL 21, INT pin 2. Keep the sensor still and flat
-// for the first second: begin() calibrates the gyro and accelerometer at rest.
+// INT pin 2. Mega: SDA 20, SCL 21, INT pin 2. Leonardo, Micro: SDA 2, SCL 3,
+// INT pin 7. Keep the sensor still and flat for the first second: begin()
+// calibrates the gyro and accelerometer at rest.
 //
 // Output (Serial Monitor at 115200 baud), one line every 100 ms:
 //   roll_deg=30.02 pitch_deg=-0.15 yaw_deg=0.00

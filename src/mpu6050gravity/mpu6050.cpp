@@ -106,29 +106,48 @@ bool idAccepted(uint8_t id, uint8_t acceptIds)
 
 // The external interrupt of the INT wire's pin, Arduino pin 2 or 3: INT0
 // (PD2) or INT1 (PD3) on the UNO and Nano, sense bits in EICRA (ATmega328P
-// 13.2.1); INT4 (PE4) or INT5 (PE5) on the Mega, in EICRB. A flag bit in
-// EIFR sits where its mask bit sits in EIMSK.
+// 13.2.1); INT4 (PE4) or INT5 (PE5) on the Mega, in EICRB. On the
+// ATmega32U4 pins 2 and 3 are the I2C lines (SDA PD1, SCL PD0): the INT wire
+// goes to pin 7, INT6 (PE6), sense bits ISC61:60 in EICRB (ATmega32U4
+// 11.1.2). A flag bit in EIFR sits where its mask bit sits in EIMSK.
 
 // Everything below works on the pin's EIMSK bit (MPU6050Device::intMask_),
 // which begin() picks once: the pin's data-direction bit and its two sense
-// bits follow from it.
+// bits follow from it. kIntMaskMain is MPU6050_INT_PIN's; kIntMaskPin3 is 0
+// where pin 3 has no usable interrupt (begin() refuses intPin 3 there).
 #if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
-const uint8_t kIntMaskPin2 = _BV(INT4), kIntMaskPin3 = _BV(INT5);
+const uint8_t kIntMaskMain = _BV(INT4), kIntMaskPin3 = _BV(INT5);
+const uint8_t kEdgeMain = 0x03, kEdgePin3 = 0x0C;   // ISC41:40, ISC51:50
 #define MPU_INT_DDR DDRE     // PE4, PE5: the same bit as the mask
 #define MPU_INT_EICR EICRB
 inline uint8_t ddrBit(uint8_t m) { return m; }
+#elif defined(__AVR_ATmega32U4__)
+const uint8_t kIntMaskMain = _BV(INT6), kIntMaskPin3 = 0;
+const uint8_t kEdgeMain = 0x30, kEdgePin3 = 0;      // ISC61:60
+#define MPU_INT_DDR DDRE     // PE6: the same bit as the mask
+#define MPU_INT_EICR EICRB
+inline uint8_t ddrBit(uint8_t m) { return m; }
 #else
-const uint8_t kIntMaskPin2 = _BV(INT0), kIntMaskPin3 = _BV(INT1);
+const uint8_t kIntMaskMain = _BV(INT0), kIntMaskPin3 = _BV(INT1);
+const uint8_t kEdgeMain = 0x03, kEdgePin3 = 0x0C;   // ISC01:00, ISC11:10
 #define MPU_INT_DDR DDRD     // PD2, PD3: two bits above the mask
 #define MPU_INT_EICR EICRA
 inline uint8_t ddrBit(uint8_t m) { return static_cast<uint8_t>(m << 2); }
 #endif
-// ISCn1:ISCn0 = 3, rising edge: bits 1:0 of the EICR register for the
-// pin-2 interrupt (INT0, INT4), bits 3:2 for the pin-3 one (INT1, INT5);
-// none for mask 0 (INT not wired: every step below is then a no-op).
+// The EIMSK bit for Mpu6050Config::intPin: 0 for pin 0 (no INT wire),
+// kNoIntPin for a pin that cannot take the INT wire.
+const uint8_t kNoIntPin = 0xFF;
+inline uint8_t intMaskOf(uint8_t pin)
+{
+    if (pin == 0) return 0;
+    if (pin == MPU6050_INT_PIN) return kIntMaskMain;
+    return pin == 3 && kIntMaskPin3 ? kIntMaskPin3 : kNoIntPin;
+}
+// ISCn1:ISCn0 = 3, rising edge, for the pin's interrupt; none for mask 0
+// (INT not wired: every step below is then a no-op).
 inline uint8_t risingEdgeBits(uint8_t m)
 {
-    return m == kIntMaskPin3 ? 0x0C : m ? 0x03 : 0x00;
+    return m == kIntMaskMain ? kEdgeMain : m ? kEdgePin3 : 0x00;
 }
 
 // Put the pin's external interrupt in rising-edge mode without unmasking
@@ -166,9 +185,16 @@ void enableAvrInterrupt(uint8_t m, bool on)
 // here too, so the compiler cannot assume the addresses differ.
 extern "C" void __bad_interrupt(void) __attribute__((weak));
 // (MPU6050_INT_vect and MPU6050_INT_PIN3_vect, mpu6050.h, are avr-libc's
-// vector names: __vector_1 and __vector_2, __vector_5 and __vector_6.)
+// vector names: __vector_1 and __vector_2, __vector_5 and __vector_6 on
+// the Mega, __vector_7 (INT6) on the ATmega32U4.)
 extern "C" void MPU6050_INT_vect(void) __attribute__((weak));
+#ifdef MPU6050_INT_PIN3_vect
 extern "C" void MPU6050_INT_PIN3_vect(void) __attribute__((weak));
+// The vector of the pin whose EIMSK bit is m (not 0).
+inline void (*vectorOf(uint8_t m))(void) { return m == kIntMaskPin3 ? &MPU6050_INT_PIN3_vect : &MPU6050_INT_vect; }
+#else
+inline void (*vectorOf(uint8_t))(void) { return &MPU6050_INT_vect; }
+#endif
 
 const char *mpuStatusName(MpuStatus status)
 {
@@ -219,12 +245,13 @@ MpuStatus MPU6050Device::begin(const Mpu6050Config &config)
         config.dlpf > 6) {
         return MpuStatus::BadArgument;
     }
-    if (config.intPin != 0 && config.intPin != 2 && config.intPin != 3) return MpuStatus::BadArgument;
+    const uint8_t mask = intMaskOf(config.intPin);
+    if (mask == kNoIntPin) return MpuStatus::BadArgument;
     if (intMode_ != 0) {
         intMode_ = 0;
         enableAvrInterrupt(intMask_, false);
     }
-    intMask_ = config.intPin == 3 ? kIntMaskPin3 : config.intPin ? kIntMaskPin2 : 0;
+    intMask_ = mask;
     twiAbort();   // nothing of a previous life may still be on the bus
     selectRisingEdge(intMask_);
     twiBegin(config.busClock, config.internalPullups);
@@ -648,8 +675,7 @@ MpuStatus MPU6050Device::enableDataReadyInterrupt(MpuIntMode mode)
     // An edge on a pin whose vector has no handler would reset the board,
     // again and again: refuse instead (MPU6050_DATA_READY_ISR or
     // MPU6050_DATA_READY_ISR_PIN3 defines it; attachInterrupt() does too).
-    void (*const handler)(void) = intMask_ == kIntMaskPin3 ? &MPU6050_INT_PIN3_vect : &MPU6050_INT_vect;
-    if (intMask_ && handler == &__bad_interrupt) return MpuStatus::NoHandler;
+    if (intMask_ && vectorOf(intMask_) == &__bad_interrupt) return MpuStatus::NoHandler;
     MpuStatus st = writeRegister(MPU6050_REG_INT_PIN_CFG, kIntPinCfg);
     if (st != MpuStatus::Ok) return st;
     armAvrInterrupt(intMask_);

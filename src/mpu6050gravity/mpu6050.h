@@ -32,6 +32,15 @@ struct Mpu6050SelfTest;   // mpu6050gravity/self_test.h
 #define MPU6050_ADDRESS_AD0_LOW 0x68
 #define MPU6050_ADDRESS_AD0_HIGH 0x69
 
+// The Arduino pin the INT wire goes to by default (Mpu6050Config::intPin):
+// pin 2 (INT0 on the UNO and Nano, INT4 on the Mega), pin 7 (INT6) on the
+// ATmega32U4 (Leonardo, Micro), whose pins 2 and 3 are SDA and SCL.
+#ifdef __AVR_ATmega32U4__
+#define MPU6050_INT_PIN 7
+#else
+#define MPU6050_INT_PIN 2
+#endif
+
 // Register addresses (RM chapter 3, register map table).
 enum Mpu6050Register : uint8_t {
     MPU6050_REG_SMPLRT_DIV = 0x19,
@@ -176,14 +185,16 @@ struct Mpu6050Config {
     TwiClock busClock;
     bool internalPullups;
     // The Arduino pin the INT wire goes to: 2 (INT0 on the UNO and Nano,
-    // INT4 on the Mega) or 3 (INT1, INT5), or 0: INT not wired (no AVR
-    // interrupt is armed: samples are polled, startPolledRead()); anything
-    // else: BadArgument. [2]
+    // INT4 on the Mega) or 3 (INT1, INT5); on the ATmega32U4 (Leonardo,
+    // Micro) 7 (INT6) only, pins 2 and 3 being SDA and SCL there. Or 0: INT
+    // not wired (no AVR interrupt is armed: samples are polled,
+    // startPolledRead()). Anything else: BadArgument. [MPU6050_INT_PIN: 2,
+    // or 7 on the ATmega32U4]
     uint8_t intPin;
     constexpr Mpu6050Config()
         : address(MPU6050_ADDRESS_AD0_LOW), acceptIds(0), accelRange(MpuAccelRange::G2),
           gyroRange(MpuGyroRange::Dps250), dlpf(3), sampleRateDivider(9),
-          clock(MpuClock::PllGyroX), busClock(TwiClock::Fast400kHz), internalPullups(false), intPin(2) {}
+          clock(MpuClock::PllGyroX), busClock(TwiClock::Fast400kHz), internalPullups(false), intPin(MPU6050_INT_PIN) {}
 };
 
 class MPU6050Device {
@@ -210,11 +221,11 @@ public:
     // gyro to start (PS 6.1 start-up time). Also puts the AVR's interrupt
     // of the INT wire's pin (Mpu6050Config::intPin: INT0 or INT1, INT4 or
     // INT5 on the Mega) in rising-edge mode, still masked, so it never sits
-    // in the low-level reset mode.
+    // in the low-level reset mode (INT6 on the ATmega32U4).
     // Returns Ok, NoAck (nothing at the address: returns after the first
     // transaction, within twiTimeoutBound_us(1)), BadWhoAmI (whoAmI() has
     // the value), ResetFailed, BadArgument (dlpf > 6, address not 0x68/0x69,
-    // intPin not 0, 2 or 3),
+    // intPin not 0, 2 or 3; not 0 or 7 on the ATmega32U4),
     // DataNack, BusError, Timeout, InterruptsOff (global interrupts must be
     // on). Takes about 130 ms when the part answers.
     MpuStatus begin(uint8_t address = MPU6050_ADDRESS_AD0_LOW, uint8_t acceptIds = 0);
@@ -338,8 +349,9 @@ public:
     // AVR side: INT0 on PD2 (UNO pin 2), rising edge (EICRA ISC01:0 = 3),
     // never the low-level reset mode; on the ATmega2560 pin 2 is INT4
     // (EICRB ISC41:0 = 3). With Mpu6050Config::intPin = 3: INT1 on PD3
-    // (ISC11:0), INT5 on PE5 (ISC51:0). The vector is yours to define,
-    // once, with MPU6050_DATA_READY_ISR(device) (pin 2) or
+    // (ISC11:0), INT5 on PE5 (ISC51:0). On the ATmega32U4: INT6 on PE6
+    // (pin 7, EICRB ISC61:0). The vector is yours to define,
+    // once, with MPU6050_DATA_READY_ISR(device) (MPU6050_INT_PIN) or
     // MPU6050_DATA_READY_ISR_PIN3(device), or call handleDataReady() from
     // your own handler (e.g. attachInterrupt(digitalPinToInterrupt(2), f,
     // RISING)). With intPin 0 no AVR interrupt is armed and no handler is
@@ -535,24 +547,35 @@ private:
 };
 
 // The INT pin's vector: INT0 on the UNO (PD2), INT4 on the Mega (PE4); both
-// are Arduino pin 2.
+// are Arduino pin 2. On the ATmega32U4 (Leonardo, Micro) pins 2 and 3 are
+// the I2C lines, so the INT wire goes to pin 7: INT6 (PE6).
 #if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
 #define MPU6050_INT_vect INT4_vect
+#elif defined(__AVR_ATmega32U4__)
+#define MPU6050_INT_vect INT6_vect
 #else
 #define MPU6050_INT_vect INT0_vect
 #endif
 
-// Define the data-ready interrupt handler for one device, at file scope.
+// Define the data-ready interrupt handler for one device, at file scope
+// (the INT wire on MPU6050_INT_PIN).
 #define MPU6050_DATA_READY_ISR(device) \
     ISR(MPU6050_INT_vect) { (device).handleDataReady(); }
 // The same for the INT wire on pin 3 (Mpu6050Config::intPin = 3): INT1 on
-// the UNO and Nano (PD3), INT5 on the Mega (PE5).
+// the UNO and Nano (PD3), INT5 on the Mega (PE5). Not on the ATmega32U4,
+// where pin 3 is SCL: the macro stops the build there.
 #if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
 #define MPU6050_INT_PIN3_vect INT5_vect
-#else
+#elif !defined(__AVR_ATmega32U4__)
 #define MPU6050_INT_PIN3_vect INT1_vect
 #endif
+#ifdef MPU6050_INT_PIN3_vect
 #define MPU6050_DATA_READY_ISR_PIN3(device) \
     ISR(MPU6050_INT_PIN3_vect) { (device).handleDataReady(); }
+#else
+#define MPU6050_DATA_READY_ISR_PIN3(device) \
+    static_assert(false, "MPU6050_DATA_READY_ISR_PIN3: pin 3 is SCL on the ATmega32U4 "    \
+                         "(Leonardo, Micro); wire INT to pin 7 and use MPU6050_DATA_READY_ISR");
+#endif
 
 #endif

@@ -5,7 +5,8 @@
 //     void setup() { imu.begin(); }
 //     void loop()  { if (imu.update()) { const MotionResult &r = imu.result(); ... } }
 //
-// The MPU-6050's data-ready pulse (INT pin on Arduino pin 2) starts the
+// The MPU-6050's data-ready pulse (INT pin on Arduino pin 2, pin 7 on the
+// Leonardo and Micro: MPU6050_INT_PIN) starts the
 // 14-byte burst read from its interrupt; the bytes shift on the
 // interrupt-driven TWI while the sketch runs; update() takes the finished
 // sample and does the arithmetic outside any interrupt:
@@ -23,10 +24,10 @@
 // an error and flags it.
 //
 // Resources: the TWI unit and TWI_vect (no Wire in the same sketch), the
-// external interrupt of pin 2 (INT0 on the UNO and Nano, INT4 on the Mega),
-// whose vector this file defines: a sketch using this class cannot also
+// external interrupt of pin 2 (INT0 on the UNO and Nano, INT4 on the Mega;
+// pin 7, INT6, on the ATmega32U4), whose vector this file defines: a sketch using this class cannot also
 // attachInterrupt() that pin. With the INT wire on pin 3
-// (config.sensor.intPin = 3) the sketch defines that pin's vector, once:
+// (config.sensor.intPin = 3, UNO, Nano and Mega) the sketch defines that pin's vector, once:
 // MPU6050_DATA_READY_ISR_PIN3(imu.device()) (begin() returns NoHandler
 // without it). No timer. No heap.
 #ifndef MPU6050GRAVITY_PIPELINE_H

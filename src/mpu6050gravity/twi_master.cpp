@@ -540,8 +540,9 @@ void twiBegin(TwiClock clock, bool internalPullups)
     const uint8_t sreg = SREG;
     cli();
     abortRunning(TwiStatus::Timeout);
-#if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
-    // Mega: SDA = PD1 (pin 20), SCL = PD0 (pin 21).
+#if defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__) || defined(__AVR_ATmega32U4__)
+    // Mega: SDA = PD1 (pin 20), SCL = PD0 (pin 21); ATmega32U4 (Leonardo,
+    // Micro): SDA = PD1 (pin 2), SCL = PD0 (pin 3).
     if (internalPullups) {
         PORTD |= _BV(PD0) | _BV(PD1);
     } else {

@@ -1,4 +1,5 @@
-// Interrupt-driven TWI (I2C) master for the ATmega328P (and ATmega2560).
+// Interrupt-driven TWI (I2C) master for the ATmega328P (and the ATmega2560,
+// ATmega32U4).
 //
 // One register transaction at a time, run by the TWI interrupt (TWI_vect):
 //   write: START, SLA+W, reg, data[0..n-1], STOP
@@ -15,12 +16,14 @@
 //
 // Status codes: ATmega328P datasheet, section 22.7, Tables 22-2 (master
 // transmitter) and 22-3 (master receiver). Only register names are used, so
-// the same code builds for the ATmega2560 (Arduino Mega: SDA pin 20, SCL 21;
-// UNO: SDA A4/PC4, SCL A5/PC5).
+// the same code builds for the ATmega2560 (Arduino Mega: SDA pin 20, SCL 21)
+// and the ATmega32U4 (Leonardo, Micro: SDA pin 2, SCL 3), whose TWI is the
+// same unit (UNO: SDA A4/PC4, SCL A5/PC5).
 //
 // Resources taken: the TWI unit and its interrupt vector TWI_vect (so it
 // cannot share a sketch with Arduino's Wire library, which defines the same
-// vector: the link fails with "multiple definition of __vector_24"). No timer.
+// vector: the link fails with "multiple definition of __vector_24", 39 on the
+// Mega, 36 on the ATmega32U4). No timer.
 // RAM: 18 bytes of state.
 #ifndef MPU6050GRAVITY_TWI_MASTER_H
 #define MPU6050GRAVITY_TWI_MASTER_H

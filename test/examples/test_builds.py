@@ -1,5 +1,7 @@
 #!/usr/bin/python3
-"""Every example builds, as the IDE would, for the UNO, the Nano and the Mega.
+"""Every example builds, as the IDE would, for the UNO, the Nano, the Mega and
+the Leonardo (ATmega32U4), but IntOnPin3 on the Leonardo, whose pin 3 is
+SCL: that build must fail with the library's message naming pin 7.
 
 The builds themselves are make targets (mk/arduino.mk, arduino-builder with
 -warnings all, logs in build/examples/<board>/<Name>/build.log ending with
@@ -21,7 +23,10 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
 from testlib import check, finish, ROOT, BUILD  # noqa: E402
 
 PLATFORM = "/usr/share/arduino/hardware/arduino/avr/"
-BOARDS = {"uno": (32256, 2048), "nano": (30720, 2048), "mega": (253952, 8192)}
+BOARDS = {"uno": (32256, 2048), "nano": (30720, 2048), "mega": (253952, 8192), "leonardo": (28672, 2560)}
+# Examples that must not build on a board (mk/arduino.mk EXAMPLES_NOT_ON_*),
+# and the words the error must carry.
+NOT_ON = {("leonardo", "IntOnPin3"): "pin 3 is SCL on the ATmega32U4 (Leonardo, Micro); wire INT to pin 7"}
 WARN = re.compile(r"^(?P<file>[^:\s][^:]*):\d+(:\d+)?: warning: ")
 
 
@@ -70,6 +75,11 @@ for board, (flash_max, ram_max) in sorted(BOARDS.items()):
             continue
         text = open(log, encoding="utf-8", errors="replace").read()
         errors = [l for l in text.splitlines() if " error: " in l or l.startswith("collect2")]
+        if (board, e) in NOT_ON:
+            check(name + "_refused", "arduino-build.sh exit status 0" not in text and not os.path.isfile(elf)
+                  and any(NOT_ON[(board, e)] in l for l in errors),
+                  "want a failed build with %r, got: %s" % (NOT_ON[(board, e)], errors[:3] or text[-400:]))
+            continue
         if not check(name, "arduino-build.sh exit status 0" in text and os.path.isfile(elf),
                      "build failed (%s): %s" % (log, errors[:3] or text[-400:])):
             continue

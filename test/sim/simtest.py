@@ -6,8 +6,18 @@ import sys
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
 from testlib import ROOT, BUILD, MPUSIM, check, finish, run, tmp, read_csv, kv_lines  # noqa: E402,F401
 
-SKETCH = lambda name: os.path.join(BUILD, "sim-sketches", name, name + ".ino.elf")  # noqa: E731
-FW = lambda name: os.path.join(BUILD, "sim-fw", name + ".elf")  # noqa: E731
+
+def SKETCH(name, board="uno"):
+    """A test/sim/sketches build: build/sim-sketches (UNO) or build/sim-sketches-BOARD."""
+    d = "sim-sketches" if board == "uno" else "sim-sketches-" + board
+    return os.path.join(BUILD, d, name, name + ".ino.elf")
+
+
+def FW(name, mcu=None):
+    """A test/sim/fw build: build/sim-fw (ATmega328P) or build/sim-fw-MCU."""
+    return os.path.join(BUILD, "sim-fw" if mcu is None else "sim-fw-" + mcu, name + ".elf")
+
+
 
 # Datasheet sensitivities (MPU-6000/6050 Product Specification 6.1, 6.2).
 ACCEL_LSB = [16384, 8192, 4096, 2048]

@@ -6,6 +6,8 @@ import os
 from simtest import (FW, SKETCH, MPUSIM, sim, run, tmp, read_csv, check, finish)
 
 SLEEPER, CRASH = FW("sleeper"), FW("crash")
+# The sleeper built for the ATmega32U4 and for the ATmega2560 (mk/sim.mk).
+FW32U4, FW_MEGA = FW("sleeper", "atmega32u4"), FW("sleeper", "atmega2560")
 
 # ---- --markers and --load on the sleeper firmware ---------------------------
 mk = tmp("cli_markers.csv")
@@ -67,6 +69,10 @@ cases = [
     (["--addr", "0x6a", SLEEPER], "--addr"),
     (["--addr", "68", SLEEPER], "--addr"),
     (["--int-pin", "4", SLEEPER], "--int-pin"),
+    (["--mcu", "atmega2560", SLEEPER], "--mcu"),
+    ([SLEEPER, "--mcu"], "--mcu"),
+    (["--mcu", "atmega32u4", "--int-pin", "2", SLEEPER], "pins 2 and 3 are SDA and SCL"),
+    (["--mcu", "atmega32u4", "--second-part", SLEEPER, SLEEPER], "--second-part"),
     (["--int-pin", "2x", SLEEPER], "--int-pin"),
     ([SLEEPER, "--int-pin"], "--int-pin"),
     (["--seconds", "abc", SLEEPER], "--seconds"),
@@ -85,6 +91,21 @@ for args, word in cases:
     rc, out, err = run([MPUSIM] + args)
     check("usage error %s -> exit 2 naming '%s'" % (" ".join(args[:2]) or "(none)", word),
           rc == 2 and word in err and out == "", "rc=%d stderr=%r" % (rc, err[:200]))
+# A firmware built for another MCU than --mcu is refused by its vector
+# count, naming the MCU it was built for and the option to use.
+rc, out, err = run([MPUSIM, "--mcu", "atmega32u4", SLEEPER])
+check("an ATmega328P firmware under --mcu atmega32u4: exit 2 naming both and --mcu atmega328p",
+      rc == 2 and "ATmega328P" in err and "ATmega32U4" in err and "--mcu atmega328p" in err and out == "",
+      "rc=%d stderr=%r" % (rc, err[:300]))
+rc, out, err = run([MPUSIM, FW32U4])
+check("an ATmega32U4 firmware without --mcu: exit 2 naming --mcu atmega32u4",
+      rc == 2 and "ATmega32U4" in err and "--mcu atmega32u4" in err and out == "", "rc=%d stderr=%r" % (rc, err[:300]))
+rc, out, err = run([MPUSIM, FW_MEGA])
+check("a Mega firmware: exit 2, not simulated", rc == 2 and "ATmega2560" in err and "does not simulate" in err
+      and out == "", "rc=%d stderr=%r" % (rc, err[:300]))
+rc, out, err = run([MPUSIM, "--mcu", "atmega32u4", "--load", FW32U4])
+check("the ATmega32U4 sleeper runs under --mcu atmega32u4 (exit 0, its markers)", rc == 0 and "load: " in err,
+      "rc=%d stderr=%r" % (rc, err[:300]))
 # --second-part: its scenario is read as strictly as the first's (exit 3,
 # FILE:LINE, nothing run).
 bad2 = tmp("cli_second_bad.csv")
@@ -99,7 +120,7 @@ check("--second-part with a missing file: exit 3 naming it", rc == 3 and "/nonex
 rc, out, err = run([MPUSIM, "--help"])
 check("--help documents every option and exit status on stderr",
       rc == 0 and all(w in err for w in ("--scenario", "--seconds", "--truth", "--seed", "--addr",
-                                         "--markers", "--samples", "--load", "--vcd", "--second-part", "--int-pin",
+                                         "--markers", "--samples", "--load", "--vcd", "--second-part", "--int-pin", "--mcu",
                                          "0 ", "1 ", "2 ", "3 ")),
       "rc=%d %r" % (rc, err[:200]))
 

@@ -3,15 +3,47 @@
 #include <avr/interrupt.h>
 #include <avr/sleep.h>
 
+// The UART: USART0 on the ATmega328P, USART1 on the ATmega32U4 (which has
+// no USART0; mpusim --mcu atmega32u4 prints USART1). Same register layout.
+#ifdef __AVR_ATmega32U4__
+#define FW_UCSRA UCSR1A
+#define FW_UCSRB UCSR1B
+#define FW_UCSRC UCSR1C
+#define FW_UBRRH UBRR1H
+#define FW_UBRRL UBRR1L
+#define FW_UDR UDR1
+#define FW_U2X U2X1
+#define FW_UCSZ1 UCSZ11
+#define FW_UCSZ0 UCSZ10
+#define FW_TXEN TXEN1
+#define FW_UDRIE UDRIE1
+#define FW_UDRE UDRE1
+#define FW_UDRE_vect USART1_UDRE_vect
+#else
+#define FW_UCSRA UCSR0A
+#define FW_UCSRB UCSR0B
+#define FW_UCSRC UCSR0C
+#define FW_UBRRH UBRR0H
+#define FW_UBRRL UBRR0L
+#define FW_UDR UDR0
+#define FW_U2X U2X0
+#define FW_UCSZ1 UCSZ01
+#define FW_UCSZ0 UCSZ00
+#define FW_TXEN TXEN0
+#define FW_UDRIE UDRIE0
+#define FW_UDRE UDRE0
+#define FW_UDRE_vect USART_UDRE_vect
+#endif
+
 void fw_uart_begin(uint32_t baud)
 {
-    // ATmega328P datasheet 20.3.1: UBRR = F_CPU / (8 baud) - 1 with U2X0.
+    // ATmega328P datasheet 20.3.1: UBRR = F_CPU / (8 baud) - 1 with FW_U2X.
     uint16_t ubrr = (uint16_t)((F_CPU / 4 / baud - 1) / 2);
-    UCSR0A = _BV(U2X0);
-    UBRR0H = (uint8_t)(ubrr >> 8);
-    UBRR0L = (uint8_t)ubrr;
-    UCSR0C = _BV(UCSZ01) | _BV(UCSZ00);
-    UCSR0B = _BV(TXEN0);
+    FW_UCSRA = _BV(FW_U2X);
+    FW_UBRRH = (uint8_t)(ubrr >> 8);
+    FW_UBRRL = (uint8_t)ubrr;
+    FW_UCSRC = _BV(FW_UCSZ1) | _BV(FW_UCSZ0);
+    FW_UCSRB = _BV(FW_TXEN);
 }
 
 static volatile uint8_t g_ring[256];
@@ -19,13 +51,13 @@ static volatile uint8_t g_head;   // next free slot (main code)
 static volatile uint8_t g_tail;   // next byte to send (interrupt)
 static bool g_buffered;
 
-ISR(USART_UDRE_vect)
+ISR(FW_UDRE_vect)
 {
     if (g_head == g_tail) {
-        UCSR0B &= (uint8_t)~_BV(UDRIE0);   // ring empty: stop the interrupt
+        FW_UCSRB &= (uint8_t)~_BV(FW_UDRIE);   // ring empty: stop the interrupt
         return;
     }
-    UDR0 = g_ring[g_tail];
+    FW_UDR = g_ring[g_tail];
     g_tail = (uint8_t)(g_tail + 1);
 }
 
@@ -36,9 +68,9 @@ uint16_t fw_uart_pending(void) { return (uint8_t)(g_head - g_tail); }
 void fw_putc(char c)
 {
     if (!g_buffered) {
-        while (!(UCSR0A & _BV(UDRE0))) {
+        while (!(FW_UCSRA & _BV(FW_UDRE))) {
         }
-        UDR0 = (uint8_t)c;
+        FW_UDR = (uint8_t)c;
         return;
     }
     const uint8_t next = (uint8_t)(g_head + 1);
@@ -47,7 +79,7 @@ void fw_putc(char c)
     }
     g_ring[g_head] = (uint8_t)c;
     g_head = next;
-    UCSR0B |= _BV(UDRIE0);
+    FW_UCSRB |= _BV(FW_UDRIE);
 }
 
 void fw_puts(const char *s)
@@ -148,9 +180,9 @@ void fw_stop(void)
 {
     while (g_buffered && g_head != g_tail) {
     }
-    // The simulator takes each byte when UDR0 is written, so waiting for the
+    // The simulator takes each byte when UDRn is written, so waiting for the
     // data register to empty is enough before the core stops.
-    while (!(UCSR0A & _BV(UDRE0))) {
+    while (!(FW_UCSRA & _BV(FW_UDRE))) {
     }
     cli();
     set_sleep_mode(SLEEP_MODE_IDLE);

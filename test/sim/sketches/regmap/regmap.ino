@@ -7,6 +7,17 @@
 #include <Wire.h>
 #include <avr/sleep.h>
 
+// On the Leonardo and Micro (ATmega32U4) Serial is the USB port, which the
+// simulator does not model: there the sketch prints on Serial1 (USART1,
+// what mpusim --mcu atmega32u4 prints), and the INT wire is on pin 7
+// (pins 2 and 3 are SDA and SCL).
+#ifdef __AVR_ATmega32U4__
+#define Serial Serial1
+static const uint8_t kIntPin = 7;
+#else
+static const uint8_t kIntPin = 2;
+#endif
+
 static uint8_t addr = 0x68;
 static volatile uint16_t edges;
 
@@ -73,7 +84,7 @@ void setup() {
   Wire.begin();
   Wire.setClock(400000);
   pinMode(2, INPUT);
-  attachInterrupt(digitalPinToInterrupt(2), onInt, RISING);
+  attachInterrupt(digitalPinToInterrupt(kIntPin), onInt, RISING);
 
   uint8_t p68 = probe(0x68), p69 = probe(0x69);
   uint8_t b1;
@@ -151,9 +162,9 @@ void setup() {
   wr(0x37, 0xA0);                     // INT_LEVEL=1 (active low), LATCH_INT_EN
   rd1(0x3A);
   delay(15);
-  uint8_t held = digitalRead(2);
+  uint8_t held = digitalRead(kIntPin);
   uint8_t st = rd1(0x3A);
-  uint8_t after = digitalRead(2);
+  uint8_t after = digitalRead(kIntPin);
   Serial.print(F("latch pin_before=")); Serial.print(held);
   Serial.print(F(" status=")); Serial.print(st);
   Serial.print(F(" pin_after=")); Serial.print(after);
