@@ -28,7 +28,7 @@ build/examples/$(1)/$(2)/build.log: $(wildcard examples/$(2)/*) $(LIB_FILES) mk/
 	@mkdir -p build/examples/$(1)/$(2); rm -f build/examples/$(1)/$(2)/$(2).ino.elf
 	@rc=0; mk/arduino-build.sh examples/$(2) build/examples/$(1)/$(2) $(FQBN_$(1)) > $$@.tmp 2>&1 || rc=$$$$?; \
 	  echo "arduino-build.sh exit status $$$$rc" >> $$@.tmp; mv $$@.tmp $$@; \
-	  $(if $(filter $(2),$(EXAMPLES_NOT_ON_$(1))),[ $$$$rc != 0 ] || echo "examples: $(2) built for $(1), where it must fail: see $$@" >&2,[ $$$$rc = 0 ] || echo "examples: $(2) failed to build for $(1): see $$@" >&2)
+	  $(if $(filter $(2),$(EXAMPLES_NOT_ON_$(1))),[ $$$$rc != 0 ] || echo "examples: $(2) built for $(1) where it must fail: see $$@" >&2,[ $$$$rc = 0 ] || echo "examples: $(2) failed to build for $(1): see $$@" >&2)
 build/examples/$(1)/$(2)/$(2).ino.elf: build/examples/$(1)/$(2)/build.log
 	@[ -f $$@ ] || { cat $$<; echo "examples: no $$@ (build failed, log above)" >&2; exit 1; }
 endef

@@ -27,6 +27,7 @@ static uint32_t lastBusy_ms, lastPrint_ms;
 void setup()
 {
     Serial.begin(115200);
+    while (!Serial && millis() < 3000) {}   // Leonardo, Micro: wait for the USB port (not on a UNO)
     PipelineConfig cfg;
     cfg.useFifo = true;
     MpuStatus st;

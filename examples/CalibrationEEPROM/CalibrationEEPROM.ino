@@ -90,6 +90,7 @@ static void saveAndVerify()
 void setup()
 {
     Serial.begin(115200);
+    while (!Serial && millis() < 3000) {}   // Leonardo, Micro: wait for the USB port (not on a UNO)
     Mpu6050Calibration stored;
     const StoreStatus ss = loadCalibration(stored, EEPROM_ADDRESS);
     Serial.print(F("stored="));

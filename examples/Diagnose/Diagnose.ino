@@ -350,6 +350,7 @@ static void diagnose()
 void setup()
 {
     Serial.begin(115200);
+    while (!Serial && millis() < 3000) {}   // Leonardo, Micro: wait for the USB port (not on a UNO)
     diagnose();
 }
 

@@ -27,6 +27,7 @@ static void printTriple(int32_t x, int32_t y, int32_t z)
 void setup()
 {
     Serial.begin(115200);
+    while (!Serial && millis() < 3000) {}   // Leonardo, Micro: wait for the USB port (not on a UNO)
     MpuStatus st;
     while ((st = imu.begin()) != MpuStatus::Ok) {
         Serial.print(F("begin failed: "));

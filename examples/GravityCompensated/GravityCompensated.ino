@@ -72,6 +72,7 @@ static void drainRow()
 void setup()
 {
     Serial.begin(115200);
+    while (!Serial && millis() < 3000) {}   // Leonardo, Micro: wait for the USB port (not on a UNO)
     // The header first, and sent before begin() starts the sampling: at
     // 115200 baud its 133 bytes take 12 ms, during which loop() would miss
     // samples. Line ends are '\n' alone, as in the rows (println sends "\r\n").

@@ -27,6 +27,7 @@ static const __FlashStringHelper *partName(uint8_t id)
 void setup()
 {
     Serial.begin(115200);
+    while (!Serial && millis() < 3000) {}   // Leonardo, Micro: wait for the USB port (not on a UNO)
     MpuStatus st;
     while ((st = mpu.begin(MPU6050_ADDRESS_AD0_LOW, MPU6050_ACCEPT_ANY_CLONE)) != MpuStatus::Ok) {
         Serial.print(F("begin failed: "));

@@ -67,6 +67,7 @@ static void explain(MpuStatus st)
 void setup()
 {
     Serial.begin(115200);
+    while (!Serial && millis() < 3000) {}   // Leonardo, Micro: wait for the USB port (not on a UNO)
     MpuStatus st;
     // Retry once a second, so fixing a loose wire needs no reset.
     while ((st = imu.begin()) != MpuStatus::Ok) {

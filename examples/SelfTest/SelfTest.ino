@@ -83,6 +83,7 @@ static void runSelfTest()
 void setup()
 {
     Serial.begin(115200);
+    while (!Serial && millis() < 3000) {}   // Leonardo, Micro: wait for the USB port (not on a UNO)
     MpuStatus st;
     while ((st = mpu.begin()) != MpuStatus::Ok) {
         Serial.print(F("begin failed: "));

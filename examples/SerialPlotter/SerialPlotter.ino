@@ -27,6 +27,7 @@ static void printCentiDeg(int32_t cdeg)
 void setup()
 {
     Serial.begin(115200);
+    while (!Serial && millis() < 3000) {}   // Leonardo, Micro: wait for the USB port (not on a UNO)
     MpuStatus st;
     while ((st = imu.begin()) != MpuStatus::Ok) {
         // Not a label:value line, so the plotter shows nothing for it; the

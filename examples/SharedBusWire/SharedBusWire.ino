@@ -54,6 +54,7 @@ static void printStatus(MpuStatus st)
 void setup()
 {
     Serial.begin(115200);
+    while (!Serial && millis() < 3000) {}   // Leonardo, Micro: wait for the USB port (not on a UNO)
     Wire.begin();
     Wire.setClock(400000);   // both parts allow 400 kHz
 

@@ -58,6 +58,7 @@ static bool step(Board &b)
 void setup()
 {
     Serial.begin(115200);
+    while (!Serial && millis() < 3000) {}   // Leonardo, Micro: wait for the USB port (not on a UNO)
     for (;;) {
         const bool a = start(boards[0]);
         const bool b = start(boards[1]);

@@ -13,7 +13,8 @@
 //     if (imu.begin() != MpuStatus::Ok) { ...imu.whoAmI()... }
 //     Mpu6050Raw s;
 //     if (imu.readSample(s) == MpuStatus::Ok) { int16_t z = imu.accelZ_mg(); }
-// Interrupt-driven (INT pin on Arduino pin 2):
+// Interrupt-driven (INT pin on MPU6050_INT_PIN: Arduino pin 2, 7 on the
+// Leonardo and Micro):
 //     MPU6050_DATA_READY_ISR(imu)          // once, at file scope
 //     imu.enableDataReadyInterrupt(MpuIntMode::AutoRead);
 //     loop: if (imu.pollSample(s) == MpuStatus::Ok) { ... }
