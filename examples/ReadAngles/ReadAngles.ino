@@ -75,6 +75,11 @@ void setup()
         delay(1000);
     }
     Serial.println(F("MPU6050Gravity ready"));
+    // Tilted at start (not flat, on a side or on an end): no accelerometer
+    // offset was taken; the angles are still right, within about 3 deg.
+    if (imu.calibrationUp() == MpuAxis::None) {
+        Serial.println(F("note: tilted at start, accelerometer offset not calibrated"));
+    }
     lastPrint_ms = millis();   // begin() took a while: count from now
 }
 

@@ -995,10 +995,33 @@ MpuStatus MPU6050Device::readFifoOverflow(bool &overflow)
 
 // ---- calibration -------------------------------------------------------
 
+namespace {
+
+// calibrate(Auto): the axis the mean reading (counts, g counts per g)
+// points along: within MPU6050_LEVEL_TOLERANCE_MG of 1 g on it and of 0 on
+// the two others; None otherwise. 125 mg is g / 8: a shift.
+static_assert(MPU6050_LEVEL_TOLERANCE_MG == 125, "upAxisOf() takes the tolerance as g / 8");
+MpuAxis upAxisOf(const int16_t mean[3], uint16_t g)
+{
+    const uint16_t tol = g >> 3;
+    MpuAxis up = MpuAxis::None;
+    for (uint8_t i = 0; i < 3; ++i) {
+        const int16_t v = mean[i];
+        const bool neg = v < 0;
+        const uint16_t m = neg ? static_cast<uint16_t>(0u - static_cast<uint16_t>(v)) : static_cast<uint16_t>(v);
+        if (m <= tol) continue;                                    // about 0
+        if (m + tol < g || m > g + tol || up != MpuAxis::None) return MpuAxis::None;
+        up = static_cast<MpuAxis>(2u * i + neg);                   // about 1 g, the only one
+    }
+    return up;
+}
+
+}  // namespace
+
 MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, MpuAxis up)
 {
     if (!ready_) return MpuStatus::NotReady;
-    if (samples == 0) return MpuStatus::BadArgument;
+    if (samples == 0 || up == MpuAxis::None) return MpuStatus::BadArgument;
     if (intMode_ == 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return MpuStatus::Busy;
     int32_t sum[6] = {0, 0, 0, 0, 0, 0};
     // Each wait for a new sample is bounded by two sample periods, polled
@@ -1020,21 +1043,22 @@ MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, Mp
         const int16_t v[6] = {s.ax, s.ay, s.az, s.gx, s.gy, s.gz};
         for (uint8_t i = 0; i < 6; ++i) sum[i] += v[i];
     }
-    int32_t gravity[3] = {0, 0, 0};
-    const int32_t g = accelLsbPerG();
-    switch (up) {
-    case MpuAxis::XPlus: gravity[0] = g; break;
-    case MpuAxis::XMinus: gravity[0] = -g; break;
-    case MpuAxis::YPlus: gravity[1] = g; break;
-    case MpuAxis::YMinus: gravity[1] = -g; break;
-    case MpuAxis::ZPlus: gravity[2] = g; break;
-    case MpuAxis::ZMinus: gravity[2] = -g; break;
-    }
+    // The means first (accelOffset holds them until gravity is taken off).
     Mpu6050Calibration c;
     for (uint8_t i = 0; i < 3; ++i) {
-        c.accelOffset[i] = saturate16(divRound(sum[i], samples) - gravity[i]);
+        c.accelOffset[i] = saturate16(divRound(sum[i], samples));
         c.gyroBias[i] = saturate16(divRound(sum[3 + i], samples));
     }
+    const int16_t g = static_cast<int16_t>(accelLsbPerG());
+    if (up == MpuAxis::Auto) up = upAxisOf(c.accelOffset, static_cast<uint16_t>(g));
+    if (up == MpuAxis::None) {
+        memset(c.accelOffset, 0, sizeof c.accelOffset);   // tilted: no offset at all
+    } else {
+        // MpuAxis is (axis, sign) in order: XPlus, XMinus, YPlus, ...
+        int16_t &a = c.accelOffset[static_cast<uint8_t>(up) >> 1];
+        a = saturate16(static_cast<int32_t>(a) - ((static_cast<uint8_t>(up) & 1u) ? -g : g));
+    }
+    calUp_ = up;
     c.accelRange = accelRange_;
     c.gyroRange = gyroRange_;
     c.samples = samples;

@@ -128,8 +128,19 @@ enum class MpuIntMode : uint8_t {
     AutoRead = 1     // count it and start the non-blocking 14-byte burst read
 };
 
-// The axis that points up at rest, for calibrate().
-enum class MpuAxis : uint8_t { XPlus, XMinus, YPlus, YMinus, ZPlus, ZMinus };
+// The axis that points up at rest, for calibrate(). Auto: the one the
+// reading points along (calibrate() finds it); None: no axis (what
+// calibrationUp() says when Auto found none).
+enum class MpuAxis : uint8_t { XPlus, XMinus, YPlus, YMinus, ZPlus, ZMinus, Auto, None };
+
+// calibrate(Auto)'s tolerance on every axis, mg, between the mean reading
+// and 1 g along the up axis (0 on the others): about the zero-g offset the
+// part may have (PS 6.2: +-50 mg X and Y, +-80 mg Z initially, up to +-35
+// and +-60 mg more over 0..70 degC) with the 3 % sensitivity tolerance on
+// the up axis. A reading further off is a tilted board (125 mg: 7.2 deg),
+// not an offset; a part at the far end of its Z offset range, flat, may
+// be taken as tilted too, and then keeps its factory offset.
+static const uint16_t MPU6050_LEVEL_TOLERANCE_MG = 125;
 
 // One sampling instant, 0x3B..0x48 (RM 4.17-4.19): raw counts.
 struct Mpu6050Raw {
@@ -208,7 +219,7 @@ public:
         : address_(0), acceptIds_(0), whoAmI_(0), lastRegValue_(0), ready_(false),
           lastTwi_(TwiStatus::Ok), accelRange_(MpuAccelRange::G2), gyroRange_(MpuGyroRange::Dps250),
           dlpf_(0), divider_(0), pwrMgmt1_(0), clock_(MpuClock::Internal8MHz), fifoFrame_(0),
-          fifoOverflowSeen_(false), intMask_(0), pollTimeoutX_(0), calibration_(), last_(), intMode_(0),
+          fifoOverflowSeen_(false), intMask_(0), calUp_(MpuAxis::XPlus), pollTimeoutX_(0), calibration_(), last_(), intMode_(0),
           readPending_(false), fifoReadOk_(false), queueHead_(0), queueCount_(0), asyncError_(TwiStatus::Ok), drdyCount_(0),
           overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0), pollStatus_(0), polling_(false),
           queue_()
@@ -453,7 +464,17 @@ public:
     // mean; accelOffset = mean - (+-LSB per g on the `up` axis, 0 on the
     // others). int32 sums, means rounded half away from zero. Stored in
     // the device as well (setCalibration) when Ok. Busy if AutoRead is on.
+    // up = Auto: the axis whose +-1 g the mean is within
+    // MPU6050_LEVEL_TOLERANCE_MG of on every axis (a board flat, on its
+    // side or upside down); when none is (a tilted board), accelOffset is 0:
+    // the tilt is gravity, and taking it as an offset would turn every
+    // later reading by it. calibrationUp() tells which. up = None:
+    // BadArgument.
     MpuStatus calibrate(uint16_t samples, Mpu6050Calibration &out, MpuAxis up = MpuAxis::ZPlus);
+    // The up axis the last successful calibrate() took: its argument, or
+    // with Auto the axis found (None: none, accelOffset 0). XPlus before any
+    // (the device's bytes start at zero).
+    MpuAxis calibrationUp() const { return calUp_; }
     void setCalibration(const Mpu6050Calibration &calibration) { calibration_ = calibration; }
     const Mpu6050Calibration &calibration() const { return calibration_; }
 
@@ -524,6 +545,7 @@ private:
     uint8_t fifoFrame_;
     volatile bool fifoOverflowSeen_;  // also set by a poll's completion interrupt
     uint8_t intMask_;                 // EIMSK bit of the INT wire's pin (Mpu6050Config::intPin)
+    MpuAxis calUp_;                   // calibrationUp()
     // pollTimeout() XOR its default: 0 in a zeroed device means 2000.
     static const uint16_t kDefaultPollTimeout = 2000;
     uint16_t pollTimeoutX_;

@@ -161,7 +161,10 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
         haveCal = true;
     }
     if (!haveCal && calibrationSamples) {
-        st = device_.calibrate(calibrationSamples, cal, MpuAxis::ZPlus);
+        // Auto: flat, on its side or upside down, the offset is taken
+        // against 1 g on the axis that is up; tilted, not at all
+        // (calibrationUp() None).
+        st = device_.calibrate(calibrationSamples, cal, calibrateAccel ? MpuAxis::Auto : MpuAxis::ZPlus);
         if (st != MpuStatus::Ok) return st;
         if (!calibrateAccel) {
             cal.accelOffset[0] = cal.accelOffset[1] = cal.accelOffset[2] = 0;

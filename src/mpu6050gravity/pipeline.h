@@ -192,7 +192,8 @@ struct PipelineConfig {
     GcMode mode;                    // compensation model [Exact]
     bool muFromYaw;                 // feed yaw as the paper's mu (not advised, see compensation.h) [false]
     uint16_t calibrationSamples;    // at-rest calibration in begin(); 0: none [512]
-    bool calibrateAccel;            // also take the accelerometer offset (sensor flat, Z up) [true]
+    bool calibrateAccel;            // also take the accelerometer offset, against 1 g on the axis that
+                                    // is up (calibrationUp()); none when the board is tilted [true]
     bool useStoredCalibration;      // begin() loads the EEPROM record instead, when there is one [false]
     uint16_t eepromAddress;         // where that record lives [0]
     EstimatorSettings estimator;    // time constant, rejection, stillness (period and scales are set by begin())
@@ -330,6 +331,14 @@ public:
 
     // Calibration: the one in use, and EEPROM storage of it.
     const Mpu6050Calibration &calibration() const { return device_.calibration(); }
+    // The axis begin()'s calibration found up (MpuAxis::ZPlus: flat, as it
+    // should be; another: the board on its side or upside down, the offset
+    // taken against that axis; None: tilted, more than
+    // MPU6050_LEVEL_TOLERANCE_MG off every axis, so no accelerometer
+    // offset was taken: the angles are right, within the part's zero-g
+    // offset of up to 50 mg, about 3 deg). Meaningful after a begin() that
+    // calibrated with calibrateAccel.
+    MpuAxis calibrationUp() const { return device_.calibrationUp(); }
     StoreStatus saveCalibration(uint16_t eepromAddress = 0) const;
     // Load it and use it from the next sample on (the attitude restarts).
     StoreStatus loadCalibration(uint16_t eepromAddress = 0);

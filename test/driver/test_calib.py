@@ -9,6 +9,10 @@ LSB/g and bias * 131 LSB/(deg/s). Tolerance: 4 standard deviations of a
 bandwidth (184 / 188 Hz * pi / 2), plus 1 count of rounding. Corrected means
 (64 samples) must sit at (0, 0, 1 g) and (0, 0, 0); a range change makes the
 correction refuse with CalibrationMismatch; calibrate(0) is BadArgument.
+calibrate(Auto) finds the axis that is up and takes the offsets against it
+(flat, on its side, upside down, nose up; 5 deg of tilt is within the
+tolerance and taken as flat), or none on a tilted board (10 and 20 deg);
+calibrate(None) is BadArgument.
 """
 import math
 import os
@@ -62,4 +66,54 @@ check("calib_none_is_raw", d.get("none") == "Ok" and abs(int(d.get("naz", 0)) - 
 check("calib_mismatch_refused", d.get("mismatch") == "CalibrationMismatch" and d.get("back") == "Ok",
       "mismatch=%s back=%s" % (d.get("mismatch"), d.get("back")))
 check("calib_zero_samples_refused", d.get("zero") == "BadArgument", "zero=%s" % d.get("zero"))
+check("calib_up_none_refused", d.get("noneaxis") == "BadArgument", "noneaxis=%s" % d.get("noneaxis"))
+
+# calibrate(Auto): the axis the reading points along, within 125 mg of 1 g
+# on it and of 0 on the others, and the offsets against it; none (offsets
+# 0) on a tilted board. MpuAxis numbers: XPlus 0, XMinus 1, YPlus 2,
+# YMinus 3, ZPlus 4, ZMinus 5, None 7. The flat run above: ZPlus, the same
+# offsets as calibrate(ZPlus).
+AXES = {"XPlus": 0, "XMinus": 1, "YPlus": 2, "YMinus": 3, "ZPlus": 4, "ZMinus": 5, "None": 7}
+
+
+def auto_case(name, d, axis, want_offsets):
+    check("calib_auto_%s_axis" % name, d.get("auto") == "Ok" and d.get("up") == str(AXES[axis]),
+          "auto=%s up=%s, want %s (%d)" % (d.get("auto"), d.get("up"), axis, AXES[axis]))
+    for i, w in enumerate(want_offsets):
+        got = int(d.get("uo%d" % i, 99999))
+        check("calib_auto_%s_offset_%s" % (name, "xyz"[i]), abs(got - w) <= tol_a256,
+              "offset %d counts, want %.1f within %.1f" % (got, w, tol_a256))
+
+
+auto_case("flat", d, "ZPlus", [b * 16384 for b in AB])
+# Other poses, each a run of its own: (roll, pitch) -> the up axis, and the
+# offsets: the bias, or (within the tolerance: 5 deg is 87 mg) the mean
+# minus 1 g on Z, or 0 (tilted: 10 deg is 174 mg off Z, 20 deg 342 mg).
+def pose_run(name, roll, pitch):
+    sc = tmp("drv_calib_%s.csv" % name)
+    with open(sc, "w") as f:
+        f.write("#! noise datasheet\n#! seed 7\n#! accel_bias_g %g %g %g\n#! gyro_bias_dps %g %g %g\n"
+                "t,roll,pitch,yaw,ax,ay,az\n0,%g,%g,0,0,0,0\n" % (AB + GB + (roll, pitch)))
+    rc, out, err = mpusim("drv_calib.elf", "--scenario", sc, "--seconds", "5")
+    check("calib_auto_%s_ran" % name, rc == 0 and "done=1" in out, "rc=%d err=%r" % (rc, err[-300:]))
+    r = {}
+    for line in kv_lines(out):
+        r.update(line)
+    return r
+
+
+def force(roll, pitch):
+    """Specific force of a still sensor (g): (-sin p, sin r cos p, cos r cos p) + the bias."""
+    r, p = math.radians(roll), math.radians(pitch)
+    return [-math.sin(p) + AB[0], math.sin(r) * math.cos(p) + AB[1], math.cos(r) * math.cos(p) + AB[2]]
+
+
+bias_counts = [b * 16384 for b in AB]
+auto_case("side", pose_run("side", -90, 0), "YMinus", bias_counts)
+auto_case("upside_down", pose_run("upside_down", 180, 0), "ZMinus", bias_counts)
+auto_case("nose_up", pose_run("nose_up", 0, 90), "XMinus", bias_counts)
+f5 = force(5, 0)
+auto_case("tilt_5deg", pose_run("tilt5", 5, 0), "ZPlus", [f5[0] * 16384, f5[1] * 16384, (f5[2] - 1) * 16384])
+auto_case("tilt_10deg", pose_run("tilt10", 10, 0), "None", [0, 0, 0])
+auto_case("tilt_20deg_pitch", pose_run("tilt20", 0, 20), "None", [0, 0, 0])
 finish()

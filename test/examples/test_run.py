@@ -82,6 +82,19 @@ if len(lines) > 8:
               near(deg(l["roll_deg"]), 30.0, 0.5) and near(deg(l["pitch_deg"]), 0, 0.5) and near(deg(l["yaw_deg"]), 0, 0.5),
               "line %r: want roll 30 +-0.5, pitch and yaw 0 +-0.5 deg" % l)
 
+check("ReadAngles_flat_start_no_note", "note: tilted" not in out, "a flat start printed the tilt note")
+
+# Tilted at start: no accelerometer offset is taken (calibrationUp() None),
+# the example says so, and the angles are the pose's (taking the tilt as an
+# offset read 0 here).
+out = sim("ReadAngles", "tilted_start.csv", "4")
+lines = [kv(l) for l in out.splitlines() if l.startswith("roll_deg=")]
+check("ReadAngles_tilted_start_note", "note: tilted at start, accelerometer offset not calibrated" in out,
+      "output %r" % out[:300])
+check("ReadAngles_tilted_start_angles", len(lines) > 10 and all(
+      near(deg(l["roll_deg"]), 30.0, 0.5) and near(deg(l["pitch_deg"]), 0, 0.5) for l in lines[-10:]),
+      "last lines %r: want roll 30 +-0.5, pitch 0 +-0.5 deg" % lines[-3:])
+
 # A clone ID: the failure is named with the ID and the macro that accepts it,
 # and begin() is retried (about once a second).
 out = sim("ReadAngles", "clone98.csv", "2.5")

@@ -3,7 +3,9 @@
 //  then the mean of 64 corrected samples: " corr=STATUS cax= cay= caz= cgx= cgy= cgz="
 //  and of 64 raw ones: " raw=STATUS rax= ... "
 //  then a range change: " mismatch=STATUS" (readSampleCorrected at +-4 g),
-//  and calibrate(0): " zero=STATUS"
+//  and calibrate(0): " zero=STATUS", calibrate(16, None): " noneaxis=STATUS"
+//  then calibrate(256, Auto): " auto=STATUS up=AXIS uo0= uo1= uo2= ug2="
+//  (AXIS: calibrationUp() as its MpuAxis number)
 #include <avr/interrupt.h>
 
 #include "drv_check.h"
@@ -83,6 +85,19 @@ int main()
     drv_kv("back", st);
     st = imu.calibrate(0, cal);
     drv_kv("zero", st);
+    st = imu.calibrate(16, cal, MpuAxis::None);
+    drv_kv("noneaxis", st);
+    fw_newline();
+
+    // up = Auto: the axis found (calibrationUp(), as its MpuAxis number) and
+    // the offsets taken against it.
+    st = imu.calibrate(256, cal, MpuAxis::Auto);
+    drv_kv("auto", st);
+    fw_kv("up", static_cast<uint8_t>(imu.calibrationUp()));
+    fw_kv("uo0", cal.accelOffset[0]);
+    fw_kv("uo1", cal.accelOffset[1]);
+    fw_kv("uo2", cal.accelOffset[2]);
+    fw_kv("ug2", cal.gyroBias[2]);
     fw_newline();
     fw_puts("done=1");
     fw_newline();

@@ -2,7 +2,9 @@
 // contract over UART0 at 115200 baud. `make demo` runs it in the simulator;
 // `make upload` flashes it to a UNO.
 //
-// Output: comment lines start with '#'; then a CSV header and one row per
+// Output: comment lines start with '#' (one says which axis the start-up
+// calibration found up: "# calibration up=+Z", +X..-Z or none); then a CSV
+// header and one row per
 // 10 results (50 rows a second at the default 500 Hz):
 //   t_ms,roll,pitch,yaw,alpha,beta,mu,x_sum,y_sum,z_sum,lin_x,lin_y,lin_z,
 //   vel_x,vel_y,vel_z,pos_x,pos_y,pos_z,flags,samples,dropped,errors,
@@ -81,6 +83,13 @@ int main(void)
         wdt_reset();
         _delay_ms(100);
     }
+    // The axis begin()'s calibration found up (MPU6050Gravity::calibrationUp()).
+    static const char kAxes[] PROGMEM = "+X\0-X\0+Y\0-Y\0+Z\0-Z\0auto\0none";
+    const char *axis = kAxes;
+    for (uint8_t i = static_cast<uint8_t>(imu.calibrationUp()); i > 0; --i) axis += strlen_P(axis) + 1;
+    fw_puts_P(PSTR("# calibration up="));
+    fw_puts_P(axis);
+    fw_newline();
     fw_print_header();
     uint8_t n = 0;
     set_sleep_mode(SLEEP_MODE_IDLE);
