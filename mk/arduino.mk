@@ -5,7 +5,7 @@
 # example listed in EXAMPLES_NOT_ON_<board> must fail there with the
 # library's own message (IntOnPin3: pin 3 is SCL on the Leonardo).
 #
-#   make examples        every example for every board
+#   make examples        every example for every board (the refused ones: their logs)
 #   make examples-uno    the UNO builds only (what the simulator runs)
 EXAMPLE_NAMES := $(notdir $(wildcard examples/*))
 ARDUINO_BOARDS := uno nano mega leonardo
@@ -35,6 +35,8 @@ endef
 $(foreach b,$(ARDUINO_BOARDS),$(foreach e,$(EXAMPLE_NAMES),$(eval $(call example_rule,$(b),$(e)))))
 
 EXAMPLE_ELFS := $(foreach b,$(ARDUINO_BOARDS),$(foreach e,$(filter-out $(EXAMPLES_NOT_ON_$(b)),$(EXAMPLE_NAMES)),build/examples/$(b)/$(e)/$(e).ino.elf))
+# The builds that must fail: their logs (test_builds.py reads the message).
+EXAMPLE_REFUSED_LOGS := $(foreach b,$(ARDUINO_BOARDS),$(foreach e,$(EXAMPLES_NOT_ON_$(b)),build/examples/$(b)/$(e)/build.log))
 EXAMPLE_UNO_ELFS := $(foreach e,$(EXAMPLE_NAMES),build/examples/uno/$(e)/$(e).ino.elf)
 
 # Test sketches (test/arduino/sketches/NAME), UNO: those that must NOT build
@@ -54,7 +56,7 @@ endef
 $(foreach s,$(SKETCH_TESTS),$(eval $(call sketch_test_rule,$(s))))
 
 .PHONY: examples examples-uno
-examples: $(EXAMPLE_ELFS)
+examples: $(EXAMPLE_ELFS) $(EXAMPLE_REFUSED_LOGS)
 examples-uno: $(EXAMPLE_UNO_ELFS)
 EXAMPLE_LOGS := $(foreach b,$(ARDUINO_BOARDS),$(foreach e,$(EXAMPLE_NAMES),build/examples/$(b)/$(e)/build.log))
 TEST_EXTRA += $(EXAMPLE_LOGS) $(SKETCH_TEST_LOGS)

@@ -1,7 +1,8 @@
 # The ATmega32U4 (Arduino Leonardo, Micro): the library, the test support
 # and a few test firmwares built for it, for mpusim --mcu atmega32u4
-# (test/board/). Same flags as the ATmega328P build but the MCU; objects in
-# build/avr32u4/, firmware in build/firmware-32u4/.
+# (test/driver/test_board_pins.py, test/pipeline/test_atmega32u4.py). Same
+# flags as the ATmega328P build but the MCU; objects in build/avr32u4/,
+# firmware in build/firmware-32u4/.
 FW32U4_NAMES := drv_board_pins pipeline
 FW32U4       := $(addprefix $(BUILD)/firmware-32u4/,$(addsuffix .elf,$(FW32U4_NAMES)))
 AVR32U4_CXXFLAGS := $(subst -mmcu=$(MCU),-mmcu=atmega32u4,$(AVR_CXXFLAGS))

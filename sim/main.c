@@ -1,9 +1,12 @@
 /* mpusim: run an ATmega328P (or ATmega32U4) firmware at 16 MHz under simavr
  * with a virtual MPU-6050 on its TWI bus. Command line and run loop. */
 #include <errno.h>
+#include <fcntl.h>
+#include <gelf.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 #include <sim_avr.h>
 #include <sim_elf.h>
 #include <sim_io.h>
@@ -20,7 +23,8 @@ enum { EXIT_OK = 0, EXIT_CRASH = 1, EXIT_USAGE = 2, EXIT_SCENARIO = 3 };
 
 static const char usage_text[] =
 "usage: mpusim [options] FIRMWARE.elf\n"
-"Run an ATmega328P firmware (16 MHz) with a virtual MPU-6050 on TWI.\n"
+"Run an ATmega328P (or ATmega32U4) firmware at 16 MHz with a virtual MPU-6050\n"
+"on TWI.\n"
 "  --mcu NAME         atmega328p (UNO, Nano: the default) or atmega32u4\n"
 "                     (Leonardo, Micro); a firmware built for another MCU\n"
 "                     than NAME is refused (its interrupt vector count)\n"
@@ -93,22 +97,61 @@ static const struct { int vectors; const char *label; } other_mcus[] = {
 
 static const mcu_t *mcu = &mcus[0];
 
-static const mcu_pin_t *mcu_pin(int arduino)
+/* The INT pin an --int-pin value names: its Arduino number in decimal,
+ * exactly ("2", not "02" or "0x2"). */
+static const mcu_pin_t *mcu_pin(const char *arg)
 {
-	for (int i = 0; i < 2; i++)
-		if (mcu->pins[i].arduino && mcu->pins[i].arduino == arduino)
+	for (int i = 0; i < 2; i++) {
+		char name[8];
+		snprintf(name, sizeof name, "%d", mcu->pins[i].arduino);
+		if (mcu->pins[i].arduino && !strcmp(arg, name))
 			return &mcu->pins[i];
+	}
 	return NULL;
 }
 
-/* Interrupt vectors at the start of the loaded flash: 4-byte JMPs
- * (1001 010k kkkk 110k). */
-static int count_vectors(const avr_t *avr)
+/* The number of interrupt vectors of an avr-libc program: its linker
+ * script puts __trampolines_start right after the vector table (4 bytes a
+ * vector), so the symbol's value / 4 when the ELF has it. Without symbols
+ * (a stripped ELF), the 4-byte slots at the start of the loaded flash that
+ * are a JMP (1001 010k kkkk 110k), or an RJMP and a NOP (what linker
+ * relaxation makes of a JMP, as the Arduino IDE's Mega builds have). -1:
+ * the ELF cannot be read. */
+static int count_vectors(const char *path, const avr_t *avr)
 {
-	int n = 0;
+	int n = -1;
+	if (elf_version(EV_CURRENT) != EV_NONE) {
+		int fd = open(path, O_RDONLY);
+		Elf *e = fd >= 0 ? elf_begin(fd, ELF_C_READ, NULL) : NULL;
+		Elf_Scn *scn = NULL;
+		while (e && n < 0 && (scn = elf_nextscn(e, scn)) != NULL) {
+			GElf_Shdr sh;
+			if (!gelf_getshdr(scn, &sh) || sh.sh_type != SHT_SYMTAB || !sh.sh_entsize)
+				continue;
+			Elf_Data *d = elf_getdata(scn, NULL);
+			size_t count = d ? sh.sh_size / sh.sh_entsize : 0;
+			for (size_t i = 0; i < count; i++) {
+				GElf_Sym sym;
+				const char *name;
+				if (gelf_getsym(d, (int)i, &sym) && (name = elf_strptr(e, sh.sh_link, sym.st_name)) &&
+				    !strcmp(name, "__trampolines_start")) {
+					n = (int)(sym.st_value / 4);
+					break;
+				}
+			}
+		}
+		if (e)
+			elf_end(e);
+		if (fd >= 0)
+			close(fd);
+	}
+	if (n >= 0)
+		return n;
+	n = 0;
 	for (uint32_t a = 0; a + 3 <= avr->flashend; a += 4, n++) {
 		uint16_t w = (uint16_t)(avr->flash[a] | (avr->flash[a + 1] << 8));
-		if ((w & 0xFE0E) != 0x940C)
+		uint16_t w2 = (uint16_t)(avr->flash[a + 2] | (avr->flash[a + 3] << 8));
+		if ((w & 0xFE0E) != 0x940C && !((w & 0xF000) == 0xC000 && w2 == 0x0000))
 			break;
 	}
 	return n;
@@ -147,7 +190,7 @@ static void gpior0_write(avr_t *avr, avr_io_addr_t addr, uint8_t v, void *param)
 	trace_marker(param, avr->cycle, v);
 }
 
-/* --serial-in: one byte per timer call into UART0's receiver, at its time
+/* --serial-in: one byte per timer call into the UART's receiver, at its time
  * or one character time (10 bits at the baud rate set in UBRR0/U2X0) after
  * the previous byte, whichever is later. A byte waits while the receiver
  * is off (RXEN0 clear, e.g. before Serial.begin()): it is delivered once it
@@ -297,8 +340,7 @@ int main(int argc, char **argv)
 		usage_error("%s", "no firmware ELF given");
 	const mcu_pin_t *pin = &mcu->pins[0], *pin2 = NULL;
 	if (int_pin_arg) {
-		uint64_t n;
-		pin = parse_u64(int_pin_arg, &n) || n > 99 ? NULL : mcu_pin((int)n);
+		pin = mcu_pin(int_pin_arg);
 		if (!pin) {
 			if (mcu->pins[1].arduino)
 				usage_error("--int-pin: '%s' is not 2 or 3 (PD2, PD3)", int_pin_arg);
@@ -376,7 +418,7 @@ int main(int argc, char **argv)
 	avr_init(avr);
 	avr->frequency = (uint32_t)VMPU_CPU_HZ;
 	avr_load_firmware(avr, &fw);
-	const int nvec = count_vectors(avr);
+	const int nvec = count_vectors(elf, avr);
 	if (nvec != mcu->vectors) {
 		for (size_t k = 0; k < sizeof mcus / sizeof mcus[0]; k++)
 			if (nvec == mcus[k].vectors) {

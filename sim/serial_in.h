@@ -1,4 +1,4 @@
-/* --serial-in FILE: bytes for the firmware's UART0 receiver, each line at
+/* --serial-in FILE: bytes for the firmware's UART receiver, each line at
  * its own simulated time. Format (sim/README.md): a header line "t,text",
  * then one "SECONDS,TEXT" per line, times non-decreasing; TEXT is every
  * character after the first comma, with the escapes \n \r \t \\ and \xHH

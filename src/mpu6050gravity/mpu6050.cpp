@@ -1001,6 +1001,11 @@ namespace {
 // points along: within MPU6050_LEVEL_TOLERANCE_MG of 1 g on it and of 0 on
 // the two others; None otherwise. 125 mg is g / 8: a shift.
 static_assert(MPU6050_LEVEL_TOLERANCE_MG == 125, "upAxisOf() takes the tolerance as g / 8");
+static_assert(static_cast<uint8_t>(MpuAxis::XPlus) == 0 && static_cast<uint8_t>(MpuAxis::XMinus) == 1 &&
+                  static_cast<uint8_t>(MpuAxis::YPlus) == 2 && static_cast<uint8_t>(MpuAxis::YMinus) == 3 &&
+                  static_cast<uint8_t>(MpuAxis::ZPlus) == 4 && static_cast<uint8_t>(MpuAxis::ZMinus) == 5 &&
+                  static_cast<uint8_t>(MpuAxis::Auto) == 6,
+              "MpuAxis must be (axis index << 1) | sign, then Auto");
 MpuAxis upAxisOf(const int16_t mean[3], uint16_t g)
 {
     const uint16_t tol = g >> 3;
@@ -1021,7 +1026,9 @@ MpuAxis upAxisOf(const int16_t mean[3], uint16_t g)
 MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, MpuAxis up)
 {
     if (!ready_) return MpuStatus::NotReady;
-    if (samples == 0 || up == MpuAxis::None) return MpuStatus::BadArgument;
+    // Auto, or an axis: anything else (None, a value cast from a number) is
+    // refused before it can index accelOffset below.
+    if (samples == 0 || static_cast<uint8_t>(up) > static_cast<uint8_t>(MpuAxis::Auto)) return MpuStatus::BadArgument;
     if (intMode_ == 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return MpuStatus::Busy;
     int32_t sum[6] = {0, 0, 0, 0, 0, 0};
     // Each wait for a new sample is bounded by two sample periods, polled
@@ -1054,7 +1061,7 @@ MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, Mp
     if (up == MpuAxis::None) {
         memset(c.accelOffset, 0, sizeof c.accelOffset);   // tilted: no offset at all
     } else {
-        // MpuAxis is (axis, sign) in order: XPlus, XMinus, YPlus, ...
+        // MpuAxis is (axis index << 1) | sign (the static_asserts at upAxisOf).
         int16_t &a = c.accelOffset[static_cast<uint8_t>(up) >> 1];
         a = saturate16(static_cast<int32_t>(a) - ((static_cast<uint8_t>(up) & 1u) ? -g : g));
     }

@@ -365,7 +365,7 @@ public:
     // (pin 7, EICRB ISC61:0). The vector is yours to define,
     // once, with MPU6050_DATA_READY_ISR(device) (MPU6050_INT_PIN) or
     // MPU6050_DATA_READY_ISR_PIN3(device), or call handleDataReady() from
-    // your own handler (e.g. attachInterrupt(digitalPinToInterrupt(2), f,
+    // your own handler (e.g. attachInterrupt(digitalPinToInterrupt(MPU6050_INT_PIN), f,
     // RISING)). With intPin 0 no AVR interrupt is armed and no handler is
     // needed: the part still sets DATA_RDY_INT for polls, and
     // dataReadyCount() stays 0. Resets the counters. Ok, NotReady,
@@ -468,8 +468,8 @@ public:
     // MPU6050_LEVEL_TOLERANCE_MG of on every axis (a board flat, on its
     // side or upside down); when none is (a tilted board), accelOffset is 0:
     // the tilt is gravity, and taking it as an offset would turn every
-    // later reading by it. calibrationUp() tells which. up = None:
-    // BadArgument.
+    // later reading by it. calibrationUp() tells which. up = None (or any
+    // value that is not an axis or Auto): BadArgument.
     MpuStatus calibrate(uint16_t samples, Mpu6050Calibration &out, MpuAxis up = MpuAxis::ZPlus);
     // The up axis the last successful calibrate() took: its argument, or
     // with Auto the axis found (None: none, accelOffset 0). XPlus before any

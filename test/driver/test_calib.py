@@ -76,16 +76,27 @@ check("calib_up_none_refused", d.get("noneaxis") == "BadArgument", "noneaxis=%s"
 AXES = {"XPlus": 0, "XMinus": 1, "YPlus": 2, "YMinus": 3, "ZPlus": 4, "ZMinus": 5, "None": 7}
 
 
-def auto_case(name, d, axis, want_offsets):
+def auto_case(name, d, axis, want_g):
+    """want_g: the offsets expected, in g (0 for none taken)."""
     check("calib_auto_%s_axis" % name, d.get("auto") == "Ok" and d.get("up") == str(AXES[axis]),
           "auto=%s up=%s, want %s (%d)" % (d.get("auto"), d.get("up"), axis, AXES[axis]))
-    for i, w in enumerate(want_offsets):
+    for i, w in enumerate(want_g):
         got = int(d.get("uo%d" % i, 99999))
-        check("calib_auto_%s_offset_%s" % (name, "xyz"[i]), abs(got - w) <= tol_a256,
-              "offset %d counts, want %.1f within %.1f" % (got, w, tol_a256))
+        check("calib_auto_%s_offset_%s" % (name, "xyz"[i]), abs(got - w * 16384) <= tol_a256,
+              "offset %d counts, want %.1f within %.1f" % (got, w * 16384, tol_a256))
+    got = int(d.get("ug2", 99999))
+    check("calib_auto_%s_gyro_bias_z" % name, abs(got - GB[2] * 131) <= tol_g256,
+          "bias %d counts, scenario %.2f counts" % (got, GB[2] * 131))
+    # +-16 g: 2048 counts per g, the noise in counts 8 times smaller.
+    check("calib_auto16_%s_axis" % name, d.get("auto16") == "Ok" and d.get("up16") == str(AXES[axis]),
+          "auto16=%s up16=%s, want %s" % (d.get("auto16"), d.get("up16"), axis))
+    tol16 = 4 * sig_a / 8 / math.sqrt(256) + 1
+    got16 = [int(d.get("vo%d" % i, 99999)) for i in range(3)]
+    check("calib_auto16_%s_offsets" % name, all(abs(g - w * 2048) <= tol16 for g, w in zip(got16, want_g)),
+          "offsets %s counts, want %s within %.1f" % (got16, [round(w * 2048, 1) for w in want_g], tol16))
 
 
-auto_case("flat", d, "ZPlus", [b * 16384 for b in AB])
+auto_case("flat", d, "ZPlus", AB)
 # Other poses, each a run of its own: (roll, pitch) -> the up axis, and the
 # offsets: the bias, or (within the tolerance: 5 deg is 87 mg) the mean
 # minus 1 g on Z, or 0 (tilted: 10 deg is 174 mg off Z, 20 deg 342 mg).
@@ -108,12 +119,11 @@ def force(roll, pitch):
     return [-math.sin(p) + AB[0], math.sin(r) * math.cos(p) + AB[1], math.cos(r) * math.cos(p) + AB[2]]
 
 
-bias_counts = [b * 16384 for b in AB]
-auto_case("side", pose_run("side", -90, 0), "YMinus", bias_counts)
-auto_case("upside_down", pose_run("upside_down", 180, 0), "ZMinus", bias_counts)
-auto_case("nose_up", pose_run("nose_up", 0, 90), "XMinus", bias_counts)
+auto_case("side", pose_run("side", -90, 0), "YMinus", AB)
+auto_case("upside_down", pose_run("upside_down", 180, 0), "ZMinus", AB)
+auto_case("nose_up", pose_run("nose_up", 0, 90), "XMinus", AB)
 f5 = force(5, 0)
-auto_case("tilt_5deg", pose_run("tilt5", 5, 0), "ZPlus", [f5[0] * 16384, f5[1] * 16384, (f5[2] - 1) * 16384])
+auto_case("tilt_5deg", pose_run("tilt5", 5, 0), "ZPlus", [f5[0], f5[1], f5[2] - 1])
 auto_case("tilt_10deg", pose_run("tilt10", 10, 0), "None", [0, 0, 0])
 auto_case("tilt_20deg_pitch", pose_run("tilt20", 0, 20), "None", [0, 0, 0])
 finish()

@@ -5,7 +5,8 @@
 //  then a range change: " mismatch=STATUS" (readSampleCorrected at +-4 g),
 //  and calibrate(0): " zero=STATUS", calibrate(16, None): " noneaxis=STATUS"
 //  then calibrate(256, Auto): " auto=STATUS up=AXIS uo0= uo1= uo2= ug2="
-//  (AXIS: calibrationUp() as its MpuAxis number)
+//  (AXIS: calibrationUp() as its MpuAxis number), and the same at +-16 g:
+//  " auto16=STATUS up16=AXIS vo0= vo1= vo2="
 #include <avr/interrupt.h>
 
 #include "drv_check.h"
@@ -98,6 +99,15 @@ int main()
     fw_kv("uo1", cal.accelOffset[1]);
     fw_kv("uo2", cal.accelOffset[2]);
     fw_kv("ug2", cal.gyroBias[2]);
+    fw_newline();
+    // The same at +-16 g (2048 counts per g: the tolerance is 256 counts).
+    imu.setAccelRange(MpuAccelRange::G16);
+    st = imu.calibrate(256, cal, MpuAxis::Auto);
+    drv_kv("auto16", st);
+    fw_kv("up16", static_cast<uint8_t>(imu.calibrationUp()));
+    fw_kv("vo0", cal.accelOffset[0]);
+    fw_kv("vo1", cal.accelOffset[1]);
+    fw_kv("vo2", cal.accelOffset[2]);
     fw_newline();
     fw_puts("done=1");
     fw_newline();

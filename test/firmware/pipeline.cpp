@@ -1,5 +1,5 @@
 // The pipeline firmware: MPU6050Gravity on bare metal, printing the output
-// contract over UART0 at 115200 baud. `make demo` runs it in the simulator;
+// contract over UART0 (USART1 when built for the ATmega32U4) at 115200 baud. `make demo` runs it in the simulator;
 // `make upload` flashes it to a UNO.
 //
 // Output: comment lines start with '#' (one says which axis the start-up

@@ -1,9 +1,11 @@
 #!/usr/bin/python3
 """mpusim's command line: exit statuses, --markers, --load, --seconds,
---truth while the part sleeps, --vcd, usage errors. Firmware: the bare
-test/sim/fw programs (no I2C) and the regmap sketch."""
+--truth while the part sleeps, --vcd, usage errors, --mcu and the refusal
+of a firmware built for another MCU. Firmware: the bare test/sim/fw
+programs (no I2C, also built for the ATmega32U4 and the ATmega2560), the
+regmap sketch and the Mega build of the ReadAngles example."""
 import os
-from simtest import (FW, SKETCH, MPUSIM, sim, run, tmp, read_csv, check, finish)
+from simtest import (FW, SKETCH, MPUSIM, BUILD, sim, run, tmp, read_csv, check, finish)
 
 SLEEPER, CRASH = FW("sleeper"), FW("crash")
 # The sleeper built for the ATmega32U4 and for the ATmega2560 (mk/sim.mk).
@@ -74,6 +76,7 @@ cases = [
     (["--mcu", "atmega32u4", "--int-pin", "2", SLEEPER], "pins 2 and 3 are SDA and SCL"),
     (["--mcu", "atmega32u4", "--second-part", SLEEPER, SLEEPER], "--second-part"),
     (["--int-pin", "2x", SLEEPER], "--int-pin"),
+    (["--int-pin", "02", SLEEPER], "--int-pin"),
     ([SLEEPER, "--int-pin"], "--int-pin"),
     (["--seconds", "abc", SLEEPER], "--seconds"),
     (["--seconds", "-1", SLEEPER], "--seconds"),
@@ -103,9 +106,21 @@ check("an ATmega32U4 firmware without --mcu: exit 2 naming --mcu atmega32u4",
 rc, out, err = run([MPUSIM, FW_MEGA])
 check("a Mega firmware: exit 2, not simulated", rc == 2 and "ATmega2560" in err and "does not simulate" in err
       and out == "", "rc=%d stderr=%r" % (rc, err[:300]))
-rc, out, err = run([MPUSIM, "--mcu", "atmega32u4", "--load", FW32U4])
-check("the ATmega32U4 sleeper runs under --mcu atmega32u4 (exit 0, its markers)", rc == 0 and "load: " in err,
-      "rc=%d stderr=%r" % (rc, err[:300]))
+# The Arduino IDE's Mega build: linker relaxation made its vectors RJMP +
+# NOP; with its symbols (__trampolines_start) and stripped of them (the
+# slots counted).
+MEGA_IDE = os.path.join(BUILD, "examples", "mega", "ReadAngles", "ReadAngles.ino.elf")
+stripped = tmp("cli_mega_stripped.elf")
+srun = run(["avr-strip", "-o", stripped, MEGA_IDE])
+for tag, elf in (("an IDE-built Mega sketch", MEGA_IDE), ("the same stripped", stripped)):
+    rc, out, err = run([MPUSIM, "--seconds", "0.1", elf])
+    check("%s: exit 2, not simulated" % tag, rc == 2 and "57 interrupt vectors" in err and out == "",
+          "rc=%d stderr=%r (strip rc %d)" % (rc, err[:300], srun[0]))
+mk32 = tmp("cli_markers_32u4.csv")
+rc, out, err = run([MPUSIM, "--mcu", "atmega32u4", "--load", "--markers", mk32, FW32U4])
+vals32 = [int(r["value"]) for r in read_csv(mk32)] if os.path.exists(mk32) else []
+check("the ATmega32U4 sleeper runs under --mcu atmega32u4 (exit 0, markers 1, 2, 3)",
+      rc == 0 and "load: " in err and vals32 == [1, 2, 3], "rc=%d markers %s stderr=%r" % (rc, vals32, err[:300]))
 # --second-part: its scenario is read as strictly as the first's (exit 3,
 # FILE:LINE, nothing run).
 bad2 = tmp("cli_second_bad.csv")

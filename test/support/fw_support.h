@@ -1,5 +1,6 @@
 // Support for the bare-metal test and benchmark firmware that runs in
-// build/mpusim: a blocking UART0 writer, cycle markers and a clean stop.
+// build/mpusim: a UART writer (USART0; USART1 on the ATmega32U4), cycle
+// markers and a clean stop.
 // Not part of the library (a sketch uses Arduino's Serial instead).
 #ifndef FW_SUPPORT_H
 #define FW_SUPPORT_H
@@ -8,7 +9,7 @@
 #include <avr/io.h>
 #include <avr/pgmspace.h>
 
-// Start UART0, 8N1, transmit only. 1,000,000 baud is exact at 16 MHz with
+// Start the UART (USART0, or USART1 on the ATmega32U4), 8N1, transmit only. 1,000,000 baud is exact at 16 MHz with
 // U2X (UBRR 1); 115200 has a 2.1 % error, as on every UNO.
 void fw_uart_begin(uint32_t baud);
 

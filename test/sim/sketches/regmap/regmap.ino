@@ -83,7 +83,7 @@ void setup() {
   Serial.begin(1000000);
   Wire.begin();
   Wire.setClock(400000);
-  pinMode(2, INPUT);
+  pinMode(kIntPin, INPUT);
   attachInterrupt(digitalPinToInterrupt(kIntPin), onInt, RISING);
 
   uint8_t p68 = probe(0x68), p69 = probe(0x69);
