@@ -77,7 +77,13 @@ static bool findPart()
         st = mpu.begin(address, MPU6050_ACCEPT_ANY_CLONE);
     }
     if (st == MpuStatus::NoAck) {
+#if defined(__AVR_ATmega32U4__)
+        problem(F("nothing answers at 0x68 or 0x69: check VCC, GND, SDA to 2, SCL to 3"));
+#elif defined(__AVR_ATmega2560__) || defined(__AVR_ATmega1280__)
+        problem(F("nothing answers at 0x68 or 0x69: check VCC, GND, SDA to 20, SCL to 21"));
+#else
         problem(F("nothing answers at 0x68 or 0x69: check VCC, GND, SDA to A4, SCL to A5"));
+#endif
         return false;
     }
     Serial.print(F("a device at 0x"));

@@ -53,6 +53,9 @@ static void explain(MpuStatus st)
         }
         break;
     }
+    case MpuStatus::Moved:
+        Serial.println(F("  the sensor turned during the start-up calibration: keep it still."));
+        break;
     case MpuStatus::Timeout:
     case MpuStatus::BusError:
     case MpuStatus::DataNack:

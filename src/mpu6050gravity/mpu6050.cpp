@@ -46,12 +46,13 @@ const char kNameBadArgument[] PROGMEM = "BadArgument";
 const char kNameCalibrationMismatch[] PROGMEM = "CalibrationMismatch";
 const char kNameInterruptsOff[] PROGMEM = "InterruptsOff";
 const char kNameNoHandler[] PROGMEM = "NoHandler";
+const char kNameMoved[] PROGMEM = "Moved";
 const char kNameUnknown[] PROGMEM = "Unknown";
 const char *const kNames[] PROGMEM = {
     kNameOk, kNameNoData, kNameNoAck, kNameBadWhoAmI, kNameResetFailed, kNameDataNack,
     kNameBusError, kNameTimeout, kNameBusy, kNameNotReady, kNameBadArgument,
-    kNameCalibrationMismatch, kNameInterruptsOff, kNameNoHandler};
-static_assert(sizeof kNames / sizeof kNames[0] == static_cast<uint8_t>(MpuStatus::NoHandler) + 1u,
+    kNameCalibrationMismatch, kNameInterruptsOff, kNameNoHandler, kNameMoved};
+static_assert(sizeof kNames / sizeof kNames[0] == static_cast<uint8_t>(MpuStatus::Moved) + 1u,
               "one name per MpuStatus, in order");
 
 inline uint8_t rangeIndex(uint8_t bits) { return static_cast<uint8_t>((bits >> 3) & 3u); }
@@ -1031,6 +1032,8 @@ MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, Mp
     if (samples == 0 || static_cast<uint8_t>(up) > static_cast<uint8_t>(MpuAxis::Auto)) return MpuStatus::BadArgument;
     if (intMode_ == 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return MpuStatus::Busy;
     int32_t sum[6] = {0, 0, 0, 0, 0, 0};
+    int16_t first[3] = {0, 0, 0};   // the first sample's gyro readings: the stillness test
+    uint16_t maxDev = 0;            // ... and the largest departure from them
     // Each wait for a new sample is bounded by two sample periods, polled
     // every 50 us (plus the poll's own bus time).
     const uint32_t maxPolls = samplePeriod_us() / 25u + 2u;
@@ -1049,7 +1052,22 @@ MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, Mp
         if (st != MpuStatus::Ok) return st;
         const int16_t v[6] = {s.ax, s.ay, s.az, s.gx, s.gy, s.gz};
         for (uint8_t i = 0; i < 6; ++i) sum[i] += v[i];
+        for (uint8_t i = 0; i < 3; ++i) {
+            if (n == 0) first[i] = v[3 + i];
+            const int16_t d = static_cast<int16_t>(v[3 + i] - first[i]);
+            const uint16_t m = d < 0 ? static_cast<uint16_t>(-d) : static_cast<uint16_t>(d);
+            if (m > maxDev) maxDev = m;
+        }
     }
+    // Turned meanwhile: the mean rate is not a bias (see
+    // MPU6050_CALIBRATION_STILL_DPS). A departure past +-32767 counts
+    // wraps and may pass: a part still for the first sample and at full
+    // scale the other way later has strayed by thousands of counts on the
+    // samples between. 5 deg/s is 655 counts at
+    // +-250 deg/s (131 LSB per deg/s, PS 6.1), halved for each wider range.
+    static_assert(MPU6050_CALIBRATION_STILL_DPS == 5, "the stillness limit is 655 counts at +-250 deg/s");
+    const uint16_t maxDevAllowed = static_cast<uint16_t>(655u >> rangeIndex(static_cast<uint8_t>(gyroRange_)));
+    if (maxDev > maxDevAllowed) return MpuStatus::Moved;
     // The means first (accelOffset holds them until gravity is taken off).
     Mpu6050Calibration c;
     for (uint8_t i = 0; i < 3; ++i) {

@@ -104,8 +104,10 @@ enum class MpuStatus : uint8_t {
     BadArgument,          // a parameter out of its documented range; nothing was written
     CalibrationMismatch,  // the calibration was taken at other full-scale ranges
     InterruptsOff,        // a blocking call with global interrupts disabled
-    NoHandler             // the INT pin's interrupt vector has no handler (MPU6050_DATA_READY_ISR,
+    NoHandler,            // the INT pin's interrupt vector has no handler (MPU6050_DATA_READY_ISR,
                           // MPU6050_DATA_READY_ISR_PIN3, or attachInterrupt() defines one)
+    Moved                 // calibrate(): the sensor turned while the samples were taken (a gyro
+                          // reading MPU6050_CALIBRATION_STILL_DPS off the first); nothing kept
 };
 
 // Name of a status ("Ok", "NoAck", ...), a string in flash (PROGMEM) for
@@ -141,6 +143,16 @@ enum class MpuAxis : uint8_t { XPlus, XMinus, YPlus, YMinus, ZPlus, ZMinus, Auto
 // not an offset; a part at the far end of its Z offset range, flat, may
 // be taken as tilted too, and then keeps its factory offset.
 static const uint16_t MPU6050_LEVEL_TOLERANCE_MG = 125;
+
+// calibrate()'s stillness test, deg/s: every gyro reading within this of
+// the first one, on each axis. The part's noise is 0.05 deg/s rms (PS 6.1,
+// DLPF 2): over 512 samples a reading strays about 0.2 deg/s; a hand
+// holding the board, or a board set down, turns it by several deg/s. A
+// board turned during the calibration would keep the rate it turned at as
+// its gyro bias: 20 deg/s of bias left the roll of a pipeline 10 deg off
+// for good (the filter's time constant times the bias), and it never
+// looked still again to track the bias away.
+static const uint16_t MPU6050_CALIBRATION_STILL_DPS = 5;
 
 // One sampling instant, 0x3B..0x48 (RM 4.17-4.19): raw counts.
 struct Mpu6050Raw {
@@ -468,7 +480,11 @@ public:
     // MPU6050_LEVEL_TOLERANCE_MG of on every axis (a board flat, on its
     // side or upside down); when none is (a tilted board), accelOffset is 0:
     // the tilt is gravity, and taking it as an offset would turn every
-    // later reading by it. calibrationUp() tells which. up = None (or any
+    // later reading by it. calibrationUp() tells which. Moved (out and the
+    // stored calibration unchanged) when a gyro reading strayed more than
+    // MPU6050_CALIBRATION_STILL_DPS from the first: calibrate again, still (on a
+    // platform that vibrates that much, calibrate once at rest and store
+    // it: calibration_store.h). up = None (or any
     // value that is not an axis or Auto): BadArgument.
     MpuStatus calibrate(uint16_t samples, Mpu6050Calibration &out, MpuAxis up = MpuAxis::ZPlus);
     // The up axis the last successful calibrate() took: its argument, or

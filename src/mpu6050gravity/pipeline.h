@@ -244,7 +244,8 @@ public:
     // load the stored calibration), set up the estimator and integrator, and
     // start the interrupt-driven reads. Returns Ok, or the MpuStatus of the
     // step that failed (NoAck: nothing at the address; BadWhoAmI: see
-    // device().whoAmI(); Timeout; ...); nothing runs after a failure.
+    // device().whoAmI(); Moved: the board turned during the calibration,
+    // call again with it still; Timeout; ...); nothing runs after a failure.
     // BadArgument when an estimator setting is out of range.
     //
     // begin() takes the defaults and links only what they use: not the

@@ -311,6 +311,7 @@ public:
         case MpuStatus::CalibrationMismatch: return PSTR("CalibrationMismatch");
         case MpuStatus::InterruptsOff: return PSTR("InterruptsOff");
         case MpuStatus::NoHandler: return PSTR("NoHandler");
+        case MpuStatus::Moved: return PSTR("Moved");
         }
         return PSTR("Unknown");
     }

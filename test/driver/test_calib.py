@@ -12,7 +12,9 @@ correction refuse with CalibrationMismatch; calibrate(0) is BadArgument.
 calibrate(Auto) finds the axis that is up and takes the offsets against it
 (flat, on its side, upside down, nose up; 5 deg of tilt is within the
 tolerance and taken as flat), or none on a tilted board (10 and 20 deg);
-calibrate(None) is BadArgument.
+calibrate(None) is BadArgument. A board turned during calibrate() gets
+Moved (100 and 6 deg/s), one turning slower than the 5 deg/s limit (4)
+does not.
 """
 import math
 import os
@@ -126,4 +128,32 @@ f5 = force(5, 0)
 auto_case("tilt_5deg", pose_run("tilt5", 5, 0), "ZPlus", [f5[0], f5[1], f5[2] - 1])
 auto_case("tilt_10deg", pose_run("tilt10", 10, 0), "None", [0, 0, 0])
 auto_case("tilt_20deg_pitch", pose_run("tilt20", 0, 20), "None", [0, 0, 0])
+
+# Turned during the calibration: Moved, and the calibration kept is the
+# one before (the run's first calibrate() is the one that moves: the board
+# turns 20 deg of roll from 0.2 s to 0.4 s, within its 256 samples at 1 kHz
+# that start after begin()'s 130 ms); a turn of 4 deg/s (under the 5 deg/s
+# stillness limit) is taken as still. No noise here, so the limit is sharp.
+def turn_run(name, deg_per_s):
+    sc = tmp("drv_calib_%s.csv" % name)
+    with open(sc, "w") as f:
+        f.write("#! noise none\n#! accel_bias_g %g %g %g\n#! gyro_bias_dps %g %g %g\n"
+                "t,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n0.2,0,0,0,0,0,0\n0.4,%g,0,0,0,0,0\n"
+                % (AB + GB + (deg_per_s * 0.2,)))
+    rc, out, err = mpusim("drv_calib.elf", "--scenario", sc, "--seconds", "5")
+    r = {}
+    for line in kv_lines(out):
+        r.update(line)
+    check("calib_%s_ran" % name, rc == 0 and "done=1" in out, "rc=%d err=%r" % (rc, err[-300:]))
+    return r
+
+
+m = turn_run("moved", 100)
+check("calib_turned_100dps_is_Moved", m.get("cal") == "Moved", "cal=%s" % m.get("cal"))
+check("calib_moved_keeps_nothing", m.get("n") == "0" and m.get("none") == "Ok" and m.get("corr") == "Ok",
+      "after Moved: n=%s (out untouched: 0), corrected reads %s" % (m.get("n"), m.get("corr")))
+q = turn_run("slow_turn", 4)
+check("calib_turned_4dps_is_still", q.get("cal") == "Ok", "cal=%s" % q.get("cal"))
+q = turn_run("turn_6dps", 6)
+check("calib_turned_6dps_is_Moved", q.get("cal") == "Moved", "cal=%s" % q.get("cal"))
 finish()

@@ -95,6 +95,18 @@ check("ReadAngles_tilted_start_angles", len(lines) > 10 and all(
       near(deg(l["roll_deg"]), 30.0, 0.5) and near(deg(l["pitch_deg"]), 0, 0.5) for l in lines[-10:]),
       "last lines %r: want roll 30 +-0.5, pitch 0 +-0.5 deg" % lines[-3:])
 
+# Turned during the calibration: Moved, named with the hint; the retry
+# (once a second) calibrates still, and the angles are right (a calibration
+# that kept the turn's 67 deg/s as gyro bias would not be).
+out = sim("ReadAngles", "moved_start.csv", "5")
+lines = [kv(l) for l in out.splitlines() if l.startswith("roll_deg=")]
+check("ReadAngles_moved_named", "begin failed: Moved" in out and "keep it still" in out, "output %r" % out[:300])
+check("ReadAngles_moved_then_ready", out.count("begin failed: Moved") == 1 and "MPU6050Gravity ready" in out,
+      "output %r" % out[:400])
+check("ReadAngles_moved_angles", len(lines) > 10 and all(
+      near(deg(l["roll_deg"]), 20.0, 0.5) and near(deg(l["pitch_deg"]), 0, 0.5) for l in lines[-10:]),
+      "last lines %r: want roll 20 +-0.5, pitch 0 +-0.5 deg" % lines[-3:])
+
 # A clone ID: the failure is named with the ID and the macro that accepts it,
 # and begin() is retried (about once a second).
 out = sim("ReadAngles", "clone98.csv", "2.5")

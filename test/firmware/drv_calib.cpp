@@ -53,7 +53,7 @@ int main()
     fw_newline();
     if (st != MpuStatus::Ok) fw_stop();
 
-    Mpu6050Calibration cal;
+    Mpu6050Calibration cal = Mpu6050Calibration();   // n=0 printed when calibrate() keeps nothing
     st = imu.calibrate(256, cal);
     drv_kv("cal", st);
     fw_kv("n", cal.samples);
