@@ -70,7 +70,8 @@ static void usage_error(const char *fmt, const char *arg)
  * whose output is stdout (the ATmega32U4 has USART1 only: Arduino's Serial1)
  * and its registers, the pins an INT wire can drive (the Arduino pin, its
  * port and bit), and the number of interrupt vectors, which tells an
- * avr-libc program's MCU: its flash starts with one 4-byte JMP per vector. */
+ * avr-libc program's MCU: its flash starts with one 4-byte slot per vector
+ * (count_vectors). */
 typedef struct mcu_pin {
 	int arduino;
 	char port;
@@ -110,21 +111,23 @@ static const mcu_pin_t *mcu_pin(const char *arg)
 	return NULL;
 }
 
-/* The number of interrupt vectors of an avr-libc program: its linker
- * script puts __trampolines_start right after the vector table (4 bytes a
- * vector), so the symbol's value / 4 when the ELF has it. Without symbols
- * (a stripped ELF), the 4-byte slots at the start of the loaded flash that
- * are a JMP (1001 010k kkkk 110k), or an RJMP and a NOP (what linker
- * relaxation makes of a JMP, as the Arduino IDE's Mega builds have). -1:
- * the ELF cannot be read. */
+/* The number of interrupt vectors of an avr-libc program: the 4-byte slots
+ * at the start of the loaded flash that are a JMP (1001 010k kkkk 110k), or
+ * an RJMP and a NOP (what linker relaxation makes of a JMP, as the Arduino
+ * IDE's Mega builds have). When the ELF has the symbol __trampolines_start,
+ * the count stops there: avr-libc's linker scripts put only gcc's switch
+ * tables (word addresses, never those patterns below 64 KB) between the
+ * vectors and it, and the program's PROGMEM data after it, so data that
+ * happens to look like JMPs is not counted. */
 static int count_vectors(const char *path, const avr_t *avr)
 {
-	int n = -1;
+	uint32_t end = avr->flashend + 1;
 	if (elf_version(EV_CURRENT) != EV_NONE) {
 		int fd = open(path, O_RDONLY);
 		Elf *e = fd >= 0 ? elf_begin(fd, ELF_C_READ, NULL) : NULL;
 		Elf_Scn *scn = NULL;
-		while (e && n < 0 && (scn = elf_nextscn(e, scn)) != NULL) {
+		int found = 0;
+		while (e && !found && (scn = elf_nextscn(e, scn)) != NULL) {
 			GElf_Shdr sh;
 			if (!gelf_getshdr(scn, &sh) || sh.sh_type != SHT_SYMTAB || !sh.sh_entsize)
 				continue;
@@ -135,7 +138,9 @@ static int count_vectors(const char *path, const avr_t *avr)
 				const char *name;
 				if (gelf_getsym(d, (int)i, &sym) && (name = elf_strptr(e, sh.sh_link, sym.st_name)) &&
 				    !strcmp(name, "__trampolines_start")) {
-					n = (int)(sym.st_value / 4);
+					if (sym.st_value < end)
+						end = (uint32_t)sym.st_value;
+					found = 1;
 					break;
 				}
 			}
@@ -145,10 +150,8 @@ static int count_vectors(const char *path, const avr_t *avr)
 		if (fd >= 0)
 			close(fd);
 	}
-	if (n >= 0)
-		return n;
-	n = 0;
-	for (uint32_t a = 0; a + 3 <= avr->flashend; a += 4, n++) {
+	int n = 0;
+	for (uint32_t a = 0; a + 4 <= end; a += 4, n++) {
 		uint16_t w = (uint16_t)(avr->flash[a] | (avr->flash[a + 1] << 8));
 		uint16_t w2 = (uint16_t)(avr->flash[a + 2] | (avr->flash[a + 3] << 8));
 		if ((w & 0xFE0E) != 0x940C && !((w & 0xF000) == 0xC000 && w2 == 0x0000))

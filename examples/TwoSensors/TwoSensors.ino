@@ -73,7 +73,14 @@ void setup()
         settings.samplePeriod_us = b.device.samplePeriod_us();
         b.estimator.begin(settings);
         Mpu6050Calibration cal = Mpu6050Calibration();
-        if (b.device.calibrate(BIAS_SAMPLES, cal) != MpuStatus::Ok) continue;
+        MpuStatus st;
+        // Moved (the board turned meanwhile) or a bus error: say so, again.
+        while ((st = b.device.calibrate(BIAS_SAMPLES, cal)) != MpuStatus::Ok) {
+            Serial.print(b.name);
+            Serial.print(F(": calibration failed: "));
+            Serial.println((const __FlashStringHelper *)mpuStatusName(st));
+            delay(500);
+        }
         b.estimator.setGyroBias(cal.gyroBias);
         // calibrate() took the mean minus 1 g on Z as the accelerometer
         // offset: mean = offset + (0, 0, 1 g).

@@ -1054,16 +1054,14 @@ MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, Mp
         for (uint8_t i = 0; i < 6; ++i) sum[i] += v[i];
         for (uint8_t i = 0; i < 3; ++i) {
             if (n == 0) first[i] = v[3 + i];
-            const int16_t d = static_cast<int16_t>(v[3 + i] - first[i]);
-            const uint16_t m = d < 0 ? static_cast<uint16_t>(-d) : static_cast<uint16_t>(d);
+            // |v - first| exactly, in unsigned 16-bit arithmetic (up to 65535).
+            const uint16_t uv = static_cast<uint16_t>(v[3 + i]), uf = static_cast<uint16_t>(first[i]);
+            const uint16_t m = v[3 + i] >= first[i] ? static_cast<uint16_t>(uv - uf) : static_cast<uint16_t>(uf - uv);
             if (m > maxDev) maxDev = m;
         }
     }
     // Turned meanwhile: the mean rate is not a bias (see
-    // MPU6050_CALIBRATION_STILL_DPS). A departure past +-32767 counts
-    // wraps and may pass: a part still for the first sample and at full
-    // scale the other way later has strayed by thousands of counts on the
-    // samples between. 5 deg/s is 655 counts at
+    // MPU6050_CALIBRATION_STILL_DPS). 5 deg/s is 655 counts at
     // +-250 deg/s (131 LSB per deg/s, PS 6.1), halved for each wider range.
     static_assert(MPU6050_CALIBRATION_STILL_DPS == 5, "the stillness limit is 655 counts at +-250 deg/s");
     const uint16_t maxDevAllowed = static_cast<uint16_t>(655u >> rangeIndex(static_cast<uint8_t>(gyroRange_)));

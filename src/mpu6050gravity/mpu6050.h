@@ -107,7 +107,8 @@ enum class MpuStatus : uint8_t {
     NoHandler,            // the INT pin's interrupt vector has no handler (MPU6050_DATA_READY_ISR,
                           // MPU6050_DATA_READY_ISR_PIN3, or attachInterrupt() defines one)
     Moved                 // calibrate(): the sensor turned while the samples were taken (a gyro
-                          // reading MPU6050_CALIBRATION_STILL_DPS off the first); nothing kept
+                          // reading more than MPU6050_CALIBRATION_STILL_DPS off the first);
+                          // the calibration it had is kept
 };
 
 // Name of a status ("Ok", "NoAck", ...), a string in flash (PROGMEM) for
@@ -151,7 +152,8 @@ static const uint16_t MPU6050_LEVEL_TOLERANCE_MG = 125;
 // board turned during the calibration would keep the rate it turned at as
 // its gyro bias: 20 deg/s of bias left the roll of a pipeline 10 deg off
 // for good (the filter's time constant times the bias), and it never
-// looked still again to track the bias away.
+// looked still again to track the bias away. A turn at one steady rate for
+// the whole calibration does not stray and cannot be told from a bias.
 static const uint16_t MPU6050_CALIBRATION_STILL_DPS = 5;
 
 // One sampling instant, 0x3B..0x48 (RM 4.17-4.19): raw counts.

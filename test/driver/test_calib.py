@@ -156,4 +156,30 @@ q = turn_run("slow_turn", 4)
 check("calib_turned_4dps_is_still", q.get("cal") == "Ok", "cal=%s" % q.get("cal"))
 q = turn_run("turn_6dps", 6)
 check("calib_turned_6dps_is_Moved", q.get("cal") == "Moved", "cal=%s" % q.get("cal"))
+
+# The last calibrate(), at +-2000 deg/s, turned during it (from 2.0 s to
+# 2.2 s, the calibrations before it still): 6 deg/s is Moved and leaves the
+# calibration, calibrationUp() and out as they were; 4 deg/s is still and
+# replaces them.
+def late_run(name, deg_per_s):
+    sc = tmp("drv_calib_%s.csv" % name)
+    with open(sc, "w") as f:
+        f.write("#! noise none\n#! accel_bias_g %g %g %g\n#! gyro_bias_dps %g %g %g\n"
+                "t,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n2.0,0,0,0,0,0,0\n2.2,%g,0,0,0,0,0\n"
+                % (AB + GB + (deg_per_s * 0.2,)))
+    rc, out, err = mpusim("drv_calib.elf", "--scenario", sc, "--seconds", "6")
+    r = {}
+    for line in kv_lines(out):
+        r.update(line)
+    check("calib_%s_ran" % name, rc == 0 and "done=1" in out and r.get("cal") == "Ok" and r.get("auto16") == "Ok",
+          "rc=%d cal=%s auto16=%s err=%r" % (rc, r.get("cal"), r.get("auto16"), err[-300:]))
+    return r
+
+
+q = late_run("late_6dps", 6)
+check("calib_2000dps_turned_6dps_is_Moved_and_keeps_all", q.get("late") == "Moved" and q.get("same") == "1",
+      "late=%s same=%s" % (q.get("late"), q.get("same")))
+q = late_run("late_4dps", 4)
+check("calib_2000dps_turned_4dps_is_still_and_replaces", q.get("late") == "Ok" and q.get("same") == "0",
+      "late=%s same=%s" % (q.get("late"), q.get("same")))
 finish()

@@ -7,7 +7,10 @@
 //  then calibrate(256, Auto): " auto=STATUS up=AXIS uo0= uo1= uo2= ug2="
 //  (AXIS: calibrationUp() as its MpuAxis number), and the same at +-16 g:
 //  " auto16=STATUS up16=AXIS vo0= vo1= vo2="
+//  then calibrate(2000, Auto) at +-2000 deg/s: " late=STATUS same=0|1"
+//  (same: the calibration, calibrationUp() and out as before the call)
 #include <avr/interrupt.h>
+#include <string.h>
 
 #include "drv_check.h"
 #include "fw_support.h"
@@ -108,6 +111,19 @@ int main()
     fw_kv("vo0", cal.accelOffset[0]);
     fw_kv("vo1", cal.accelOffset[1]);
     fw_kv("vo2", cal.accelOffset[2]);
+    fw_newline();
+    // Stillness at +-2000 deg/s (16.4 LSB per deg/s: the limit is 81
+    // counts), with a good calibration in place: 2000 samples (2 s at
+    // 1 kHz, from about 1.2 s on), refused or not, and on a refusal the
+    // calibration and calibrationUp() as they were.
+    imu.setGyroRange(MpuGyroRange::Dps2000);
+    const Mpu6050Calibration before = imu.calibration();
+    const MpuAxis upBefore = imu.calibrationUp();
+    Mpu6050Calibration late = before;
+    st = imu.calibrate(2000, late, MpuAxis::Auto);
+    drv_kv("late", st);
+    fw_kv("same", memcmp(&before, &imu.calibration(), sizeof before) == 0 && upBefore == imu.calibrationUp() &&
+                      memcmp(&before, &late, sizeof before) == 0);
     fw_newline();
     fw_puts("done=1");
     fw_newline();

@@ -116,6 +116,28 @@ for tag, elf in (("an IDE-built Mega sketch", MEGA_IDE), ("the same stripped", s
     rc, out, err = run([MPUSIM, "--seconds", "0.1", elf])
     check("%s: exit 2, not simulated" % tag, rc == 2 and "57 interrupt vectors" in err and out == "",
           "rc=%d stderr=%r (strip rc %d)" % (rc, err[:300], srun[0]))
+# Every example as the IDE built it, for each board: the UNO's and the
+# Nano's run, the Leonardo's only under --mcu atmega32u4, the Mega's never
+# (some have gcc's switch tables between their vectors and their code).
+want_vectors = {"uno": 26, "nano": 26, "leonardo": 43, "mega": 57}
+wrong = []
+seen = 0
+for board, nvec in sorted(want_vectors.items()):
+    bdir = os.path.join(BUILD, "examples", board)
+    for name in sorted(os.listdir(bdir)) if os.path.isdir(bdir) else []:
+        elf = os.path.join(bdir, name, name + ".ino.elf")
+        if not os.path.isfile(elf):
+            continue
+        seen += 1
+        rc, out, err = run([MPUSIM, "--seconds", "0.01", elf])
+        ok = rc == 0 if nvec == 26 else (rc == 2 and "has %d interrupt vectors" % nvec in err)
+        if nvec == 43 and ok:
+            rc2, out2, err2 = run([MPUSIM, "--mcu", "atmega32u4", "--seconds", "0.01", elf])
+            ok = rc2 == 0
+        if not ok:
+            wrong.append("%s/%s: rc=%d %s" % (board, name, rc, err.strip()[:120]))
+check("every IDE-built example is taken or refused by its board's vector count (%d ELFs)" % seen,
+      seen >= 40 and not wrong, "%d ELFs, wrong: %s" % (seen, wrong[:3]))
 mk32 = tmp("cli_markers_32u4.csv")
 rc, out, err = run([MPUSIM, "--mcu", "atmega32u4", "--load", "--markers", mk32, FW32U4])
 vals32 = [int(r["value"]) for r in read_csv(mk32)] if os.path.exists(mk32) else []
