@@ -129,57 +129,41 @@ auto_case("tilt_5deg", pose_run("tilt5", 5, 0), "ZPlus", [f5[0], f5[1], f5[2] - 
 auto_case("tilt_10deg", pose_run("tilt10", 10, 0), "None", [0, 0, 0])
 auto_case("tilt_20deg_pitch", pose_run("tilt20", 0, 20), "None", [0, 0, 0])
 
-# Turned during the calibration: Moved, and the calibration kept is the
-# one before (the run's first calibrate() is the one that moves: the board
-# turns 20 deg of roll from 0.2 s to 0.4 s, within its 256 samples at 1 kHz
-# that start after begin()'s 130 ms); a turn of 4 deg/s (under the 5 deg/s
-# stillness limit) is taken as still. No noise here, so the limit is sharp.
-def turn_run(name, deg_per_s):
+# Turned during a calibration, from t0 to t0 + 0.2 s at deg_per_s about X,
+# with noise off so the 5 deg/s limit is sharp. Early (t0 = 0.2 s): the
+# run's first calibrate(), 256 samples at 1 kHz after begin()'s 130 ms, is
+# the one that turns; late (t0 = 2.0 s): only the last one, 2000 samples at
+# +-2000 deg/s, the calibrations before it still.
+def turn_run(name, deg_per_s, t0):
     sc = tmp("drv_calib_%s.csv" % name)
     with open(sc, "w") as f:
         f.write("#! noise none\n#! accel_bias_g %g %g %g\n#! gyro_bias_dps %g %g %g\n"
-                "t,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n0.2,0,0,0,0,0,0\n0.4,%g,0,0,0,0,0\n"
-                % (AB + GB + (deg_per_s * 0.2,)))
-    rc, out, err = mpusim("drv_calib.elf", "--scenario", sc, "--seconds", "5")
-    r = {}
-    for line in kv_lines(out):
-        r.update(line)
-    check("calib_%s_ran" % name, rc == 0 and "done=1" in out, "rc=%d err=%r" % (rc, err[-300:]))
-    return r
-
-
-m = turn_run("moved", 100)
-check("calib_turned_100dps_is_Moved", m.get("cal") == "Moved", "cal=%s" % m.get("cal"))
-check("calib_moved_keeps_nothing", m.get("n") == "0" and m.get("none") == "Ok" and m.get("corr") == "Ok",
-      "after Moved: n=%s (out untouched: 0), corrected reads %s" % (m.get("n"), m.get("corr")))
-q = turn_run("slow_turn", 4)
-check("calib_turned_4dps_is_still", q.get("cal") == "Ok", "cal=%s" % q.get("cal"))
-q = turn_run("turn_6dps", 6)
-check("calib_turned_6dps_is_Moved", q.get("cal") == "Moved", "cal=%s" % q.get("cal"))
-
-# The last calibrate(), at +-2000 deg/s, turned during it (from 2.0 s to
-# 2.2 s, the calibrations before it still): 6 deg/s is Moved and leaves the
-# calibration, calibrationUp() and out as they were; 4 deg/s is still and
-# replaces them.
-def late_run(name, deg_per_s):
-    sc = tmp("drv_calib_%s.csv" % name)
-    with open(sc, "w") as f:
-        f.write("#! noise none\n#! accel_bias_g %g %g %g\n#! gyro_bias_dps %g %g %g\n"
-                "t,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n2.0,0,0,0,0,0,0\n2.2,%g,0,0,0,0,0\n"
-                % (AB + GB + (deg_per_s * 0.2,)))
+                "t,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n%g,0,0,0,0,0,0\n%g,%g,0,0,0,0,0\n"
+                % (AB + GB + (t0, t0 + 0.2, deg_per_s * 0.2)))
     rc, out, err = mpusim("drv_calib.elf", "--scenario", sc, "--seconds", "6")
     r = {}
     for line in kv_lines(out):
         r.update(line)
-    check("calib_%s_ran" % name, rc == 0 and "done=1" in out and r.get("cal") == "Ok" and r.get("auto16") == "Ok",
+    still_before = t0 < 1 or (r.get("cal") == "Ok" and r.get("auto16") == "Ok")
+    check("calib_%s_ran" % name, rc == 0 and "done=1" in out and still_before,
           "rc=%d cal=%s auto16=%s err=%r" % (rc, r.get("cal"), r.get("auto16"), err[-300:]))
     return r
 
 
-q = late_run("late_6dps", 6)
+m = turn_run("moved", 100, 0.2)
+check("calib_turned_100dps_is_Moved", m.get("cal") == "Moved", "cal=%s" % m.get("cal"))
+check("calib_moved_keeps_nothing", m.get("n") == "0" and m.get("none") == "Ok" and m.get("corr") == "Ok",
+      "after Moved: n=%s (out untouched: 0), corrected reads %s" % (m.get("n"), m.get("corr")))
+q = turn_run("slow_turn", 4, 0.2)
+check("calib_turned_4dps_is_still", q.get("cal") == "Ok", "cal=%s" % q.get("cal"))
+q = turn_run("turn_6dps", 6, 0.2)
+check("calib_turned_6dps_is_Moved", q.get("cal") == "Moved", "cal=%s" % q.get("cal"))
+# Late: 6 deg/s is Moved and leaves the calibration, calibrationUp() and
+# out as they were; 4 deg/s is still and replaces them.
+q = turn_run("late_6dps", 6, 2.0)
 check("calib_2000dps_turned_6dps_is_Moved_and_keeps_all", q.get("late") == "Moved" and q.get("same") == "1",
       "late=%s same=%s" % (q.get("late"), q.get("same")))
-q = late_run("late_4dps", 4)
+q = turn_run("late_4dps", 4, 2.0)
 check("calib_2000dps_turned_4dps_is_still_and_replaces", q.get("late") == "Ok" and q.get("same") == "0",
       "late=%s same=%s" % (q.get("late"), q.get("same")))
 finish()

@@ -55,17 +55,7 @@ int main()
     d.sampleRateDivider = 0;
     drv_ok(imu.begin(d), "begin");
     drv_ok(imu.enableDataReadyInterrupt(MpuIntMode::AutoRead), "autoread");
-    uint16_t got = 0;
-    Mpu6050Raw s;
-    TCNT1 = 0;
-    while (TCNT1 < 12500) {   // 200 ms
-        if (imu.pollSample(s) == MpuStatus::Ok) ++got;
-    }
-    fw_puts("case=default");
-    fw_kv("drdy", imu.dataReadyCount());
-    fw_kv("completed", imu.completedCount());
-    fw_kv("got", got);
-    fw_newline();
+    drv_autoread_200ms(imu, "default");
     fw_puts("done=1");
     fw_newline();
     fw_stop();

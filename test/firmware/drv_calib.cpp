@@ -44,6 +44,19 @@ static void mean64(const char *tag, bool corrected)
     fw_newline();
 }
 
+// calibrate(256, Auto): " KEY=STATUS UPKEY=AXIS P0= P1= P2=" (the offsets).
+static void autoCase(const char *key, const char *upKey, const char *prefix)
+{
+    Mpu6050Calibration c = Mpu6050Calibration();
+    drv_kv(key, imu.calibrate(256, c, MpuAxis::Auto));
+    fw_kv(upKey, static_cast<uint8_t>(imu.calibrationUp()));
+    char k[4] = {prefix[0], prefix[1], '0', 0};
+    for (uint8_t i = 0; i < 3; ++i) {
+        k[2] = static_cast<char>('0' + i);
+        fw_kv(k, c.accelOffset[i]);
+    }
+}
+
 int main()
 {
     fw_uart_begin(1000000);
@@ -94,23 +107,13 @@ int main()
     fw_newline();
 
     // up = Auto: the axis found (calibrationUp(), as its MpuAxis number) and
-    // the offsets taken against it.
-    st = imu.calibrate(256, cal, MpuAxis::Auto);
-    drv_kv("auto", st);
-    fw_kv("up", static_cast<uint8_t>(imu.calibrationUp()));
-    fw_kv("uo0", cal.accelOffset[0]);
-    fw_kv("uo1", cal.accelOffset[1]);
-    fw_kv("uo2", cal.accelOffset[2]);
-    fw_kv("ug2", cal.gyroBias[2]);
+    // the offsets taken against it, at +-2 g and at +-16 g (2048 counts per
+    // g: the tolerance is 256 counts).
+    autoCase("auto", "up", "uo");
+    fw_kv("ug2", imu.calibration().gyroBias[2]);
     fw_newline();
-    // The same at +-16 g (2048 counts per g: the tolerance is 256 counts).
     imu.setAccelRange(MpuAccelRange::G16);
-    st = imu.calibrate(256, cal, MpuAxis::Auto);
-    drv_kv("auto16", st);
-    fw_kv("up16", static_cast<uint8_t>(imu.calibrationUp()));
-    fw_kv("vo0", cal.accelOffset[0]);
-    fw_kv("vo1", cal.accelOffset[1]);
-    fw_kv("vo2", cal.accelOffset[2]);
+    autoCase("auto16", "up16", "vo");
     fw_newline();
     // Stillness at +-2000 deg/s (16.4 LSB per deg/s: the limit is 81
     // counts), with a good calibration in place: 2000 samples (2 s at

@@ -45,17 +45,7 @@ int main()
     drv_kv("pin3", imu.enableDataReadyInterrupt(MpuIntMode::AutoRead));
     fw_newline();
 
-    uint16_t got = 0;
-    Mpu6050Raw s;
-    TCNT1 = 0;
-    while (TCNT1 < 12500) {   // 200 ms
-        if (imu.pollSample(s) == MpuStatus::Ok) ++got;
-    }
-    fw_puts("case=pin3");
-    fw_kv("drdy", imu.dataReadyCount());
-    fw_kv("completed", imu.completedCount());
-    fw_kv("got", got);
-    fw_newline();
+    drv_autoread_200ms(imu, "pin3");
     fw_puts("done=1");
     fw_newline();
     fw_stop();

@@ -41,3 +41,19 @@ void drv_counters(const MPU6050Device &d)
     fw_kv("dropped", d.droppedCount());
     fw_kv("errors", d.errorCount());
 }
+
+void drv_autoread_200ms(MPU6050Device &d, const char *tag)
+{
+    uint16_t got = 0;
+    Mpu6050Raw s;
+    TCNT1 = 0;
+    while (TCNT1 < 12500) {   // 200 ms at 16 us a tick
+        if (d.pollSample(s) == MpuStatus::Ok) ++got;
+    }
+    fw_puts("case=");
+    fw_puts(tag);
+    fw_kv("drdy", d.dataReadyCount());
+    fw_kv("completed", d.completedCount());
+    fw_kv("got", got);
+    fw_newline();
+}

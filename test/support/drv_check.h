@@ -16,5 +16,9 @@ void drv_kv(const char *key, MpuStatus st);
 // " drdy= completed= overrun= dropped= errors=": the interrupt path's
 // counters (MPU6050Device::dataReadyCount() ... errorCount()).
 void drv_counters(const MPU6050Device &d);
+// 200 ms of AutoRead (Timer1 running at 16 us a tick, TCCR1B = CS12), then
+// "case=<tag> drdy= completed= got=" and a newline: the pulses, the reads
+// completed and the samples pollSample() gave.
+void drv_autoread_200ms(MPU6050Device &d, const char *tag);
 
 #endif
