@@ -191,11 +191,18 @@ extern "C" void __bad_interrupt(void) __attribute__((weak));
 extern "C" void MPU6050_INT_vect(void) __attribute__((weak));
 #ifdef MPU6050_INT_PIN3_vect
 extern "C" void MPU6050_INT_PIN3_vect(void) __attribute__((weak));
+#endif
+
+namespace {
+
 // The vector of the pin whose EIMSK bit is m (not 0).
+#ifdef MPU6050_INT_PIN3_vect
 inline void (*vectorOf(uint8_t m))(void) { return m == kIntMaskPin3 ? &MPU6050_INT_PIN3_vect : &MPU6050_INT_vect; }
 #else
 inline void (*vectorOf(uint8_t))(void) { return &MPU6050_INT_vect; }
 #endif
+
+}  // namespace
 
 const char *mpuStatusName(MpuStatus status)
 {
