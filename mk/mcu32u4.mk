@@ -3,7 +3,7 @@
 # (test/driver/test_board_pins.py, test/pipeline/test_atmega32u4.py). Same
 # flags as the ATmega328P build but the MCU; objects in build/avr32u4/,
 # firmware in build/firmware-32u4/.
-FW32U4_NAMES := drv_board_pins pipeline
+FW32U4_NAMES := drv_board_pins pipeline load
 FW32U4       := $(addprefix $(BUILD)/firmware-32u4/,$(addsuffix .elf,$(FW32U4_NAMES)))
 AVR32U4_CXXFLAGS := $(subst -mmcu=$(MCU),-mmcu=atmega32u4,$(AVR_CXXFLAGS))
 LIB_32U4_OBJS     := $(patsubst src/%.cpp,$(BUILD)/avr32u4/%.o,$(LIB_SRCS))
