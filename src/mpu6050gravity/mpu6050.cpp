@@ -1031,7 +1031,7 @@ MpuAxis upAxisOf(const int16_t mean[3], uint16_t g)
 
 }  // namespace
 
-MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, MpuAxis up)
+MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, MpuAxis up, uint8_t stillDps)
 {
     if (!ready_) return MpuStatus::NotReady;
     // Auto, or an axis: anything else (None, a value cast from a number) is
@@ -1068,11 +1068,12 @@ MpuStatus MPU6050Device::calibrate(uint16_t samples, Mpu6050Calibration &out, Mp
         }
     }
     // Turned meanwhile: the mean rate is not a bias (see
-    // MPU6050_CALIBRATION_STILL_DPS). 5 deg/s is 655 counts at
-    // +-250 deg/s (131 LSB per deg/s, PS 6.1), halved for each wider range.
-    static_assert(MPU6050_CALIBRATION_STILL_DPS == 5, "the stillness limit is 655 counts at +-250 deg/s");
-    const uint16_t maxDevAllowed = static_cast<uint16_t>(655u >> rangeIndex(static_cast<uint8_t>(gyroRange_)));
-    if (maxDev > maxDevAllowed) return MpuStatus::Moved;
+    // MPU6050_CALIBRATION_STILL_DPS). stillDps x 131 counts at +-250
+    // deg/s (131 LSB per deg/s, PS 6.1: at most 33405), halved for each
+    // wider range; 0: no test.
+    const uint16_t maxDevAllowed =
+        static_cast<uint16_t>((static_cast<uint16_t>(stillDps) * 131u) >> rangeIndex(static_cast<uint8_t>(gyroRange_)));
+    if (stillDps != 0 && maxDev > maxDevAllowed) return MpuStatus::Moved;
     // The means first (accelOffset holds them until gravity is taken off).
     Mpu6050Calibration c;
     for (uint8_t i = 0; i < 3; ++i) {

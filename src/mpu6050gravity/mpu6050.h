@@ -486,9 +486,11 @@ public:
     // stored calibration unchanged) when a gyro reading strayed more than
     // MPU6050_CALIBRATION_STILL_DPS from the first: calibrate again, still (on a
     // platform that vibrates that much, calibrate once at rest and store
-    // it: calibration_store.h). up = None (or any
-    // value that is not an axis or Auto): BadArgument.
-    MpuStatus calibrate(uint16_t samples, Mpu6050Calibration &out, MpuAxis up = MpuAxis::ZPlus);
+    // it: calibration_store.h, or loosen the test). stillDps: the limit,
+    // deg/s, 0..255; 0: no stillness test. up = None (or any value that is
+    // not an axis or Auto): BadArgument.
+    MpuStatus calibrate(uint16_t samples, Mpu6050Calibration &out, MpuAxis up = MpuAxis::ZPlus,
+                        uint8_t stillDps = MPU6050_CALIBRATION_STILL_DPS);
     // The up axis the last successful calibrate() took: its argument, or
     // with Auto the axis found (None: none, accelOffset 0). XPlus before any
     // (the device's bytes start at zero).

@@ -118,6 +118,7 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     const uint16_t eepromAddress = config.eepromAddress;
     const uint16_t calibrationSamples = config.calibrationSamples;
     const bool calibrateAccel = config.calibrateAccel;
+    const uint8_t stillDps = config.calibrationStill_dps;
     EstimatorSettings es = config.estimator;
     // Paper mode (any mode but Exact, as gcCompensate reads it) through the
     // hook; without one (begin()) it is not linked: Exact it is, the
@@ -164,7 +165,7 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
         // Auto: flat, on its side or upside down, the offset is taken
         // against 1 g on the axis that is up; tilted, not at all
         // (calibrationUp() None).
-        st = device_.calibrate(calibrationSamples, cal, calibrateAccel ? MpuAxis::Auto : MpuAxis::ZPlus);
+        st = device_.calibrate(calibrationSamples, cal, calibrateAccel ? MpuAxis::Auto : MpuAxis::ZPlus, stillDps);
         if (st != MpuStatus::Ok) return st;
         if (!calibrateAccel) {
             cal.accelOffset[0] = cal.accelOffset[1] = cal.accelOffset[2] = 0;

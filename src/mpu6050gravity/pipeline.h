@@ -195,6 +195,9 @@ struct PipelineConfig {
     bool calibrateAccel;            // also take the accelerometer offset, against 1 g on the axis that
                                     // is up (calibrationUp()); none when the board is tilted [true]
     bool useStoredCalibration;      // begin() loads the EEPROM record instead, when there is one [false]
+    uint8_t calibrationStill_dps;   // begin() returns Moved when a gyro reading strays more than this
+                                    // from the first during the calibration; 0: no test, for a
+                                    // platform that vibrates [MPU6050_CALIBRATION_STILL_DPS: 5]
     uint16_t eepromAddress;         // where that record lives [0]
     EstimatorSettings estimator;    // time constant, rejection, stillness (period and scales are set by begin())
     // Microsecond clock for the fault handling (wraps at 2^32), e.g.
@@ -209,7 +212,8 @@ struct PipelineConfig {
     uint8_t fifoFramesPerRead;
     PipelineConfig()
         : mode(GcMode::Exact), muFromYaw(false), calibrationSamples(512), calibrateAccel(true),
-          useStoredCalibration(false), eepromAddress(0), clock_us(nullptr), useFifo(false),
+          useStoredCalibration(false), calibrationStill_dps(MPU6050_CALIBRATION_STILL_DPS), eepromAddress(0),
+          clock_us(nullptr), useFifo(false),
           fifoFramesPerRead(4)
     {
         // 500 Hz: DLPF 2 (94 Hz accelerometer bandwidth), divider 1.

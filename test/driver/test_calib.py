@@ -14,7 +14,8 @@ calibrate(Auto) finds the axis that is up and takes the offsets against it
 tolerance and taken as flat), or none on a tilted board (10 and 20 deg);
 calibrate(None) is BadArgument. A board turned during calibrate() gets
 Moved (100 and 6 deg/s), one turning slower than the 5 deg/s limit (4)
-does not.
+does not; with the limit set to 7 deg/s a 6 deg/s turn passes, and with 0
+(no test) a 100 deg/s one.
 """
 import math
 import os
@@ -29,7 +30,7 @@ sc = tmp("drv_calib.csv")
 with open(sc, "w") as f:
     f.write("#! noise datasheet\n#! seed 7\n#! accel_bias_g %g %g %g\n#! gyro_bias_dps %g %g %g\n"
             "t,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n" % (AB + GB))
-rc, out, err = mpusim("drv_calib.elf", "--scenario", sc, "--seconds", "5")
+rc, out, err = mpusim("drv_calib.elf", "--scenario", sc, "--seconds", "10")
 check("calib_ran", rc == 0 and "done=1" in out, "rc=%d out=%r err=%r" % (rc, out[-300:], err[-300:]))
 d = {}
 for line in kv_lines(out):
@@ -107,7 +108,7 @@ def pose_run(name, roll, pitch):
     with open(sc, "w") as f:
         f.write("#! noise datasheet\n#! seed 7\n#! accel_bias_g %g %g %g\n#! gyro_bias_dps %g %g %g\n"
                 "t,roll,pitch,yaw,ax,ay,az\n0,%g,%g,0,0,0,0\n" % (AB + GB + (roll, pitch)))
-    rc, out, err = mpusim("drv_calib.elf", "--scenario", sc, "--seconds", "5")
+    rc, out, err = mpusim("drv_calib.elf", "--scenario", sc, "--seconds", "10")
     check("calib_auto_%s_ran" % name, rc == 0 and "done=1" in out, "rc=%d err=%r" % (rc, err[-300:]))
     r = {}
     for line in kv_lines(out):
@@ -136,11 +137,17 @@ auto_case("tilt_20deg_pitch", pose_run("tilt20", 0, 20), "None", [0, 0, 0])
 # +-2000 deg/s, the calibrations before it still.
 def turn_run(name, deg_per_s, t0):
     sc = tmp("drv_calib_%s.csv" % name)
+    roll = deg_per_s * 0.2
     with open(sc, "w") as f:
         f.write("#! noise none\n#! accel_bias_g %g %g %g\n#! gyro_bias_dps %g %g %g\n"
                 "t,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n%g,0,0,0,0,0,0\n%g,%g,0,0,0,0,0\n"
-                % (AB + GB + (t0, t0 + 0.2, deg_per_s * 0.2)))
-    rc, out, err = mpusim("drv_calib.elf", "--scenario", sc, "--seconds", "6")
+                % (AB + GB + (t0, t0 + 0.2, roll)))
+        if t0 > 1:
+            # Late runs: the same turn again at 4.0 s (the 7 deg/s limit's
+            # calibration), and one at 100 deg/s at 6.0 s (the one with no test).
+            f.write("4.0,%g,0,0,0,0,0\n4.2,%g,0,0,0,0,0\n6.0,%g,0,0,0,0,0\n6.2,%g,0,0,0,0,0\n"
+                    % (roll, 2 * roll, 2 * roll, 2 * roll + 20))
+    rc, out, err = mpusim("drv_calib.elf", "--scenario", sc, "--seconds", "10")
     r = {}
     for line in kv_lines(out):
         r.update(line)
@@ -163,6 +170,8 @@ check("calib_turned_6dps_is_Moved", q.get("cal") == "Moved", "cal=%s" % q.get("c
 q = turn_run("late_6dps", 6, 2.0)
 check("calib_2000dps_turned_6dps_is_Moved_and_keeps_all", q.get("late") == "Moved" and q.get("same") == "1",
       "late=%s same=%s" % (q.get("late"), q.get("same")))
+check("calib_still_limit_7dps_takes_a_6dps_turn", q.get("late7") == "Ok", "late7=%s" % q.get("late7"))
+check("calib_still_limit_0_takes_a_100dps_turn", q.get("late0") == "Ok", "late0=%s" % q.get("late0"))
 q = turn_run("late_4dps", 4, 2.0)
 check("calib_2000dps_turned_4dps_is_still_and_replaces", q.get("late") == "Ok" and q.get("same") == "0",
       "late=%s same=%s" % (q.get("late"), q.get("same")))

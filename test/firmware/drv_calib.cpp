@@ -8,7 +8,9 @@
 //  (AXIS: calibrationUp() as its MpuAxis number), and the same at +-16 g:
 //  " auto16=STATUS up16=AXIS vo0= vo1= vo2="
 //  then calibrate(2000, Auto) at +-2000 deg/s: " late=STATUS same=0|1"
-//  (same: the calibration, calibrationUp() and out as before the call)
+//  (same: the calibration, calibrationUp() and out as before the call),
+//  and two more with the stillness limit at 7 and 0 deg/s:
+//  " late7=STATUS late0=STATUS"
 #include <avr/interrupt.h>
 #include <string.h>
 
@@ -127,6 +129,9 @@ int main()
     drv_kv("late", st);
     fw_kv("same", memcmp(&before, &imu.calibration(), sizeof before) == 0 && upBefore == imu.calibrationUp() &&
                       memcmp(&before, &late, sizeof before) == 0);
+    // Two more of 2000 samples with the limit set: 7 deg/s, then 0 (no test).
+    drv_kv("late7", imu.calibrate(2000, late, MpuAxis::Auto, 7));
+    drv_kv("late0", imu.calibrate(2000, late, MpuAxis::Auto, 0));
     fw_newline();
     fw_puts("done=1");
     fw_newline();

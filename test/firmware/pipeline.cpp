@@ -38,6 +38,7 @@
 //   PIPELINE_REJECT_MG  accelerometer rejection threshold, 0 = off [the library's]
 //   PIPELINE_WATCHDOG   defined: the watchdog in reset mode
 //   PIPELINE_FIFO       defined: FIFO mode (PipelineConfig::useFifo)
+//   PIPELINE_STILL_DPS  PipelineConfig::calibrationStill_dps [the library's]
 //   PIPELINE_POKE       defined: the loop also calls imu.device().pollSample()
 //                       (a sketch using the driver beside the pipeline: it
 //                       takes the driver's pending error first)
@@ -72,6 +73,9 @@ int main(void)
 #endif
 #ifdef PIPELINE_FIFO
     cfg.useFifo = true;
+#endif
+#ifdef PIPELINE_STILL_DPS
+    cfg.calibrationStill_dps = PIPELINE_STILL_DPS;
 #endif
     fw_puts_P(PSTR("# MPU6050Gravity pipeline, mode "));
     fw_puts_P(cfg.mode == GcMode::Paper ? PSTR("paper\n") : PSTR("exact\n"));

@@ -18,6 +18,8 @@ flat:
   gravity-free acceleration within 2 |b| (156 mg; the 60 mg on Z is above
   the 50 mg rejection threshold, so the filter runs on the gyro from the
   tilted start's 3.6 deg error until its 5 s recovery).
+And a board turned during the calibration: begin() returns Moved (and,
+with calibrationStill_dps = 0, does not).
 Taking the start pose's gravity as an offset (the behaviour before Auto)
 reads the flat board 26.6 deg off (on its side) or 23.8 deg (tilted 30
 deg): every case but flat fails on it.
@@ -60,4 +62,17 @@ for name, roll0, pitch0, axis, taken in CASES:
           len(flat) > 100 and worst <= max_deg, "%d rows, worst %.2f deg" % (len(flat), worst))
     check(name + ": flat afterwards, gravity-free acceleration within %d mg (worst %d)" % (max_mg, lin),
           lin <= max_mg, "worst %d mg" % lin)
+
+# Turned during the calibration (20 deg of roll from 0.3 s to 0.6 s, then
+# still): begin() returns Moved and the firmware's retry calibrates still;
+# with PipelineConfig::calibrationStill_dps = 0 (pipeline_nostill.elf, for
+# a platform that vibrates) the first begin() takes it.
+keys = [(0.0, 0, 0, 0, 0, 0, 0), (0.3, 0, 0, 0, 0, 0, 0), (0.6, 20, 0, 0, 0, 0, 0), (5.0, 20, 0, 0, 0, 0, 0)]
+sc = pr.write_scenario("calup_turned.csv", ["noise datasheet", "seed 8"], keys)
+for elf, refused in (("pipeline.elf", True), ("pipeline_nostill.elf", False)):
+    run = pr.Run(elf, sc, 5.0)
+    failed = [l for l in run.out.splitlines() if l.startswith("# begin failed")]
+    want = ["# begin failed: Moved"] if refused else []
+    check("%s: turned during the calibration, begin() failures %r" % (elf, want),
+          run.rc == 0 and failed == want and len(run.rows) > 50, "rc=%d failures %r rows %d" % (run.rc, failed, len(run.rows)))
 finish()
