@@ -20,14 +20,9 @@ MPU6050_DATA_READY_ISR(imu)
 
 int main()
 {
-    fw_uart_begin(1000000);
-    sei();
-    TCCR1A = 0;
-    TCCR1B = _BV(CS12);   // 16 us per tick
+    drv_start();
 
-    Mpu6050Config c;
-    c.dlpf = 1;
-    c.sampleRateDivider = 0;   // 1 kHz
+    Mpu6050Config c = drv_config_1khz();
     MpuStatus st[10];
     fw_puts("pins=");
     bool first = true;
@@ -50,9 +45,7 @@ int main()
     fw_newline();
 
     drv_ok(imu.begin(Mpu6050Config()), "begin_default");
-    Mpu6050Config d;
-    d.dlpf = 1;
-    d.sampleRateDivider = 0;
+    Mpu6050Config d = drv_config_1khz();
     drv_ok(imu.begin(d), "begin");
     drv_ok(imu.enableDataReadyInterrupt(MpuIntMode::AutoRead), "autoread");
     drv_autoread_200ms(imu, "default");

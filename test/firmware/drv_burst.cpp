@@ -59,10 +59,7 @@ static void autoRun(const char *name, uint8_t dlpf, uint16_t ticks)
 
 int main()
 {
-    fw_uart_begin(1000000);
-    sei();
-    TCCR1A = 0;
-    TCCR1B = _BV(CS12);   // 16 us per tick
+    drv_start();
     Mpu6050Config c;
     c.dlpf = 0;
     c.sampleRateDivider = 0;   // 8 kHz

@@ -23,10 +23,7 @@ static void wait10ms()
 
 int main()
 {
-    fw_uart_begin(1000000);
-    sei();
-    TCCR1A = 0;
-    TCCR1B = _BV(CS12);   // 16 us per tick
+    drv_start();
     MpuStatus st = imu.begin();   // 100 Hz
     fw_puts("begin=");
     fw_puts_P(mpuStatusName(st));

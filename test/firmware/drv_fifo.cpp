@@ -68,13 +68,8 @@ static void windowCount(uint8_t caseNo, uint8_t sources, uint16_t ticks)
 
 int main()
 {
-    fw_uart_begin(1000000);
-    sei();
-    TCCR1A = 0;
-    TCCR1B = _BV(CS12);   // 16 us per tick
-    Mpu6050Config c;
-    c.dlpf = 1;
-    c.sampleRateDivider = 0;   // 1 kHz
+    drv_start();
+    Mpu6050Config c = drv_config_1khz();
     drv_ok(imu.begin(c), "begin");
 
     windowCount(1, MPU6050_FIFO_ACCEL | MPU6050_FIFO_GYRO, 3125);   // 50 ms

@@ -21,14 +21,9 @@ MPU6050_DATA_READY_ISR_PIN3(imu)
 
 int main()
 {
-    fw_uart_begin(1000000);
-    sei();
-    TCCR1A = 0;
-    TCCR1B = _BV(CS12);   // 16 us per tick
+    drv_start();
 
-    Mpu6050Config c;
-    c.dlpf = 1;
-    c.sampleRateDivider = 0;   // 1 kHz
+    Mpu6050Config c = drv_config_1khz();
     c.intPin = 4;
     drv_kv("pin4", imu.begin(c));
     c.intPin = 2;

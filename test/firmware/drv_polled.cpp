@@ -45,15 +45,10 @@ static MpuStatus step(Mpu6050Raw &s)
 
 int main()
 {
-    fw_uart_begin(1000000);
-    sei();
-    TCCR1A = 0;
-    TCCR1B = _BV(CS12);   // 16 us per tick
+    drv_start();
 
     drv_kv("refuse_before_begin", imu.startPolledRead());
-    Mpu6050Config c;
-    c.dlpf = 1;
-    c.sampleRateDivider = 0;   // 1 kHz
+    Mpu6050Config c = drv_config_1khz();
     c.gyroRange = MpuGyroRange::Dps2000;
     drv_ok(imu.begin(c), "begin");
     drv_kv("refuse_interrupt_off", imu.startPolledRead());

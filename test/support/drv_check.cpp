@@ -1,6 +1,24 @@
 #include "drv_check.h"
 
+#include <avr/interrupt.h>
+
 #include "fw_support.h"
+
+void drv_start()
+{
+    fw_uart_begin(1000000);
+    sei();
+    TCCR1A = 0;
+    TCCR1B = _BV(CS12);   // 16 us per tick
+}
+
+Mpu6050Config drv_config_1khz()
+{
+    Mpu6050Config c;
+    c.dlpf = 1;
+    c.sampleRateDivider = 0;
+    return c;
+}
 
 void drv_fail(const char *what, MpuStatus st)
 {

@@ -16,7 +16,13 @@ void drv_kv(const char *key, MpuStatus st);
 // " drdy= completed= overrun= dropped= errors=": the interrupt path's
 // counters (MPU6050Device::dataReadyCount() ... errorCount()).
 void drv_counters(const MPU6050Device &d);
-// 200 ms of AutoRead (Timer1 running at 16 us a tick, TCCR1B = CS12), then
+// The start of a driver test firmware: the UART at 1,000,000 baud,
+// interrupts on, Timer1 free-running at 16 us a tick (clk/256: TCNT1 is the
+// firmware's clock).
+void drv_start();
+// Mpu6050Config at 1 kHz: DLPF 1, SMPLRT_DIV 0 (RM 4.2, 4.3).
+Mpu6050Config drv_config_1khz();
+// 200 ms of AutoRead (Timer1 as drv_start() runs it), then
 // "case=<tag> drdy= completed= got=" and a newline: the pulses, the reads
 // completed and the samples pollSample() gave.
 void drv_autoread_200ms(MPU6050Device &d, const char *tag);
