@@ -17,6 +17,7 @@
 #include "scenario.h"
 #include "serial_in.h"
 #include "trace.h"
+#include "twi_timing.h"
 #include "vmpu6050.h"
 
 enum { EXIT_OK = 0, EXIT_CRASH = 1, EXIT_USAGE = 2, EXIT_SCENARIO = 3 };
@@ -42,6 +43,10 @@ static const char usage_text[] =
 "                     other pin (PD3 by default), scripted by its own scenario\n"
 "                     FILE (atmega328p only: the atmega32u4 has one INT pin)\n"
 "  --load             print 'load: cycles= asleep= awake= samples=' on stderr\n"
+"  --bus-time         time the TWI bus from TWBR and TWPS: a byte takes 9 SCL\n"
+"                     periods of 16 + 2 TWBR 4^TWPS cycles, a START one, after\n"
+"                     the bus is free (one period after a STOP); without it,\n"
+"                     simavr 1.6's timing: 144 cycles a byte at any bit rate\n"
 "  --vcd FILE.vcd     TWI messages and INT pin as a VCD trace\n"
 "  --profile FILE.csv awake CPU cycles per flash address as pc,cycles\n"
 "                     (byte address; tools/profile.py sums them by function)\n"
@@ -255,7 +260,7 @@ int main(int argc, char **argv)
 		   *serial_path = NULL, *second_path = NULL;
 	double seconds = 10.0;
 	uint64_t seed = 0;
-	int have_seed = 0, load = 0;
+	int have_seed = 0, load = 0, bus_time = 0;
 	uint8_t addr7 = 0x68;
 	const char *int_pin_arg = NULL;   /* --int-pin, checked against --mcu */
 
@@ -267,6 +272,10 @@ int main(int argc, char **argv)
 		}
 		if (!strcmp(a, "--load")) {
 			load = 1;
+			continue;
+		}
+		if (!strcmp(a, "--bus-time")) {
+			bus_time = 1;
 			continue;
 		}
 		if (a[0] == '-' && a[1] == '-') {
@@ -480,6 +489,12 @@ int main(int argc, char **argv)
 	static i2c_eeprom_t eeprom;
 	i2c_eeprom_init(avr, &eeprom, 0xA0, 0x01, NULL, 256);
 	i2c_eeprom_attach(avr, &eeprom, AVR_IOCTL_TWI_GETIRQ(0));
+
+	static twi_timing_t bus;
+	if (bus_time && twi_timing_init(&bus, avr)) {
+		trace_close(&tr);
+		return EXIT_USAGE;
+	}
 
 	uint64_t limit = (uint64_t)(seconds * (double)VMPU_CPU_HZ + 0.5);
 	avr_cycle_timer_register(avr, limit, end_timer, NULL);

@@ -1,0 +1,159 @@
+#!/usr/bin/python3
+"""mpusim --bus-time: the TWI bit rate from TWBR and TWPS (sim/twi_timing.c).
+
+Firmware: test/sim/fw/twitime.c, a bare TWI master that runs one
+transaction at each of five bit rates and marks in GPIOR0 the instant
+before each TWCR write that starts a bus action (10 + i) and the entry of
+the interrupt that ends it (20 + i). The distance between the two is the
+action's bus time plus a constant of the firmware (the cycles from the mark
+to the write, the interrupt response, the handler's entry).
+
+Checked:
+  - without --bus-time, simavr 1.6's own timing, the baseline the README's
+    limits list describes: the register, SLA+R and data bytes end 144
+    cycles after they start, and every action takes the same at every bit
+    rate. The register byte also gives the firmware's constant;
+  - with --bus-time, at SCL periods P of 40, 160, 592, 336 and 400 cycles
+    (TWBR 12, 72, 72, 10, 3 with TWPS 0, 0, 1, 2, 3: the prescaler's 4^TWPS
+    is exercised): START and repeated START take P, each byte 9 P, and a
+    START written right after a STOP waits until one period after the STOP
+    before its own period;
+  - every transaction ends with the statuses the datasheet names (the
+    firmware stops at a wrong one);
+  - a 14-byte burst of the library's driver at 400 kHz (the load firmware)
+    takes, from SLA+W to STOP in the VCD, the 17 bytes and the repeated
+    START the README works out on paper, plus the interrupt handling.
+"""
+import os
+from simtest import FW, BUILD, sim, tmp, read_csv, check, finish
+
+TWITIME = FW("twitime")
+SETTINGS = [(12, 0), (72, 0), (72, 1), (10, 2), (3, 3)]
+# Actions of twitime.c: 0 START, 1 SLA+W, 2 register, 3 repeated START,
+# 4 SLA+R, 5 data byte (NACK), 6 STOP (no interrupt), 7 START after the
+# STOP, 8 SLA+W.
+ACTIONS = [0, 1, 2, 3, 4, 5, 7, 8]
+NAMES = {0: "START", 1: "SLA+W", 2: "register byte", 3: "repeated START", 4: "SLA+R",
+         5: "data byte", 7: "START after STOP", 8: "SLA+W after STOP"}
+SIMAVR_DELAY = {0: 0, 1: 0, 2: 144, 3: 0, 4: 144, 5: 144, 7: 0, 8: 0}
+TOL = 3   # cycles: the instruction an interrupt waits for
+
+
+def period(twbr, twps):
+    """ATmega328P datasheet 22.5.2: SCL = F_CPU / (16 + 2 TWBR 4^TWPS)."""
+    return 16 + 2 * twbr * 4 ** twps
+
+
+def runs(*opts):
+    """{setting: {marker: cycle}} of one twitime run, and its marker list."""
+    mk = tmp("bus_time_%s.csv" % ("bus" if opts else "simavr"))
+    rc, out, err = sim(TWITIME, "--markers", mk, *opts)
+    rows = [(int(r["cycle"]), int(r["value"])) for r in read_csv(mk)] if rc == 0 else []
+    per, k = {}, None
+    for c, v in rows:
+        if 100 <= v < 100 + len(SETTINGS):
+            k = v - 100
+            per[k] = {}
+        elif k is not None and v < 100:
+            per[k][v] = c
+    return rc, err, per, [v for _, v in rows]
+
+
+rc0, err0, base, vals0 = runs()
+rc1, err1, bus, vals1 = runs("--bus-time")
+for name, rc, err, vals in (("without --bus-time", rc0, err0, vals0), ("with --bus-time", rc1, err1, vals1)):
+    check("twitime %s: every transaction ends with the expected statuses" % name,
+          rc == 0 and vals[-1:] == [200] and not [v for v in vals if v >= 250]
+          and sorted(v for v in vals if 100 <= v < 200) == list(range(100, 100 + len(SETTINGS))),
+          "rc=%d %s markers %s" % (rc, err.strip(), vals[-12:]))
+
+
+def dist(per, k, a):
+    m = per.get(k, {})
+    return m[20 + a] - m[10 + a] if (10 + a) in m and (20 + a) in m else None
+
+
+# The firmware's constant (mark to TWCR write, interrupt response, the
+# handler's entry to its mark) from an action simavr times at 144 cycles:
+# longer than the rest of the handler that wrote it, so its interrupt is
+# taken as soon as TWINT rises. simavr 1.6 ignores the bit rate: every
+# action takes the same at each setting, the bytes 144 cycles plus that
+# constant (a START, repeated START and SLA+W end at once: their distance
+# is the rest of the handler).
+BYTES = (2, 4, 5)
+C = dist(base, 0, 2) - 144 if dist(base, 0, 2) is not None else None
+check("without --bus-time: the firmware's constant is a few dozen cycles", C is not None and 20 <= C <= 40,
+      "constant %s" % C)
+for a in ACTIONS:
+    ds = [dist(base, k, a) for k in range(len(SETTINGS))]
+    ok = None not in ds and max(ds) - min(ds) <= TOL
+    if a in BYTES:
+        check("without --bus-time: %s takes simavr's 144 cycles at every bit rate" % NAMES[a],
+              ok and C is not None and abs(ds[0] - C - 144) <= TOL, "distances %s" % ds)
+    else:
+        check("without --bus-time: %s takes the same at every bit rate" % NAMES[a], ok, "distances %s" % ds)
+
+for k, (twbr, twps) in enumerate(SETTINGS):
+    p = period(twbr, twps)
+    m = bus.get(k, {})
+    for a in ACTIONS:
+        d = dist(bus, k, a)
+        if a in (0, 3):
+            want = p
+        elif a == 7:
+            # Bus free one period after the STOP written at mark 16.
+            gap = m.get(17, 0) - m.get(16, 0)
+            want = max(0, p - gap) + p
+        else:
+            want = 9 * p
+        got = None if d is None or C is None else d - C
+        check("--bus-time TWBR %d TWPS %d (P = %d cycles): %s takes %d cycles" % (twbr, twps, p, NAMES[a], want),
+              got is not None and abs(got - want) <= TOL, "took %s" % got)
+
+
+# ---- the driver's burst read at 400 kHz, from the VCD ---------------------------
+def vcd_transfers(path):
+    """(first SLA, STOP) cycle pairs of every transfer in mpusim's VCD (1 ns
+    timescale, 62.5 ns a cycle), with the number of data bytes between."""
+    ids, t, out, cur = {}, 0, [], None
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if line.startswith("$var"):
+                p = line.split()
+                ids[p[3]] = p[4]
+            elif line.startswith("#"):
+                t = int(line[1:])
+            elif line.startswith("b"):
+                v, i = line[1:].split()
+                if ids.get(i) == "twi_data" and cur is not None:
+                    cur[2] += 1
+            elif len(line) > 1 and line[0] in "01":
+                name = ids.get(line[1:])
+                if name == "twi_start" and line[0] == "1" and cur is None:
+                    cur = [t, None, 0]
+                elif name == "twi_stop" and line[0] == "1" and cur is not None:
+                    cur[1] = t
+                    out.append((cur[0] * 16 // 1000, cur[1] * 16 // 1000, cur[2]))
+                    cur = None
+    return out
+
+
+LOAD = os.path.join(BUILD, "firmware", "load.elf")
+vcd = tmp("bus_time_load.vcd")
+rc, out, err = sim(LOAD, "--seconds", "1.2", "--bus-time", "--vcd", vcd)
+bursts = [(b, e) for b, e, n in vcd_transfers(vcd) if n == 15] if rc == 0 else []
+# From SLA+W: SLA+W, register, repeated START, SLA+R, 14 bytes, then the
+# STOP written in the last byte's interrupt: 17 bytes of 9 periods and one
+# period, 6,160 cycles at 40 a period, plus the handlers between them (SCL
+# is held low while TWINT is set), and the other interrupts (timers, UART)
+# that delay a handler now and then: at most 100 cycles for each of the 19.
+durs = sorted(e - b for b, e in bursts)
+bus_min = 17 * 9 * 40 + 40
+check("--bus-time: the driver's 14-byte bursts at 400 kHz take the bus time worked out on paper",
+      len(durs) > 100 and bus_min <= durs[0] and durs[-1] <= bus_min + 19 * 100,
+      "%d bursts, %s..%s cycles (bus alone %d)" % (len(durs), durs[:1], durs[-1:], bus_min))
+print("burst at 400 kHz with --bus-time: %s cycles from SLA+W to STOP (%.0f us); bus alone %d"
+      % (durs[len(durs) // 2] if durs else "?", (durs[len(durs) // 2] / 16.0) if durs else 0, bus_min))
+
+finish()
