@@ -43,10 +43,11 @@ static const char usage_text[] =
 "                     other pin (PD3 by default), scripted by its own scenario\n"
 "                     FILE (atmega328p only: the atmega32u4 has one INT pin)\n"
 "  --load             print 'load: cycles= asleep= awake= samples=' on stderr\n"
-"  --bus-time         time the TWI bus from TWBR and TWPS: a byte takes 9 SCL\n"
+"  --no-bus-time      simavr 1.6's own TWI timing: 144 cycles a byte (a START\n"
+"                     and an SLA+W at once) at any bit rate. Without it the\n"
+"                     bus is timed from TWBR and TWPS: a byte takes 9 SCL\n"
 "                     periods of 16 + 2 TWBR 4^TWPS cycles, a START one, after\n"
-"                     the bus is free (one period after a STOP); without it,\n"
-"                     simavr 1.6's timing: 144 cycles a byte at any bit rate\n"
+"                     the bus is free (one period after a STOP)\n"
 "  --vcd FILE.vcd     TWI messages and INT pin as a VCD trace\n"
 "  --profile FILE.csv awake CPU cycles per flash address as pc,cycles\n"
 "                     (byte address; tools/profile.py sums them by function)\n"
@@ -260,7 +261,7 @@ int main(int argc, char **argv)
 		   *serial_path = NULL, *second_path = NULL;
 	double seconds = 10.0;
 	uint64_t seed = 0;
-	int have_seed = 0, load = 0, bus_time = 0;
+	int have_seed = 0, load = 0, bus_time = 1;
 	uint8_t addr7 = 0x68;
 	const char *int_pin_arg = NULL;   /* --int-pin, checked against --mcu */
 
@@ -274,8 +275,8 @@ int main(int argc, char **argv)
 			load = 1;
 			continue;
 		}
-		if (!strcmp(a, "--bus-time")) {
-			bus_time = 1;
+		if (!strcmp(a, "--no-bus-time")) {
+			bus_time = 0;
 			continue;
 		}
 		if (a[0] == '-' && a[1] == '-') {

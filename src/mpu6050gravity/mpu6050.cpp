@@ -697,6 +697,9 @@ MpuStatus MPU6050Device::enableDataReadyInterrupt(MpuIntMode mode)
     completedCount_ = 0;
     errorCount_ = 0;
     readPending_ = false;
+    readKind_ = kReadData;
+    burstDeferred_ = false;
+    healthState_ = 0;
     queueHead_ = 0;
     queueCount_ = 0;
     asyncError_ = TwiStatus::Ok;
@@ -724,8 +727,11 @@ void MPU6050Device::handleDataReady()
     if (intMode_ != 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return;
     if (readPending_) {
         // A poll's INT_STATUS read in flight: that poll (DATA_RDY_INT set)
-        // or the next one reads this sample. Anything else: not read.
-        if (!polling_) overrunCount_ = static_cast<uint16_t>(overrunCount_ + 1u);
+        // or the next one reads this sample. The health check's reads: the
+        // burst follows them (healthDone). Anything else: not read.
+        const uint8_t kind = readKind_;
+        if (kind == kReadHealth) burstDeferred_ = true;
+        else if (kind != kReadPoll) overrunCount_ = static_cast<uint16_t>(overrunCount_ + 1u);
         return;
     }
     // The burst lands straight in the next queue slot (no staging buffer,
@@ -752,14 +758,66 @@ MpuStatus MPU6050Device::startPolledRead()
 {
     if (!ready_) return MpuStatus::NotReady;
     if (intMode_ != 1u + static_cast<uint8_t>(MpuIntMode::AutoRead)) return MpuStatus::BadArgument;
-    return startAsyncRead(MPU6050_REG_INT_STATUS, &pollStatus_, 1, &MPU6050Device::pollStatusDone, true);
+    return startAsyncRead(MPU6050_REG_INT_STATUS, &pollStatus_, 1, &MPU6050Device::pollStatusDone, kReadPoll);
+}
+
+MpuStatus MPU6050Device::startHealthRead()
+{
+    if (!ready_) return MpuStatus::NotReady;
+    const MpuStatus st =
+        startAsyncRead(MPU6050_REG_WHO_AM_I, &healthBuf_[0], 1, &MPU6050Device::healthWhoDone, kReadHealth);
+    if (st == MpuStatus::Ok) healthState_ = 1;
+    return st;
+}
+
+// WHO_AM_I read (in the TWI interrupt): PWR_MGMT_1 next, the read still
+// pending meanwhile; a failure ends the check.
+void MPU6050Device::healthWhoDone(TwiStatus result, void *context)
+{
+    MPU6050Device *d = static_cast<MPU6050Device *>(context);
+    if (result == TwiStatus::Ok)
+        result = twiStartRead(d->address_, MPU6050_REG_PWR_MGMT_1, &d->healthBuf_[1], 1,
+                              &MPU6050Device::healthDone, d);
+    if (result != TwiStatus::Ok) healthDone(result, context);
+}
+
+void MPU6050Device::healthDone(TwiStatus result, void *context)
+{
+    MPU6050Device *d = static_cast<MPU6050Device *>(context);
+    d->readPending_ = false;
+    d->readKind_ = kReadData;
+    d->healthStatus_ = result;
+    d->healthState_ = 2;
+    if (d->burstDeferred_) {
+        // The pulse that came meanwhile, as pollStatusDone() starts one.
+        d->burstDeferred_ = false;
+        d->drdyCount_ = static_cast<uint16_t>(d->drdyCount_ - 1u);
+        d->handleDataReady();
+    }
+}
+
+MpuStatus MPU6050Device::healthReadResult(uint8_t &whoAmI, uint8_t &pwrMgmt1)
+{
+    if (readPending_ && readKind_ == kReadHealth) twiCheckTimeout(pollTimeout());   // may end it with Timeout
+    const uint8_t sreg = SREG;
+    cli();
+    const uint8_t state = healthState_;
+    const TwiStatus st = healthStatus_;
+    if (state == 2) healthState_ = 0;
+    SREG = sreg;
+    if (state == 0) return MpuStatus::NoData;
+    if (state == 1) return MpuStatus::Busy;
+    if (st != TwiStatus::Ok) return fromTwi(st);
+    whoAmI = healthBuf_[0];
+    pwrMgmt1 = healthBuf_[1];
+    return MpuStatus::Ok;
 }
 
 // One read on the interrupt-driven TWI, unless one is in flight (Busy).
 // Interrupts off from the test to readPending_ = true: the completion, or a
 // data-ready pulse that would start a burst, must not come in between.
 MpuStatus MPU6050Device::startAsyncRead(uint8_t reg, uint8_t *buffer, uint8_t length, TwiCallback done,
-                                        bool poll)
+                                        uint8_t kind)
 {
     const uint8_t sreg = SREG;
     cli();
@@ -768,7 +826,7 @@ MpuStatus MPU6050Device::startAsyncRead(uint8_t reg, uint8_t *buffer, uint8_t le
         st = twiStartRead(address_, reg, buffer, length, done, this);
         if (st == TwiStatus::Ok) {
             readPending_ = true;
-            polling_ = poll;
+            readKind_ = kind;
         }
     }
     SREG = sreg;
@@ -779,7 +837,7 @@ void MPU6050Device::pollStatusDone(TwiStatus result, void *context)
 {
     MPU6050Device *d = static_cast<MPU6050Device *>(context);
     d->readPending_ = false;
-    d->polling_ = false;
+    d->readKind_ = kReadData;
     if (result != TwiStatus::Ok) {
         d->asyncError_ = result;
         d->errorCount_ = static_cast<uint16_t>(d->errorCount_ + 1u);
@@ -952,7 +1010,7 @@ MpuStatus MPU6050Device::startFifoTransfer(uint8_t reg, uint8_t *buffer, uint8_t
     // Cleared before the start: a read still in flight (Busy below) has
     // not set it yet, and one that ended was reported.
     fifoReadOk_ = false;
-    return startAsyncRead(reg, buffer, length, &MPU6050Device::fifoReadDone, false);
+    return startAsyncRead(reg, buffer, length, &MPU6050Device::fifoReadDone, kReadData);
 }
 
 void MPU6050Device::fifoReadDone(TwiStatus result, void *context)

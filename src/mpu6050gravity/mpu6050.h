@@ -235,8 +235,8 @@ public:
           dlpf_(0), divider_(0), pwrMgmt1_(0), clock_(MpuClock::Internal8MHz), fifoFrame_(0),
           fifoOverflowSeen_(false), intMask_(0), calUp_(MpuAxis::XPlus), pollTimeoutX_(0), calibration_(), last_(), intMode_(0),
           readPending_(false), fifoReadOk_(false), queueHead_(0), queueCount_(0), asyncError_(TwiStatus::Ok), drdyCount_(0),
-          overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0), pollStatus_(0), polling_(false),
-          queue_()
+          overrunCount_(0), droppedCount_(0), completedCount_(0), errorCount_(0), pollStatus_(0), readKind_(0),
+          burstDeferred_(false), healthState_(0), healthStatus_(TwiStatus::Ok), healthBuf_(), queue_()
     {
     }
 
@@ -424,6 +424,19 @@ public:
     // Ok (started), NotReady, BadArgument (AutoRead not enabled: the queue
     // is AutoRead's), Busy (a read in flight, or the bus held).
     MpuStatus startPolledRead();
+    // The health check's two registers without waiting for the bus:
+    // WHO_AM_I (RM 4.32) and PWR_MGMT_1 (RM 4.28, 0x40 after a reset), two
+    // 1-byte reads on the interrupt-driven TWI, the second started by the
+    // first's completion (about 0.2 ms of a 400 kHz bus, 0.8 ms at 100 kHz).
+    // A data-ready pulse meanwhile starts its burst when they end: no
+    // overrun, the sample is read late within its period. Ok (started:
+    // readPending() until they end), NotReady, Busy (a read in flight).
+    MpuStatus startHealthRead();
+    // The reads of startHealthRead(), once they have ended (reported once):
+    // Ok with whoAmI and pwrMgmt1 as read, or the bus error they ended with
+    // (a time-out counts as in pollSample()); Busy while they run; NoData
+    // when none was started.
+    MpuStatus healthReadResult(uint8_t &whoAmI, uint8_t &pwrMgmt1);
     void setPollTimeout(uint16_t maxChecks) { pollTimeoutX_ = maxChecks ^ kDefaultPollTimeout; }
     uint16_t pollTimeout() const { return pollTimeoutX_ ^ kDefaultPollTimeout; }
     // Counters since enableDataReadyInterrupt() (wrap at 65536):
@@ -541,9 +554,12 @@ public:
 private:
     static void burstDone(TwiStatus result, void *context);
     static void pollStatusDone(TwiStatus result, void *context);
+    static void healthWhoDone(TwiStatus result, void *context);
+    static void healthDone(TwiStatus result, void *context);
+    enum : uint8_t { kReadData = 0, kReadPoll = 1, kReadHealth = 2 };
     static void fifoReadDone(TwiStatus result, void *context);
     MpuStatus startFifoTransfer(uint8_t reg, uint8_t *buffer, uint8_t length);
-    MpuStatus startAsyncRead(uint8_t reg, uint8_t *buffer, uint8_t length, TwiCallback done, bool poll);
+    MpuStatus startAsyncRead(uint8_t reg, uint8_t *buffer, uint8_t length, TwiCallback done, uint8_t kind);
     MpuStatus fromTwi(TwiStatus st);
     MpuStatus configure(MpuClock clock, uint8_t divider, uint8_t dlpf, MpuGyroRange gyroRange,
                         MpuAccelRange accelRange, bool waitGyro);
@@ -585,7 +601,11 @@ private:
     volatile uint16_t completedCount_;
     volatile uint16_t errorCount_;
     uint8_t pollStatus_;              // INT_STATUS, as startPolledRead() read it
-    volatile bool polling_;           // the read in flight is a poll's INT_STATUS read
+    volatile uint8_t readKind_;       // the read in flight: kReadData, kReadPoll, kReadHealth
+    volatile bool burstDeferred_;     // a pulse came during the health read: its burst follows it
+    volatile uint8_t healthState_;    // startHealthRead(): 0 none, 1 on the bus, 2 ended (healthStatus_)
+    volatile TwiStatus healthStatus_;
+    uint8_t healthBuf_[2];            // WHO_AM_I, PWR_MGMT_1
     Mpu6050Raw queue_[MPU6050_SAMPLE_QUEUE];
 };
 

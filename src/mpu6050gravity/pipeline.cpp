@@ -140,6 +140,7 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     memset(&faults_, 0, sizeof faults_);
     noiseSeen_ = false;
     noiseCount_ = errorRun_ = repeatRun_ = skipRun_ = healthCount_ = lostCalls_ = 0;
+    healthPending_ = false;
     restartPending_ = pendingSeen_ = false;
     yawOffset_ = 0;
     droppedBase_ = 0;
@@ -302,6 +303,8 @@ bool MPU6050Gravity::fifoUpdate(uint32_t now)
 // without pulses, a poll every quarter period).
 bool MPU6050Gravity::fifoStartRead(uint32_t now)
 {
+    // The health check's reads on the bus (healthCheck()): after them.
+    if (device_.readPending()) return false;
     const uint16_t d = device_.dataReadyCount();
     if (state_ == PipelineState::Polled) {
         if (d != fifoTaken_) {
@@ -444,6 +447,15 @@ bool MPU6050Gravity::update()
                 if (device_.dataReadyCount() != pulsesAtPoll_) state_ = PipelineState::Running;
                 else polled = pollFound_ = true;
             }
+            // The next poll, when due, before the work on this sample: on
+            // the bus while the CPU computes. Started after that work, it
+            // came about 0.55 ms late at 1 kHz with a 400 kHz bus and a
+            // loop that calls result() for each sample; the delay added up
+            // from sample to sample until one was overwritten unread (136
+            // of 1,000 a second, test_pin3). Not when this sample starts
+            // the health check: its reads go first (a poll on the bus would
+            // put them off, every time).
+            if (polled && (healthPending_ || healthCount_ + 1u < kHealthSamples)) pollIfDue(now);
             return takeSample(s, now, polled);
         }
         if (st != MpuStatus::NoData) {
@@ -459,23 +471,8 @@ bool MPU6050Gravity::update()
     if (state_ == PipelineState::Polled) {
         if (quiet >= polledLost_us_) {
             enterLost(now);
-        } else if (!fifo_ && !device_.readPending() &&
-                   now - lastProbe_us_ >= (pollFound_ ? period_us_ / 2u : period_us_ / 4u)) {
-            // A poll every quarter period, on the interrupt-driven TWI: the
-            // sample it finds is queued by its burst and taken by a later
-            // call, so the loop keeps the CPU while the bytes shift. After a
-            // poll that found one, the next waits half a period: that sample
-            // came after the poll before (T/4 earlier), so the next comes at
-            // least T / 1.1 - T/4 = 0.66 T after this poll (the part's
-            // clock is at most 10 % fast: PS 6.6, -15 %..+10 %). Three polls
-            // a sample, not four.
-            pollFound_ = false;
-            lastProbe_us_ = now;
-            // Busy: a pulse came back and started its burst since the test
-            // above, or another read holds the bus: no poll this time, not
-            // a fault.
-            const MpuStatus ps = device_.startPolledRead();
-            if (ps != MpuStatus::Ok && ps != MpuStatus::Busy) busError(now);
+        } else if (!fifo_) {
+            pollIfDue(now);
         }
     } else if (quiet >= gap_us_ && now - lastProbe_us_ >= period_us_) {
         probe(now);
@@ -563,6 +560,7 @@ void MPU6050Gravity::enterLost(uint32_t now)
     droppedBase_ = (uint16_t)(droppedBase_ + device_.overrunCount() + device_.droppedCount());
     lastDropped_ = 0;
     lostCalls_ = 0;
+    healthPending_ = false;   // the restore starts the count again
     // Try again at once (the next update()): a reset part answers.
     lastProbe_us_ = now - kRetry_us;
 }
@@ -591,6 +589,7 @@ void MPU6050Gravity::tryRestore(uint32_t now)
     repeatRun_ = 0;
     skipRun_ = 0;
     healthCount_ = 0;
+    healthPending_ = false;
     restartPending_ = true;
     const uint32_t t = now_us();
     lastSample_us_ = t;
@@ -645,6 +644,24 @@ void MPU6050Gravity::probe(uint32_t now)
     startPolling();
 }
 
+// Polled burst mode: a poll every quarter period, on the interrupt-driven
+// TWI: the sample it finds is queued by its burst and taken by a later
+// call, so the loop keeps the CPU while the bytes shift. After a poll that
+// found one, the next waits half a period: that sample came after the poll
+// before (T/4 earlier), so the next comes at least T / 1.1 - T/4 = 0.66 T
+// after this poll (the part's clock is at most 10 % fast: PS 6.6, -15
+// %..+10 %). Three polls a sample, not four.
+void MPU6050Gravity::pollIfDue(uint32_t now)
+{
+    if (device_.readPending() || now - lastProbe_us_ < (pollFound_ ? period_us_ / 2u : period_us_ / 4u)) return;
+    pollFound_ = false;
+    lastProbe_us_ = now;
+    // Busy: a pulse came back and started its burst since the test above,
+    // or another read holds the bus: no poll this time, not a fault.
+    const MpuStatus ps = device_.startPolledRead();
+    if (ps != MpuStatus::Ok && ps != MpuStatus::Busy) busError(now);
+}
+
 // One copy for begin(), the re-initialisation and the probe: inlined in
 // each it cost 44 bytes more in the smallest sketch (make bench).
 __attribute__((noinline)) void MPU6050Gravity::startPolling()
@@ -654,24 +671,35 @@ __attribute__((noinline)) void MPU6050Gravity::startPolling()
     state_ = PipelineState::Polled;
 }
 
-// Every kHealthSamples samples, right after a burst (the bus is idle and the
-// next data-ready is most of a period away).
+// Every kHealthSamples samples, started right after a burst (the bus is
+// idle and the next data-ready is most of a period away) on the
+// interrupt-driven TWI, so update() does not wait for the bus (two blocking
+// reads made it return about 0.3 ms late every 25 samples at 400 kHz);
+// judged at the next sample taken. A bus still busy (FIFO mode's reads):
+// the next sample starts it.
 void MPU6050Gravity::healthCheck(uint32_t now)
 {
-    uint8_t v = 0;
-    MpuStatus st = device_.readRegister(MPU6050_REG_WHO_AM_I, v);
-    if (st == MpuStatus::Ok && !device_.acceptsId(v)) {
+    if (!healthPending_) {
+        if (++healthCount_ < kHealthSamples) return;
+        if (device_.startHealthRead() == MpuStatus::Ok) {
+            healthCount_ = 0;
+            healthPending_ = true;
+        }
+        return;
+    }
+    uint8_t id = 0, pm = 0;
+    const MpuStatus st = device_.healthReadResult(id, pm);
+    if (st == MpuStatus::Busy) return;
+    healthPending_ = false;
+    if (st == MpuStatus::Ok && !device_.acceptsId(id)) {
         ++faults_.badId;
         enterLost(now);
-        return;
-    }
-    if (st == MpuStatus::Ok) st = device_.readRegister(MPU6050_REG_PWR_MGMT_1, v);
-    if (st != MpuStatus::Ok) {
+    } else if (st != MpuStatus::Ok) {
         ++faults_.busErrors;
         enterLost(now);
-        return;
+    } else if (pm != device_.expectedPwrMgmt1()) {
+        enterLost(now);
     }
-    if (v != device_.expectedPwrMgmt1()) enterLost(now);
 }
 
 void MPU6050Gravity::restartAttitude()
@@ -718,14 +746,11 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
         }
         state_ = PipelineState::Running;
     }
-    if (++healthCount_ >= kHealthSamples) {
-        healthCount_ = 0;
-        healthCheck(now);
-        if (state_ == PipelineState::Lost) {
-            pendingFlags_ |= flags | MG_STALE;
-            advanceTime();
-            return true;
-        }
+    healthCheck(now);
+    if (state_ == PipelineState::Lost) {
+        pendingFlags_ |= flags | MG_STALE;
+        advanceTime();
+        return true;
     }
     // Outliers: an axis at full scale (PS 6.1, 6.2: 16-bit ADCs) is a spike
     // or a clipped reading; either way not a rate or a force to integrate.

@@ -221,7 +221,10 @@ public:
     // clears it. A result equal in all seven words to the last sample read
     // is read again after the STOP, as MPU6050Device::readSampleIfReady()
     // does (mpu6050.h): the flag of a sample that came during the address
-    // bytes, with the data it replaces.
+    // bytes, with the data it replaces. Bus time: 18 bytes, about 165 SCL
+    // periods: 0.41 ms at 400 kHz, 1.65 ms at Wire's default 100 kHz, so
+    // polling a 1 kHz part needs Wire.setClock(400000) (at 100 kHz a loop
+    // of these calls sees at most about 600 samples a second).
     MpuStatus readSampleIfReady(Mpu6050Raw &out)
     {
         if (!ready_) return MpuStatus::NotReady;

@@ -15,9 +15,10 @@ brings the part up at +-4 g, +-500 deg/s, DLPF 0, divider 7 on wire_tilt.csv
   - counts from the scenario: specific force R^T g, body rates by the
     Euler-rate kinematics of sim/README.md, temperature (T - 36.53) x 340;
     units from the datasheet scale factors;
-  - readSampleIfReady() for 50 ms at 1 kHz: 50 samples (+-1), each once:
-    a second run on the same motion with the datasheet's noise
-    (wire_tilt_noisy.csv) must see no sample twice (all seven words equal),
+  - readSampleIfReady() for 50 ms at 1 kHz on a 400 kHz bus (the sketch
+    sets it; mpusim times the bus): on the same motion with the datasheet's
+    noise (wire_tilt_noisy.csv), 50 samples (+-1), NoData between them, and
+    no sample twice (all seven words equal),
     although polling back to back puts a sample inside about one poll in
     four's address bytes, where its flag comes before its data;
   - selfTest() over Wire: passed, each axis's trim as the register map's
@@ -109,13 +110,18 @@ if got:
           and abs(gotu["gx_cdps"] - 1000) <= 1 and abs(gotu["gz_cdps"] - 1732) <= 1 and gotu["temp_cdegC"] == 3000,
           "units %r: want 500/866 mg, 1000/1732 cdeg/s, 3000 cdegC" % gotu)
 poll = [d for d in kv_lines(out) if "got" in d]
-check("wire_poll_rate", poll and abs(int(poll[0]["got"]) - 50) <= 1 and int(poll[0]["nodata"]) > 0,
-      "poll %r: want about 50 samples in 50 ms at 1 kHz, and NoData between them" % poll)
+# Noise-free, every sample equals the one before: each is read twice (the
+# re-read rule above), about 0.9 ms of a 400 kHz bus, so the rate is checked
+# on the noisy run below; here that polling finds samples at all.
+check("wire_poll_finds", poll and 30 <= int(poll[0]["got"]) <= 51,
+      "poll %r: want samples found in 50 ms at 1 kHz" % poll)
 check("wire_poll_no_error", "poll_error" not in out, "errors while polling: %r" % out[-200:])
 
 rc, out, err = mpusim(elf, "--scenario", os.path.join(HERE, "wire_tilt_noisy.csv"), "--seconds", "2")
 poll = [d for d in kv_lines(out) if "got" in d]
 check("wire_poll_noisy_ran", rc == 0 and "done" in out and poll, "rc=%d out=%r err=%r" % (rc, out[-300:], err[-300:]))
+check("wire_poll_rate", poll and abs(int(poll[0]["got"]) - 50) <= 1 and int(poll[0]["nodata"]) > 0,
+      "poll %r: want about 50 samples in 50 ms at 1 kHz, and NoData between them" % poll)
 check("wire_poll_no_sample_twice", poll and abs(int(poll[0]["got"]) - 50) <= 1 and poll[0].get("repeats") == "0",
       "poll %r: want about 50 samples in 50 ms, none equal to the one before" % poll)
 finish()

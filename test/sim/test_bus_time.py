@@ -1,5 +1,6 @@
 #!/usr/bin/python3
-"""mpusim --bus-time: the TWI bit rate from TWBR and TWPS (sim/twi_timing.c).
+"""mpusim's TWI bus time from TWBR and TWPS (sim/twi_timing.c), and
+--no-bus-time, simavr 1.6's own timing.
 
 Firmware: test/sim/fw/twitime.c, a bare TWI master that runs one
 transaction at each of five bit rates and marks in GPIOR0 the instant
@@ -9,11 +10,11 @@ action's bus time plus a constant of the firmware (the cycles from the mark
 to the write, the interrupt response, the handler's entry).
 
 Checked:
-  - without --bus-time, simavr 1.6's own timing, the baseline the README's
+  - with --no-bus-time, simavr 1.6's own timing, the baseline the README's
     limits list describes: the register, SLA+R and data bytes end 144
     cycles after they start, and every action takes the same at every bit
     rate. The register byte also gives the firmware's constant;
-  - with --bus-time, at SCL periods P of 40, 160, 592, 336 and 400 cycles
+  - by default, at SCL periods P of 40, 160, 592, 336 and 400 cycles
     (TWBR 12, 72, 72, 10, 3 with TWPS 0, 0, 1, 2, 3: the prescaler's 4^TWPS
     is exercised): START and repeated START take P, each byte 9 P, and a
     START written right after a STOP waits until one period after the STOP
@@ -46,7 +47,7 @@ def period(twbr, twps):
 
 def runs(*opts):
     """{setting: {marker: cycle}} of one twitime run, and its marker list."""
-    mk = tmp("bus_time_%s.csv" % ("bus" if opts else "simavr"))
+    mk = tmp("bus_time_%s.csv" % ("simavr" if opts else "bus"))
     rc, out, err = sim(TWITIME, "--markers", mk, *opts)
     rows = [(int(r["cycle"]), int(r["value"])) for r in read_csv(mk)] if rc == 0 else []
     per, k = {}, None
@@ -59,9 +60,9 @@ def runs(*opts):
     return rc, err, per, [v for _, v in rows]
 
 
-rc0, err0, base, vals0 = runs()
-rc1, err1, bus, vals1 = runs("--bus-time")
-for name, rc, err, vals in (("without --bus-time", rc0, err0, vals0), ("with --bus-time", rc1, err1, vals1)):
+rc0, err0, base, vals0 = runs("--no-bus-time")
+rc1, err1, bus, vals1 = runs()
+for name, rc, err, vals in (("with --no-bus-time", rc0, err0, vals0), ("by default", rc1, err1, vals1)):
     check("twitime %s: every transaction ends with the expected statuses" % name,
           rc == 0 and vals[-1:] == [200] and not [v for v in vals if v >= 250]
           and sorted(v for v in vals if 100 <= v < 200) == list(range(100, 100 + len(SETTINGS))),
@@ -82,16 +83,16 @@ def dist(per, k, a):
 # is the rest of the handler).
 BYTES = (2, 4, 5)
 C = dist(base, 0, 2) - 144 if dist(base, 0, 2) is not None else None
-check("without --bus-time: the firmware's constant is a few dozen cycles", C is not None and 20 <= C <= 40,
+check("with --no-bus-time: the firmware's constant is a few dozen cycles", C is not None and 20 <= C <= 40,
       "constant %s" % C)
 for a in ACTIONS:
     ds = [dist(base, k, a) for k in range(len(SETTINGS))]
     ok = None not in ds and max(ds) - min(ds) <= TOL
     if a in BYTES:
-        check("without --bus-time: %s takes simavr's 144 cycles at every bit rate" % NAMES[a],
+        check("with --no-bus-time: %s takes simavr's 144 cycles at every bit rate" % NAMES[a],
               ok and C is not None and abs(ds[0] - C - 144) <= TOL, "distances %s" % ds)
     else:
-        check("without --bus-time: %s takes the same at every bit rate" % NAMES[a], ok, "distances %s" % ds)
+        check("with --no-bus-time: %s takes the same at every bit rate" % NAMES[a], ok, "distances %s" % ds)
 
 for k, (twbr, twps) in enumerate(SETTINGS):
     p = period(twbr, twps)
@@ -107,7 +108,7 @@ for k, (twbr, twps) in enumerate(SETTINGS):
         else:
             want = 9 * p
         got = None if d is None or C is None else d - C
-        check("--bus-time TWBR %d TWPS %d (P = %d cycles): %s takes %d cycles" % (twbr, twps, p, NAMES[a], want),
+        check("bus time, TWBR %d TWPS %d (P = %d cycles): %s takes %d cycles" % (twbr, twps, p, NAMES[a], want),
               got is not None and abs(got - want) <= TOL, "took %s" % got)
 
 
@@ -141,7 +142,7 @@ def vcd_transfers(path):
 
 LOAD = os.path.join(BUILD, "firmware", "load.elf")
 vcd = tmp("bus_time_load.vcd")
-rc, out, err = sim(LOAD, "--seconds", "1.2", "--bus-time", "--vcd", vcd)
+rc, out, err = sim(LOAD, "--seconds", "1.2", "--vcd", vcd)
 bursts = [(b, e) for b, e, n in vcd_transfers(vcd) if n == 15] if rc == 0 else []
 # From SLA+W: SLA+W, register, repeated START, SLA+R, 14 bytes, then the
 # STOP written in the last byte's interrupt: 17 bytes of 9 periods and one
@@ -150,10 +151,10 @@ bursts = [(b, e) for b, e, n in vcd_transfers(vcd) if n == 15] if rc == 0 else [
 # that delay a handler now and then: at most 100 cycles for each of the 19.
 durs = sorted(e - b for b, e in bursts)
 bus_min = 17 * 9 * 40 + 40
-check("--bus-time: the driver's 14-byte bursts at 400 kHz take the bus time worked out on paper",
+check("bus time: the driver's 14-byte bursts at 400 kHz take the bus time worked out on paper",
       len(durs) > 100 and bus_min <= durs[0] and durs[-1] <= bus_min + 19 * 100,
       "%d bursts, %s..%s cycles (bus alone %d)" % (len(durs), durs[:1], durs[-1:], bus_min))
-print("burst at 400 kHz with --bus-time: %s cycles from SLA+W to STOP (%.0f us); bus alone %d"
+print("burst at 400 kHz by default: %s cycles from SLA+W to STOP (%.0f us); bus alone %d"
       % (durs[len(durs) // 2] if durs else "?", (durs[len(durs) // 2] / 16.0) if durs else 0, bus_min))
 
 finish()

@@ -44,6 +44,9 @@ void setup()
     step(F("no_wire_begin"), mpu.begin());
     Serial.println();
     Wire.begin();
+    // 400 kHz, as the header advises for 1 kHz polling: at Wire's default
+    // 100 kHz one 15-byte readSampleIfReady() takes about 1.65 ms.
+    Wire.setClock(400000);
     step(F("read_before_begin"), mpu.readSample(s));
     Serial.println();
     step(F("bad_address"), mpu.begin(0x50));
