@@ -184,6 +184,18 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     gap_us_ = (uint32_t)kGapPeriods * period_us_;
     polledLost_us_ = (uint32_t)kPolledLostPeriods * period_us_;
     twoPeriods_us_ = 2u * period_us_;
+    // The health check between two bursts (AutoRead; the FIFO holds the
+    // samples meanwhile in FIFO mode): the 14-byte burst is 156 SCL
+    // periods, the health check's two reads 78, the handlers about 90 us,
+    // within 90 % of a period (the part's clock may run 10 % fast, PS
+    // 6.6). 0.68 ms at 400 kHz: every rate; 2.43 ms at 100 kHz: up to
+    // 250 Hz. Past that each check's reads held the bus into the next
+    // pulse's burst, and the pulse after found it busy: a sample dropped
+    // every 25 (186 in 10 s at 500 Hz, the load test's bus100 run).
+    {
+        const uint16_t need_us = config.sensor.busClock == TwiClock::Fast400kHz ? 585u + 90u : 2340u + 90u;
+        healthOff_ = !fifo_ && period_us_ - period_us_ / 10u < need_us;
+    }
     es.samplePeriod_us = period_us_;
     es.accelLsbPerG = lsbPerG_;
     es.gyroLsbPerDps_x10 = gyroLsbX10(device_.gyroRange());
@@ -676,9 +688,11 @@ __attribute__((noinline)) void MPU6050Gravity::startPolling()
 // interrupt-driven TWI, so update() does not wait for the bus (two blocking
 // reads made it return about 0.3 ms late every 25 samples at 400 kHz);
 // judged at the next sample taken. A bus still busy (FIFO mode's reads):
-// the next sample starts it.
+// the next sample starts it. Off where it does not fit between two bursts
+// (beginWith(): a 100 kHz bus above 250 Hz).
 void MPU6050Gravity::healthCheck(uint32_t now)
 {
+    if (healthOff_) return;
     if (!healthPending_) {
         if (++healthCount_ < kHealthSamples) return;
         if (device_.startHealthRead() == MpuStatus::Ok) {

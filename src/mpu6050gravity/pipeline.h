@@ -89,7 +89,9 @@ static const uint16_t MG_FAULT = MG_SENSOR_ERROR | MG_STALE | MG_NO_INT;
 //  - Health check every 25 samples (50 ms), started right after a burst on
 //    the interrupt-driven TWI (MPU6050Device::startHealthRead(): no wait
 //    for the bus) and judged with the next sample: WHO_AM_I (not accepted:
-//    lost) and PWR_MGMT_1 (not as written: reset, lost).
+//    lost) and PWR_MGMT_1 (not as written: reset, lost). Off in AutoRead
+//    mode where its reads do not fit between two bursts (a 100 kHz bus
+//    above 250 Hz: a reset is then found by the missing samples).
 //  - Lost: a re-initialisation (MPU6050Device::restore(), configuration
 //    and calibration kept) is tried at once and then every 10 ms; when it
 //    succeeds the attitude restarts from the accelerometer (MG_INITIALISING
@@ -234,7 +236,7 @@ public:
     constexpr MPU6050Gravity()
         : state_(PipelineState::Idle), paperMode_(false), haveClock_(false), haveFeed_(false),
           noiseSeen_(false), restartPending_(false), pendingSeen_(false), pollFound_(false), skipCalls_(0), errorRun_(0),
-          repeatRun_(0), skipRun_(0), healthCount_(0), healthPending_(false), noiseCount_(0), accelShift_(0), pendingFlags_(0),
+          repeatRun_(0), skipRun_(0), healthCount_(0), healthPending_(false), healthOff_(false), noiseCount_(0), accelShift_(0), pendingFlags_(0),
           lastDropped_(0), prev_(), lastSample_us_(0), lastSlot_us_(0), gap_us_(0), twoPeriods_us_(0),
           processed_(0), fifo_(nullptr), paperStep_(nullptr), clock_us_(nullptr), lsbPerG_(0), yawOffset_(0),
           t_ms_(0), t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), muFromYaw_(false),
@@ -430,6 +432,7 @@ private:
     uint8_t skipRun_;         // skipped samples in a row
     uint8_t healthCount_;     // samples since the last health check
     bool healthPending_;      // its reads were started (healthCheck())
+    bool healthOff_;          // no room for it between two bursts (a 100 kHz bus above 250 Hz)
     uint8_t noiseCount_;
     uint8_t accelShift_;      // log2(lsbPerG_): 14 - AFS_SEL
     uint16_t pendingFlags_;

@@ -5,6 +5,8 @@
 //
 // Build-time settings (mk/load.mk builds the variants):
 //   LOAD_DLPF         CONFIG.DLPF_CFG, 1..6 (1 kHz gyro output rate, RM 4.3) [1]
+//   LOAD_DIVIDER      SMPLRT_DIV: 1 kHz / (1 + divider) (RM 4.2) [0]
+//   LOAD_BUS_100K     1: Mpu6050Config::busClock = Standard100kHz [0: 400 kHz]
 //   LOAD_FIFO         1: PipelineConfig::useFifo [0]
 //   LOAD_BLOCK_MS     the loop blocks (busy wait, interrupts on) this long ... [0: never]
 //   LOAD_BLOCK_EVERY_MS  ... once every this many ms of the clock [1000]
@@ -30,6 +32,12 @@
 
 #ifndef LOAD_DLPF
 #define LOAD_DLPF 1
+#endif
+#ifndef LOAD_DIVIDER
+#define LOAD_DIVIDER 0
+#endif
+#ifndef LOAD_BUS_100K
+#define LOAD_BUS_100K 0
 #endif
 #ifndef LOAD_FIFO
 #define LOAD_FIFO 0
@@ -73,11 +81,16 @@ int main(void)
 
     PipelineConfig cfg;
     cfg.sensor.dlpf = LOAD_DLPF;
-    cfg.sensor.sampleRateDivider = 0;
+    cfg.sensor.sampleRateDivider = LOAD_DIVIDER;
+#if LOAD_BUS_100K
+    cfg.sensor.busClock = TwiClock::Standard100kHz;
+#endif
 #if LOAD_FIFO
     cfg.useFifo = true;
 #endif
-    fw_puts_P(PSTR("# MPU6050Gravity load: 1 kHz"));
+    fw_puts_P(PSTR("# MPU6050Gravity load:"));
+    fw_kv(" divider", LOAD_DIVIDER);
+    fw_kv(" bus_100k", LOAD_BUS_100K);
     fw_kv(" dlpf", LOAD_DLPF);
     fw_kv(" fifo", LOAD_FIFO);
     fw_kv(" block_ms", LOAD_BLOCK_MS);

@@ -9,7 +9,8 @@ What is checked, against the simulator (independent of the firmware):
   - the sensor's samples after begin(): `--load` samples= minus the
     `--samples` ticks before marker 4 (begin() returned);
   - no sample lost: processed equals that count (and dropped is 0) in the
-    interrupt-driven mode (DLPF 1 and 4, 60 simulated s) and in FIFO mode
+    interrupt-driven mode (DLPF 1 and 4, 60 simulated s), at 500 Hz on a
+    100 kHz bus (10 s: the bursts take 80 % of the bus) and in FIFO mode
     with the loop blocked for 50 ms every 500 ms;
   - rows: t_ms equals samples x 1 ms (one period per sample, in order),
     one row per 20 results, no MG_DROPPED;
@@ -147,7 +148,7 @@ class LoadRun:
         return 100.0 * self.load.get("awake", 0) / max(1, self.load.get("cycles", 1))
 
 
-def no_loss(r, bound):
+def no_loss(r, bound, period_ms=PERIOD_MS):
     n = r.name
     r.basic()
     e = r.end
@@ -157,8 +158,8 @@ def no_loss(r, bound):
           % (e.get("processed"), r.after, r.amb, r.load, r.before))
     check("%s: zero dropped, zero errors" % n, e.get("dropped") == 0 and e.get("errors") == 0,
           "end=%r" % e)
-    bad_t = [(x["t_ms"], x["samples"]) for x in r.rows if x["t_ms"] != x["samples"] * PERIOD_MS]
-    check("%s: every row's t_ms is samples x 1 ms" % n, r.rows and not bad_t,
+    bad_t = [(x["t_ms"], x["samples"]) for x in r.rows if x["t_ms"] != x["samples"] * period_ms]
+    check("%s: every row's t_ms is samples x %d ms" % (n, period_ms), r.rows and not bad_t,
           "%d rows, first bad (t_ms, samples) %r" % (len(r.rows), bad_t[:3]))
     steps = [b["samples"] - a["samples"] for a, b in zip(r.rows, r.rows[1:])]
     check("%s: one row per %d samples" % (n, ROW_SAMPLES),
@@ -211,6 +212,10 @@ def main():
     # FIFO mode, the loop free, then blocked 50 ms every 500 ms (10 s).
     no_loss(LoadRun("fifo", 7), FIFO_AWAKE_BOUND_PCT)
     no_loss(LoadRun("fifo_block50", 12), FIFO_AWAKE_BOUND_PCT)
+    # 500 Hz on a 100 kHz bus: a burst is about 1.6 ms of the 2 ms period,
+    # so the health check's reads have no room between two bursts (they
+    # cost a sample every 25 when they ran there).
+    no_loss(LoadRun("bus100", 12), AWAKE_BOUND_PCT, period_ms=2)
     # Losses counted: 200 ms blocks in FIFO mode (overflow), 50 ms blocks
     # with the interrupt-driven reads (queue of 4). Blocks start 1 s apart
     # (0.5 s) after begin(); the run is 10 s (5 s).
