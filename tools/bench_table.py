@@ -24,6 +24,7 @@ ROWS = [
     ("integrate", "velocity and position (MotionIntegrator::update)", None),
     ("pipeline", "everything per sample, exact mode (MPU6050Gravity::processSample)", "pipeline_float"),
     ("pipeline_paper", "everything per sample, paper mode", "pipeline_float"),
+    ("result", "the result in units, on top (MPU6050Gravity::result(): cdeg, mg, mm/s, mm)", None),
     ("estimate_float", "baseline: atan2 filter in avr-libc float", None),
     ("compensate_paper_float", "baseline: (28)-(30) in float, tan form", None),
     ("pipeline_float", "baseline: the whole pipeline in float", None),

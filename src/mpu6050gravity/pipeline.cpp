@@ -20,11 +20,16 @@ uint32_t mulHi32(uint32_t a, uint32_t b);
 
 int32_t MPU6050Gravity::countsToMg(int32_t counts, uint8_t shift)
 {
-    // counts * 1000 / 2^shift = counts * 125 / 2^(shift - 3), rounded half
-    // away from zero; |counts| < 2^24 keeps counts * 125 in 31 bits.
+    // counts * 1000 / 2^shift = counts * k / 2^16 with k = 1000 * 2^(16 -
+    // shift) (4000 at 16384 LSB/g, 32000 at 2048), rounded half away from
+    // zero. With |counts| = h 2^16 + l: floor((|counts| k + 2^15) / 2^16) =
+    // h k + floor((l k + 2^15) / 2^16), two exact 16 x 16-bit products
+    // (l k + 2^15 < 2^16 32000 + 2^15 < 2^32; h k < 2^15 32000 < 2^31).
+    // result() converts six values per call: the 32-bit multiply and a
+    // variable shift of the former form cost about 210 cycles each.
     const uint32_t mag = counts >= 0 ? (uint32_t)counts : 0u - (uint32_t)counts;
-    const uint8_t s = (uint8_t)(shift - 3u);
-    const uint32_t q = (mag * 125u + ((uint32_t)1 << (s - 1u))) >> s;
+    const uint16_t k = (uint16_t)(4000u << (uint8_t)(14u - shift));
+    const uint32_t q = fxMulUU((uint16_t)(mag >> 16), k) + ((fxMulUU((uint16_t)mag, k) + 32768u) >> 16);
     return counts >= 0 ? (int32_t)q : -(int32_t)q;
 }
 
@@ -33,8 +38,10 @@ int32_t MPU6050Gravity::umToMm(int32_t um)
     // n / 1000 = (n * 0x10624DD3) >> 38, exact for every 32-bit n
     // (0x10624DD3 = ceil(2^38 / 1000); the error term stays below 2^-6).
     // n = |um| + 500 <= 2^31 + 500: rounded half away from zero.
+    // The product's upper word is below 2^28, so >> 6 is (<< 2) >> 8: two
+    // bit shifts and a byte move, not a six-step shift loop.
     const uint32_t mag = (um >= 0 ? (uint32_t)um : 0u - (uint32_t)um) + 500u;
-    const int32_t q = (int32_t)(mulHi32(mag, 0x10624DD3u) >> 6);
+    const int32_t q = (int32_t)((mulHi32(mag, 0x10624DD3u) << 2) >> 8);
     return um >= 0 ? q : -q;
 }
 
@@ -66,11 +73,13 @@ uint16_t gyroLsbX10(MpuGyroRange r)
 // avr-gcc's 64-bit product would be a library call of several hundred cycles).
 uint32_t mulHi32(uint32_t a, uint32_t b)
 {
+    // The four 16 x 16-bit products inline (fxMulUU): libgcc's calls cost
+    // about 200 cycles a conversion.
     const uint16_t al = (uint16_t)a, ah = (uint16_t)(a >> 16);
     const uint16_t bl = (uint16_t)b, bh = (uint16_t)(b >> 16);
-    const uint32_t mid = (uint32_t)ah * bl + (((uint32_t)al * bl) >> 16);
-    const uint32_t mid2 = (uint32_t)al * bh + (mid & 0xFFFFu);
-    return (uint32_t)ah * bh + (mid >> 16) + (mid2 >> 16);
+    const uint32_t mid = fxMulUU(ah, bl) + (fxMulUU(al, bl) >> 16);
+    const uint32_t mid2 = fxMulUU(al, bh) + (mid & 0xFFFFu);
+    return fxMulUU(ah, bh) + (mid >> 16) + (mid2 >> 16);
 }
 
 uint16_t estFlags(uint8_t f)

@@ -6,7 +6,8 @@
 // calibration); then the data-ready interrupt is switched off so that no
 // interrupt lands inside a bracket, and 1,000 samples of a wandering
 // attitude (rates up to about 200 deg/s, noise, an occasional push) are
-// processed in each mode.
+// processed in each mode; in exact mode each result() after its sample is
+// timed too (stage result: the conversion to units).
 #include <avr/interrupt.h>
 
 #include "MPU6050Gravity.h"
@@ -23,7 +24,7 @@ static volatile int32_t g_sink;
 static MPU6050Gravity imu;
 
 
-enum : uint8_t { S_EMPTY = 1, S_PIPELINE, S_PIPELINE_PAPER };
+enum : uint8_t { S_EMPTY = 1, S_PIPELINE, S_PIPELINE_PAPER, S_RESULT };
 
 static void run(uint8_t id)
 {
@@ -51,6 +52,13 @@ static void run(uint8_t id)
         imu.processSample(s);
         fw_mark(0);
         g_sink = imu.compensation().linear.x;
+        if (id == S_PIPELINE) {
+            // What a sketch that reads each result pays on top.
+            fw_mark(S_RESULT);
+            const MotionResult &res = imu.result();
+            fw_mark(0);
+            g_sink = res.posX_mm + res.roll_cdeg;
+        }
     }
 }
 
@@ -61,6 +69,7 @@ int main()
     fw_bench_stage(S_EMPTY, PSTR("empty"));
     fw_bench_stage(S_PIPELINE, PSTR("pipeline"));
     fw_bench_stage(S_PIPELINE_PAPER, PSTR("pipeline_paper"));
+    fw_bench_stage(S_RESULT, PSTR("result"));
     PipelineConfig cfg;
     cfg.calibrationSamples = 64;
     if (imu.begin(cfg) != MpuStatus::Ok) {
