@@ -128,7 +128,24 @@ int main(void)
     }
     // End: right after a sample (most of a period before the next pulse),
     // put the sensor to sleep (PWR_MGMT_1.SLEEP, RM 4.28: no more samples),
-    // then take what is still queued.
+    // then take what is still queued. The sample: one whose burst has just
+    // started (readPending(): a pulse came), taken with no row to print: a
+    // sample taken late (after a row's printing, 0.5 ms) put
+    // the blocking PWR_MGMT_1 write on the bus as the next pulse came, and
+    // that pulse's sample was not read (counted as dropped), once the
+    // simulator timed the bus.
+    // (FIFO mode: its reads start in update(), and the FIFO holds a sample
+    // that comes meanwhile.)
+#if !LOAD_FIFO
+    do {
+        if (!step(n)) imu.sleepIdle();
+    } while (n != 0);   // a row just printed: the next 19 results print none
+    while (imu.device().readPending()) {
+        if (!step(n)) imu.sleepIdle();
+    }
+    while (!imu.device().readPending()) {
+    }
+#endif
     const uint32_t last = imu.processedSamples();
     while (imu.processedSamples() == last) {
         if (!step(n)) imu.sleepIdle();
