@@ -72,7 +72,7 @@ int twi_timing_init(twi_timing_t *t, avr_t *avr)
 		if (io->kind && !strcmp(io->kind, "twi"))
 			t->twi = io;
 	if (!t->twi) {
-		fprintf(stderr, "mpusim: --bus-time: this core has no TWI module\n");
+		fprintf(stderr, "mpusim: bus time: this core has no TWI module (--no-bus-time runs without it)\n");
 		return -1;
 	}
 	/* The data addresses, from the module (the same on both MCUs). */
@@ -82,7 +82,7 @@ int twi_timing_init(twi_timing_t *t, avr_t *avr)
 	t->twsr = twi->twps.reg;   /* TWPS are TWSR bits */
 	const avr_io_addr_t a = AVR_DATA_TO_IO(t->twcr);
 	if (!avr->io[a].w.c) {
-		fprintf(stderr, "mpusim: --bus-time: TWCR (0x%02x) has no simavr handler\n", t->twcr);
+		fprintf(stderr, "mpusim: bus time: TWCR (0x%02x) has no simavr handler (--no-bus-time runs without it)\n", t->twcr);
 		return -1;
 	}
 	t->twcr_write = avr->io[a].w.c;

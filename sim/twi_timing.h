@@ -1,9 +1,10 @@
-/* TWI bus time for simavr 1.6 (mpusim --bus-time).
+/* TWI bus time for simavr 1.6 (mpusim's default; --no-bus-time: simavr's).
  *
  * simavr 1.6 raises TWINT 144 cycles (9 us) after an address or data byte
- * is started and at once after a START, whatever TWBR and TWPS say, so a
- * 14-byte burst read takes 3,929 cycles where a 400 kHz bus needs about
- * 6,200. This module times the bus as the ATmega328P's TWI does (datasheet
+ * is started and at once after a START or an SLA+W, whatever TWBR and TWPS
+ * say, so the driver's 14-byte burst takes 3,316 cycles from SLA+W to STOP
+ * where a 400 kHz bus needs 6,160 for its bytes alone (test/sim/
+ * test_bus_time.py prints both). This module times the bus as the ATmega328P's TWI does (datasheet
  * 22.5.2: one SCL period is 16 + 2 TWBR 4^TWPS CPU cycles, the same on the
  * ATmega32U4, 20.5.2):
  *   - an address or data byte: 9 periods (8 bits and the acknowledge);

@@ -729,8 +729,10 @@ void MPU6050Device::handleDataReady()
         // A poll's INT_STATUS read in flight: that poll (DATA_RDY_INT set)
         // or the next one reads this sample. The health check's reads: the
         // burst follows them (healthDone). Anything else: not read.
+        // One burst is deferred at most: a second pulse during the same
+        // health read (one that hangs until its time-out) is an overrun.
         const uint8_t kind = readKind_;
-        if (kind == kReadHealth) burstDeferred_ = true;
+        if (kind == kReadHealth && !burstDeferred_) burstDeferred_ = true;
         else if (kind != kReadPoll) overrunCount_ = static_cast<uint16_t>(overrunCount_ + 1u);
         return;
     }
@@ -764,9 +766,14 @@ MpuStatus MPU6050Device::startPolledRead()
 MpuStatus MPU6050Device::startHealthRead()
 {
     if (!ready_) return MpuStatus::NotReady;
+    // The state set with interrupts still off: a read that fails at once
+    // (its address NACKed) must not have its end overwritten by this.
+    const uint8_t sreg = SREG;
+    cli();
     const MpuStatus st =
         startAsyncRead(MPU6050_REG_WHO_AM_I, &healthBuf_[0], 1, &MPU6050Device::healthWhoDone, kReadHealth);
     if (st == MpuStatus::Ok) healthState_ = 1;
+    SREG = sreg;
     return st;
 }
 
@@ -789,10 +796,9 @@ void MPU6050Device::healthDone(TwiStatus result, void *context)
     d->healthStatus_ = result;
     d->healthState_ = 2;
     if (d->burstDeferred_) {
-        // The pulse that came meanwhile, as pollStatusDone() starts one.
+        // The pulse that came meanwhile.
         d->burstDeferred_ = false;
-        d->drdyCount_ = static_cast<uint16_t>(d->drdyCount_ - 1u);
-        d->handleDataReady();
+        d->startBurstNow();
     }
 }
 
@@ -846,11 +852,17 @@ void MPU6050Device::pollStatusDone(TwiStatus result, void *context)
     const uint8_t s = d->pollStatus_;
     if (s & MPU6050_INT_FIFO_OFLOW) d->fifoOverflowSeen_ = true;
     if (s & MPU6050_INT_DATA_RDY) {
-        // The burst a pulse would start (the read is over, so it starts),
-        // without counting a pulse: one copy of that code, not two.
-        d->drdyCount_ = static_cast<uint16_t>(d->drdyCount_ - 1u);
-        d->handleDataReady();
+        d->startBurstNow();
     }
+}
+
+// The burst a pulse would start (the read before it is over, so it starts),
+// without counting a pulse: handleDataReady() less its count, one copy of
+// that code for the poll and the deferred pulse.
+void MPU6050Device::startBurstNow()
+{
+    drdyCount_ = static_cast<uint16_t>(drdyCount_ - 1u);
+    handleDataReady();
 }
 
 void MPU6050Device::burstDone(TwiStatus result, void *context)

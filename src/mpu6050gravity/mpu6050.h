@@ -284,7 +284,8 @@ public:
     // reset or reconfigured behind the driver's back.
     uint8_t expectedPwrMgmt1() const { return pwrMgmt1_; }
     // true while an AutoRead burst, a startPolledRead() poll (its INT_STATUS
-    // read and the burst it starts) or a FIFO read is in flight.
+    // read and the burst it starts), startHealthRead()'s reads or a FIFO
+    // read is in flight.
     bool readPending() const { return readPending_; }
     // false when begin() was told the INT wire is not there (intPin 0).
     bool intWired() const { return intMask_ != 0; }
@@ -295,7 +296,9 @@ public:
     // it yet (one volatile byte, for the same kind of test).
     bool asyncErrorPending() const { return asyncError_ != TwiStatus::Ok; }
     // End an AutoRead burst in flight now (TWI abort): pollSample() then
-    // reports Timeout once. Nothing happens when none is running.
+    // reports Timeout once (healthReadResult(), for startHealthRead()'s
+    // reads; a pulse deferred behind them then starts its burst). Nothing
+    // happens when none is running.
     void abortRead();
 
     // WHO_AM_I as read by the last begin() (0 before; also set on BadWhoAmI).
@@ -443,7 +446,8 @@ public:
     uint16_t dataReadyCount() const;   // interrupts seen
     uint16_t overrunCount() const;     // interrupts that found a burst or FIFO read still pending / the bus busy:
                                        // sample not read (a pulse during a poll's INT_STATUS read is not counted:
-                                       // that poll or the next reads its sample)
+                                       // that poll or the next reads its sample; nor the first during the
+                                       // health check's reads: its burst follows them)
     uint16_t droppedCount() const;     // completed samples pushed out of the full queue before pollSample() took them
     uint16_t completedCount() const;   // burst reads completed Ok
     uint16_t errorCount() const;       // burst reads and polls (startPolledRead) that ended in error
@@ -556,6 +560,7 @@ private:
     static void pollStatusDone(TwiStatus result, void *context);
     static void healthWhoDone(TwiStatus result, void *context);
     static void healthDone(TwiStatus result, void *context);
+    void startBurstNow();
     enum : uint8_t { kReadData = 0, kReadPoll = 1, kReadHealth = 2 };
     static void fifoReadDone(TwiStatus result, void *context);
     MpuStatus startFifoTransfer(uint8_t reg, uint8_t *buffer, uint8_t length);

@@ -197,10 +197,12 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     // samples meanwhile in FIFO mode): the 14-byte burst is 156 SCL
     // periods, the health check's two reads 78, the handlers about 90 us,
     // within 90 % of a period (the part's clock may run 10 % fast, PS
-    // 6.6). 0.68 ms at 400 kHz: every rate; 2.43 ms at 100 kHz: up to
-    // 250 Hz. Past that each check's reads held the bus into the next
-    // pulse's burst, and the pulse after found it busy: a sample dropped
-    // every 25 (186 in 10 s at 500 Hz, the load test's bus100 run).
+    // 6.6): 0.68 ms at 400 kHz, off for periods under 0.75 ms (above 1.33
+    // kHz, DLPF off); 2.43 ms at 100 kHz, off for periods under 2.7 ms
+    // (500 Hz and above at the 1 kHz rate, 333 Hz keeps it). Where it ran
+    // anyway each check's reads held the bus into the next pulse's burst,
+    // and the pulse after found it busy: a sample dropped every 25 (the
+    // load test's bus100 run, 500 Hz, fails so).
     {
         const uint16_t need_us = config.sensor.busClock == TwiClock::Fast400kHz ? 585u + 90u : 2340u + 90u;
         healthOff_ = !fifo_ && period_us_ - period_us_ / 10u < need_us;
@@ -476,7 +478,7 @@ bool MPU6050Gravity::update()
             // of 1,000 a second, test_pin3). Not when this sample starts
             // the health check: its reads go first (a poll on the bus would
             // put them off, every time).
-            if (polled && (healthPending_ || healthCount_ + 1u < kHealthSamples)) pollIfDue(now);
+            if (polled && (healthPending_ || healthOff_ || healthCount_ + 1u < kHealthSamples)) pollIfDue(now);
             return takeSample(s, now, polled);
         }
         if (st != MpuStatus::NoData) {
@@ -698,13 +700,15 @@ __attribute__((noinline)) void MPU6050Gravity::startPolling()
 // reads made it return about 0.3 ms late every 25 samples at 400 kHz);
 // judged at the next sample taken. A bus still busy (FIFO mode's reads):
 // the next sample starts it. Off where it does not fit between two bursts
-// (beginWith(): a 100 kHz bus above 250 Hz).
+// (beginWith(): a 100 kHz bus at 500 Hz and above).
 void MPU6050Gravity::healthCheck(uint32_t now)
 {
-    if (healthOff_) return;
     if (!healthPending_) {
-        if (++healthCount_ < kHealthSamples) return;
-        if (device_.startHealthRead() == MpuStatus::Ok) {
+        // kHealthSamples reached (takeSample()); a start refused as Busy
+        // leaves the count there: the next sample tries again.
+        if (healthOff_) {
+            healthCount_ = 0;
+        } else if (device_.startHealthRead() == MpuStatus::Ok) {
             healthCount_ = 0;
             healthPending_ = true;
         }
@@ -714,6 +718,7 @@ void MPU6050Gravity::healthCheck(uint32_t now)
     const MpuStatus st = device_.healthReadResult(id, pm);
     if (st == MpuStatus::Busy) return;
     healthPending_ = false;
+    if (st == MpuStatus::NoData) return;   // no read to judge (the device restarted them)
     if (st == MpuStatus::Ok && !device_.acceptsId(id)) {
         ++faults_.badId;
         enterLost(now);
@@ -769,7 +774,9 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
         }
         state_ = PipelineState::Running;
     }
-    healthCheck(now);
+    // The call only when there is something to do: every sample it cost
+    // about 75 cycles (make profile).
+    if (healthPending_ || ++healthCount_ >= kHealthSamples) healthCheck(now);
     if (state_ == PipelineState::Lost) {
         pendingFlags_ |= flags | MG_STALE;
         advanceTime();

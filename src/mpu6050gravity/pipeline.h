@@ -90,8 +90,9 @@ static const uint16_t MG_FAULT = MG_SENSOR_ERROR | MG_STALE | MG_NO_INT;
 //    the interrupt-driven TWI (MPU6050Device::startHealthRead(): no wait
 //    for the bus) and judged with the next sample: WHO_AM_I (not accepted:
 //    lost) and PWR_MGMT_1 (not as written: reset, lost). Off in AutoRead
-//    mode where its reads do not fit between two bursts (a 100 kHz bus
-//    above 250 Hz: a reset is then found by the missing samples).
+//    mode where its reads do not fit between two bursts (a 100 kHz bus at
+//    a period under 2.7 ms, so 500 Hz and above at the 1 kHz rate; a reset
+//    is then found by the missing samples).
 //  - Lost: a re-initialisation (MPU6050Device::restore(), configuration
 //    and calibration kept) is tried at once and then every 10 ms; when it
 //    succeeds the attitude restarts from the accelerometer (MG_INITIALISING
@@ -432,7 +433,7 @@ private:
     uint8_t skipRun_;         // skipped samples in a row
     uint8_t healthCount_;     // samples since the last health check
     bool healthPending_;      // its reads were started (healthCheck())
-    bool healthOff_;          // no room for it between two bursts (a 100 kHz bus above 250 Hz)
+    bool healthOff_;          // no room for it between two bursts (beginWith())
     uint8_t noiseCount_;
     uint8_t accelShift_;      // log2(lsbPerG_): 14 - AFS_SEL
     uint16_t pendingFlags_;

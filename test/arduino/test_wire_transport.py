@@ -111,9 +111,11 @@ if got:
           "units %r: want 500/866 mg, 1000/1732 cdeg/s, 3000 cdegC" % gotu)
 poll = [d for d in kv_lines(out) if "got" in d]
 # Noise-free, every sample equals the one before: each is read twice (the
-# re-read rule above), about 0.9 ms of a 400 kHz bus, so the rate is checked
-# on the noisy run below; here that polling finds samples at all.
-check("wire_poll_finds", poll and 30 <= int(poll[0]["got"]) <= 51,
+# re-read rule above), 0.41 + 0.36 ms of a 400 kHz bus, so the rate is
+# checked on the noisy run below. Here: each found sample and its re-read
+# end within a period, so the next poll finds at worst the sample after
+# the next one, at least one sample per 2 ms: 25..51 in 50 ms.
+check("wire_poll_finds", poll and 25 <= int(poll[0]["got"]) <= 51,
       "poll %r: want samples found in 50 ms at 1 kHz" % poll)
 check("wire_poll_no_error", "poll_error" not in out, "errors while polling: %r" % out[-200:])
 

@@ -10,6 +10,7 @@ health check (WHO_AM_I, PWR_MGMT_1) on the interrupt-driven TWI
   PWR_MGMT_1 the driver wrote; some overlap the next data-ready pulse (the
   reads take about 0.2 ms), and those pulses' bursts follow the reads:
   no overrun, every pulse's sample read.
+- abortRead() while the reads run: Timeout, reported once.
 - The part gone (absent from 1.0 s): a read ends in NoAck, reported once
   (NoData after it).
 """
@@ -29,6 +30,7 @@ d = {}
 for x in kv_lines(out):
     d.update(x)
 for case, want in (("before_begin", "NotReady"), ("none_started", "NoData"), ("in_flight", "Busy"),
+                   ("aborted", "Timeout"), ("after_abort", "NoData"),
                    ("absent", "NoAck"), ("after_absent", "NoData")):
     check("health_" + case, d.get(case) == want, "got %r, want %r" % (d.get(case), want))
 n = {k: int(d.get(k, -1)) for k in ("results_ok", "wrong", "overlapped", "busy", "drdy", "completed",

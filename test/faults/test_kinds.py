@@ -188,11 +188,12 @@ for firmware, tag in BOTH:
         window_flagged(name, run, "no_int", F1)
         c = last(run)
         n = window_samples()
-        # n + 1: a poll started just before the pulse returned may read the
-        # sample made as it did (FIFO mode's FIFO_COUNT and frames take
-        # about 0.5 ms of a 400 kHz bus).
+        # FIFO mode: n + 1, a FIFO_COUNT poll started just before the pulse
+        # returned may read the sample made as it did (the count and the
+        # frames take about 0.5 ms of a 400 kHz bus).
+        most = n + 1 if "fifo" in tag else n
         check(name + ": detected once, the window's samples polled",
-              c["noint"] == 1 and 0.9 * n <= c["polled"] <= n + 1 and c["lost"] == 0 and c["dropped"] == 0,
+              c["noint"] == 1 and 0.9 * n <= c["polled"] <= most and c["lost"] == 0 and c["dropped"] == 0,
               "noint %d polled %d (window %d samples) lost %d dropped %d" % (c["noint"], c["polled"], n,
                                                                              c["lost"], c["dropped"]))
         rows = run.between(F0 + LATENCY["no_int"] + fl.ROW_PERIOD_S, F1)

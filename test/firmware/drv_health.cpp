@@ -12,6 +12,7 @@
 //     its burst on the bus: Busy, counted apart. Prints " results_ok=
 //     wrong= overlapped=" (pulses during the reads) " busy=" and the
 //     counters.
+//  2b. abortRead() while they run: " aborted=STATUS after_abort=STATUS".
 //  3. The part gone (the scenario's 'absent' window from 1.0 s): health
 //     reads until one fails: " absent=STATUS", then " after_absent=STATUS"
 //     (the failure is reported once: NoData next).
@@ -86,6 +87,16 @@ int main()
     fw_kv("overlapped", overlapped);
     fw_kv("busy", busy);
     drv_counters(imu);
+    fw_newline();
+
+    // 2b. abortRead() while they run: their end is the abort's Timeout,
+    // reported once by healthReadResult().
+    if (!takeSample()) drv_fail("no_sample", MpuStatus::NoData);
+    while (imu.readPending()) {}
+    drv_ok(imu.startHealthRead(), "start_for_abort");
+    imu.abortRead();
+    drv_kv("aborted", imu.healthReadResult(id, pm));
+    drv_kv("after_abort", imu.healthReadResult(id, pm));
     fw_newline();
 
     // 3. The part gone.

@@ -72,6 +72,13 @@ static bool step(uint8_t &n)
     return true;
 }
 
+// step(), or sleep until update() has work (sleepIdle() also sleeps
+// through a read's own TWI interrupts).
+static void stepOrSleep(uint8_t &n)
+{
+    if (!step(n)) imu.sleepIdle();
+}
+
 int main(void)
 {
     fw_uart_begin(1000000);
@@ -122,9 +129,7 @@ int main(void)
 #else
         (void)nextBlock;
 #endif
-        // Nothing to do: sleep until update() has work (sleepIdle() also
-        // sleeps through a read's own TWI interrupts).
-        if (!step(n)) imu.sleepIdle();
+        stepOrSleep(n);
     }
     // End: right after a sample (most of a period before the next pulse),
     // put the sensor to sleep (PWR_MGMT_1.SLEEP, RM 4.28: no more samples),
@@ -138,17 +143,18 @@ int main(void)
     // that comes meanwhile.)
 #if !LOAD_FIFO
     do {
-        if (!step(n)) imu.sleepIdle();
+        stepOrSleep(n);
     } while (n != 0);   // a row just printed: the next 19 results print none
     while (imu.device().readPending()) {
-        if (!step(n)) imu.sleepIdle();
+        stepOrSleep(n);
     }
-    while (!imu.device().readPending()) {
-    }
+    const uint32_t waitFrom = fw_millis();
+    while (!imu.device().readPending() && fw_millis() - waitFrom < 100) {
+    }   // bounded: a run whose pulses stopped ends, and fails on its counts
 #endif
     const uint32_t last = imu.processedSamples();
     while (imu.processedSamples() == last) {
-        if (!step(n)) imu.sleepIdle();
+        stepOrSleep(n);
     }
     const MpuStatus ss = imu.device().setSleep(true);
     fw_mark(5);
@@ -160,7 +166,7 @@ int main(void)
     // started after the window).
     const uint32_t stopAt = fw_millis() + 2;
     while ((int32_t)(fw_millis() - stopAt) < 0) {
-        if (!step(n)) imu.sleepIdle();
+        stepOrSleep(n);
     }
     fw_mark(6);
     if (ss != MpuStatus::Ok) {

@@ -43,23 +43,23 @@ MG_STALE = 0x0400
 # compensation, integrator: about 4,000 cycles of the 16,000 a 1 kHz
 # sample period has) plus the driver's interrupt-driven burst and the
 # pipeline's bookkeeping and fault rules. Measured today: see the printed
-# values (about 48 % at DLPF 1, 47 % at DLPF 4); the bound sits a few points
+# values (about 48 % at DLPF 1, 46 % at DLPF 4); the bound sits a few points
 # above, so that a regression fails. Tighten it as the work gets faster.
 AWAKE_BOUND_PCT = 52.0
 # FIFO mode: two transfers per read (FIFO_COUNT, then the frames), on the
 # TWI interrupt like the burst reads, and more update() calls. Measured
-# about 66 % (71 % with the 50 and 200 ms blocks; 73 to 78 % while the
-# reads waited for the bus): see the printed values.
+# about 64 % (67 to 69 % with the 50 and 200 ms blocks; 73 to 78 % while
+# the reads waited for the bus): see the printed values.
 FIFO_AWAKE_BOUND_PCT = 75.0
 
 
 # How long before marker 4 (begin() returned) the data-ready interrupt may
 # already count: in FIFO mode fifoBegin()'s five register accesses follow
-# INT_ENABLE, about 65 us each in the simulator (9 us a byte): 363 us
-# measured (mpusim --vcd: INT_ENABLE written at 645.962 ms, marker 4 at
-# 646.325 ms). 600 us covers that and stays below one 1 kHz period, so at
-# most one tick is ambiguous.
-AMBIGUOUS_CYCLES = 9600
+# INT_ENABLE, about 140 us each on the simulator's 400 kHz bus: 694 us
+# measured (mpusim --vcd: INT_ENABLE written at 646.930 ms, marker 4 at
+# 647.623 ms, build/load/fifo.elf). 800 us covers that and stays below one
+# 1 kHz period, so at most one tick is ambiguous.
+AMBIGUOUS_CYCLES = 12800
 
 
 def load_root(name):
@@ -177,7 +177,10 @@ def no_loss(r, bound, period_ms=PERIOD_MS):
           "awake %.2f %%" % pct)
 
 
-def counted_loss(r, blocks, block_ms, slack):
+def losses_counted(r, slack):
+    """What every lossy run must show: processed + dropped equals the
+    sensor's count (within slack), and the rows flag each loss. Returns
+    the rows flagged MG_DROPPED."""
     n = r.name
     r.basic()
     e = r.end
@@ -186,6 +189,18 @@ def counted_loss(r, blocks, block_ms, slack):
           -slack <= total - r.after <= slack + r.amb,
           "processed=%r dropped=%r sum=%d sensor=%d"
           % (e.get("processed"), e.get("dropped"), total, r.after))
+    # Where a drop was flagged the row's dropped counter moved, and nowhere else.
+    silent = [b["t_ms"] for a, b in zip(r.rows, r.rows[1:])
+              if b["dropped"] != a["dropped"] and not b["flags"] & MG_DROPPED]
+    check("%s: every increase of the dropped count is flagged" % n, not silent,
+          "unflagged at t_ms %r" % silent[:5])
+    return [x["t_ms"] for x in r.rows if x["flags"] & MG_DROPPED]
+
+
+def counted_loss(r, blocks, block_ms, slack):
+    n = r.name
+    flagged = losses_counted(r, slack)
+    e = r.end
     # Each block of block_ms at 1 kHz makes block_ms samples; the loop
     # could keep at most `keep` of them (the 4-sample queue; the FIFO's 84
     # frames, but an overflow resets it all).
@@ -195,31 +210,20 @@ def counted_loss(r, blocks, block_ms, slack):
     hi = int(blocks * block_ms * 1.3)
     check("%s: dropped matches %d blocks of %d ms" % (n, blocks, block_ms),
           lo <= e.get("dropped", -1) <= hi, "dropped=%r, expected %d..%d" % (e.get("dropped"), lo, hi))
-    flagged = [x["t_ms"] for x in r.rows if x["flags"] & MG_DROPPED]
     check("%s: MG_DROPPED on a row after each block" % n, len(flagged) >= blocks,
           "%d flagged rows for %d blocks" % (len(flagged), blocks))
-    # Where a drop was flagged the row's dropped counter moved, and nowhere else.
-    silent = [b["t_ms"] for a, b in zip(r.rows, r.rows[1:])
-              if b["dropped"] != a["dropped"] and not b["flags"] & MG_DROPPED]
-    check("%s: every increase of the dropped count is flagged" % n, not silent,
-          "unflagged at t_ms %r" % silent[:5])
     print("# %s: processed=%d dropped=%d sensor=%d awake %.1f %%"
           % (n, e.get("processed", 0), e.get("dropped", 0), r.after, r.awake_pct()))
 
 
 def bus_too_slow(r):
     n = r.name
-    r.basic()
+    flagged = losses_counted(r, 0)
     e = r.end
-    total = e.get("processed", 0) + e.get("dropped", 0)
-    check("%s: processed + dropped equals the sensor's samples" % n,
-          0 <= total - r.after <= r.amb, "processed=%r dropped=%r sum=%d sensor=%d"
-          % (e.get("processed"), e.get("dropped"), total, r.after))
     share = e.get("dropped", 0) / max(1, r.after)
     check("%s: about every other sample dropped" % n, 0.4 <= share <= 0.6, "dropped %.1f %%" % (100 * share))
-    flagged = sum(1 for x in r.rows if x["flags"] & MG_DROPPED)
-    check("%s: the rows say so (MG_DROPPED)" % n, r.rows and flagged >= 0.9 * len(r.rows),
-          "%d of %d rows flagged" % (flagged, len(r.rows)))
+    check("%s: the rows say so (MG_DROPPED)" % n, r.rows and len(flagged) >= 0.9 * len(r.rows),
+          "%d of %d rows flagged" % (len(flagged), len(r.rows)))
     print("# %s: processed=%d dropped=%d sensor=%d (%.1f %% dropped)"
           % (n, e.get("processed", 0), e.get("dropped", 0), r.after, 100 * share))
 

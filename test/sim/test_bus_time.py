@@ -23,7 +23,8 @@ Checked:
     firmware stops at a wrong one);
   - a 14-byte burst of the library's driver at 400 kHz (the load firmware)
     takes, from SLA+W to STOP in the VCD, the 17 bytes and the repeated
-    START the README works out on paper, plus the interrupt handling.
+    START the README works out on paper, plus the interrupt handling; with
+    --no-bus-time less (both printed).
 """
 import os
 from simtest import FW, BUILD, sim, tmp, read_csv, check, finish
@@ -156,5 +157,14 @@ check("bus time: the driver's 14-byte bursts at 400 kHz take the bus time worked
       "%d bursts, %s..%s cycles (bus alone %d)" % (len(durs), durs[:1], durs[-1:], bus_min))
 print("burst at 400 kHz by default: %s cycles from SLA+W to STOP (%.0f us); bus alone %d"
       % (durs[len(durs) // 2] if durs else "?", (durs[len(durs) // 2] / 16.0) if durs else 0, bus_min))
+
+# The same bursts with simavr's own timing, for the README's comparison:
+# 144 cycles a byte whatever TWBR says, so much shorter.
+vcd0 = tmp("bus_time_load_simavr.vcd")
+rc0, out0, err0 = sim(LOAD, "--seconds", "1.2", "--no-bus-time", "--vcd", vcd0)
+durs0 = sorted(e - b for b, e, n in vcd_transfers(vcd0) if n == 15) if rc0 == 0 else []
+check("with --no-bus-time: the same bursts take simavr's shorter time",
+      len(durs0) > 100 and durs and durs0[-1] < durs[0], "%d bursts, %s..%s cycles" % (len(durs0), durs0[:1], durs0[-1:]))
+print("burst with --no-bus-time: %s cycles from SLA+W to STOP" % (durs0[len(durs0) // 2] if durs0 else "?"))
 
 finish()

@@ -1,4 +1,4 @@
-/* Firmware for the --bus-time checks: a bare interrupt-driven TWI master
+/* Firmware for the bus-time checks: a bare interrupt-driven TWI master
  * that runs one transaction to the MPU-6050 (0x68) at each of five bit
  * rates and marks, in GPIOR0, the instant before each TWCR write that
  * starts a bus action and the entry of the interrupt it ends with. mpusim
