@@ -511,7 +511,9 @@ inline bool MPU6050Gravity::workPending() const
     if (!fifo_) return device_.queuedSamples() != 0 || device_.asyncErrorPending();
     if (fifoPos_ < fifoFill_) return true;
     if (fifoIo_ != FifoIoNone) return !device_.readPending();
-    return device_.dataReadyCount() != fifoTaken_;
+    // A pulse to read, unless the health check's reads hold the bus: the
+    // FIFO read waits for them (fifoStartRead()), so sleep until they end.
+    return device_.dataReadyCount() != fifoTaken_ && !device_.readPending();
 }
 
 void MPU6050Gravity::sleepIdle()
