@@ -2,7 +2,7 @@
  *
  * simavr 1.6 raises TWINT 144 cycles (9 us) after an address or data byte
  * is started and at once after a START or an SLA+W, whatever TWBR and TWPS
- * say, so the driver's 14-byte burst takes 3,316 cycles from SLA+W to STOP
+ * say, so the driver's 14-byte burst takes about 3,300 cycles from SLA+W to STOP
  * where a 400 kHz bus needs 6,160 for its bytes alone (test/sim/
  * test_bus_time.py prints both). This module times the bus as the ATmega328P's TWI does (datasheet
  * 22.5.2: one SCL period is 16 + 2 TWBR 4^TWPS CPU cycles, the same on the

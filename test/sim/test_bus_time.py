@@ -18,7 +18,7 @@ Checked:
     (TWBR 12, 72, 72, 10, 3 with TWPS 0, 0, 1, 2, 3: the prescaler's 4^TWPS
     is exercised): START and repeated START take P, each byte 9 P, and a
     START written right after a STOP waits until one period after the STOP
-    before its own period;
+    before its own period, and a STOP and START in one write take two;
   - every transaction ends with the statuses the datasheet names (the
     firmware stops at a wrong one);
   - a 14-byte burst of the library's driver at 400 kHz (the load firmware)
@@ -33,11 +33,10 @@ TWITIME = FW("twitime")
 SETTINGS = [(12, 0), (72, 0), (72, 1), (10, 2), (3, 3)]
 # Actions of twitime.c: 0 START, 1 SLA+W, 2 register, 3 repeated START,
 # 4 SLA+R, 5 data byte (NACK), 6 STOP (no interrupt), 7 START after the
-# STOP, 8 SLA+W.
-ACTIONS = [0, 1, 2, 3, 4, 5, 7, 8]
+# STOP, 8 SLA+W, 9 STOP and START in one write.
+ACTIONS = [0, 1, 2, 3, 4, 5, 7, 8, 9]
 NAMES = {0: "START", 1: "SLA+W", 2: "register byte", 3: "repeated START", 4: "SLA+R",
-         5: "data byte", 7: "START after STOP", 8: "SLA+W after STOP"}
-SIMAVR_DELAY = {0: 0, 1: 0, 2: 144, 3: 0, 4: 144, 5: 144, 7: 0, 8: 0}
+         5: "data byte", 7: "START after STOP", 8: "SLA+W after STOP", 9: "STOP and START in one write"}
 TOL = 3   # cycles: the instruction an interrupt waits for
 
 
@@ -106,6 +105,8 @@ for k, (twbr, twps) in enumerate(SETTINGS):
             # Bus free one period after the STOP written at mark 16.
             gap = m.get(17, 0) - m.get(16, 0)
             want = max(0, p - gap) + p
+        elif a == 9:
+            want = 2 * p   # the STOP's period, then the START's
         else:
             want = 9 * p
         got = None if d is None or C is None else d - C

@@ -5,10 +5,11 @@
  * --markers gives both cycles, so a test can take the bus time of each
  * action from their distance:
  *   START, SLA+W, register 0x75, repeated START, SLA+R, one byte (NACK),
- *   STOP, then a START at once (it must wait for the bus to be free), SLA+W
+ *   STOP, then a START at once (it must wait for the bus to be free), SLA+W,
+ *   a STOP and a START in one write (datasheet 22.9.2: STOP then START),
  *   and a STOP.
  * Markers: 100 + k at the start of setting k; 10 + i before action i; 20 +
- * i when its interrupt is entered (i = 0..8); 200 at the end (cli; sleep).
+ * i when its interrupt is entered (i = 0..9); 200 at the end (cli; sleep).
  * A status other than the expected one ends the run with marker 250 + i. */
 #include <avr/interrupt.h>
 #include <avr/io.h>
@@ -28,7 +29,7 @@ static volatile uint8_t action, done;
 /* The status each action must end with (simavr 1.6 reports 0x28 for an
  * ACKed SLA+W, where the datasheet has 0x18: both are taken). Action 6,
  * the STOP, has no interrupt. */
-static const uint8_t expect[] = { 0x08, 0x18, 0x28, 0x10, 0x40, 0x58, 0x00, 0x08, 0x18 };
+static const uint8_t expect[] = { 0x08, 0x18, 0x28, 0x10, 0x40, 0x58, 0x00, 0x08, 0x18, 0x08 };
 
 static void go(uint8_t i, uint8_t cmd)
 {
@@ -62,6 +63,7 @@ ISR(TWI_vect)
 		go(7, CMD_START);                          /* START right after it */
 		break;
 	case 7: TWDR = 0xD0; go(8, CMD_GO); break;     /* SLA+W */
+	case 8: go(9, CMD_STOP | (1 << TWSTA) | (1 << TWIE)); break;   /* STOP and START in one write */
 	default:
 		TWCR = CMD_STOP;
 		done = 1;
