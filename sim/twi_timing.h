@@ -2,11 +2,11 @@
  *
  * simavr 1.6 raises TWINT 144 cycles (9 us) after an address or data byte
  * is started and at once after a START or an SLA+W, whatever TWBR and TWPS
- * say, so the driver's 14-byte burst takes about 3,300 cycles from SLA+W to STOP
- * where a 400 kHz bus needs 6,160 for its bytes alone (test/sim/
- * test_bus_time.py prints both). This module times the bus as the ATmega328P's TWI does (datasheet
- * 22.5.2: one SCL period is 16 + 2 TWBR 4^TWPS CPU cycles, the same on the
- * ATmega32U4, 20.5.2):
+ * say, so the driver's 14-byte burst takes about 3,300 cycles from SLA+W
+ * to STOP where a 400 kHz bus needs 6,160 for its bytes alone
+ * (test/sim/test_bus_time.py prints both). This module times the bus as
+ * the ATmega328P's TWI does (datasheet 22.5.2: one SCL period is 16 + 2
+ * TWBR 4^TWPS CPU cycles, the same on the ATmega32U4, 20.5.2):
  *   - an address or data byte: 9 periods (8 bits and the acknowledge);
  *   - a START or repeated START: 1 period, after the bus is free;
  *   - a STOP: the bus is free 1 period after it is requested.
