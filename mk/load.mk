@@ -5,14 +5,13 @@
 #   make load     the variants and the bench the load tests need
 #
 # Variant NAME -> build/load/NAME.elf, compiled with LOAD_FLAGS_NAME.
-LOAD_VARIANTS := dlpf4 auto_block50 fifo fifo_block50 fifo_block200 bus100 bus100_1k
+LOAD_VARIANTS := dlpf4 auto_block50 fifo fifo_block50 fifo_block200 bus100
 LOAD_FLAGS_dlpf4         := -DLOAD_DLPF=4
 LOAD_FLAGS_auto_block50  := -DLOAD_BLOCK_MS=50 -DLOAD_BLOCK_EVERY_MS=500 -DLOAD_RUN_MS=5000
 LOAD_FLAGS_fifo          := -DLOAD_FIFO=1 -DLOAD_DLPF=2 -DLOAD_RUN_MS=5000
 LOAD_FLAGS_fifo_block50  := -DLOAD_FIFO=1 -DLOAD_BLOCK_MS=50 -DLOAD_BLOCK_EVERY_MS=500 -DLOAD_RUN_MS=10000
 LOAD_FLAGS_fifo_block200 := -DLOAD_FIFO=1 -DLOAD_BLOCK_MS=200 -DLOAD_BLOCK_EVERY_MS=1000 -DLOAD_RUN_MS=10000
 LOAD_FLAGS_bus100        := -DLOAD_DIVIDER=1 -DLOAD_BUS_100K=1 -DLOAD_RUN_MS=10000
-LOAD_FLAGS_bus100_1k     := -DLOAD_BUS_100K=1 -DLOAD_RUN_MS=5000
 LOAD_ELFS := $(patsubst %,$(BUILD)/load/%.elf,$(LOAD_VARIANTS))
 
 .PHONY: load

@@ -47,12 +47,13 @@ const char kNameCalibrationMismatch[] PROGMEM = "CalibrationMismatch";
 const char kNameInterruptsOff[] PROGMEM = "InterruptsOff";
 const char kNameNoHandler[] PROGMEM = "NoHandler";
 const char kNameMoved[] PROGMEM = "Moved";
+const char kNameBusTooSlow[] PROGMEM = "BusTooSlow";
 const char kNameUnknown[] PROGMEM = "Unknown";
 const char *const kNames[] PROGMEM = {
     kNameOk, kNameNoData, kNameNoAck, kNameBadWhoAmI, kNameResetFailed, kNameDataNack,
     kNameBusError, kNameTimeout, kNameBusy, kNameNotReady, kNameBadArgument,
-    kNameCalibrationMismatch, kNameInterruptsOff, kNameNoHandler, kNameMoved};
-static_assert(sizeof kNames / sizeof kNames[0] == static_cast<uint8_t>(MpuStatus::Moved) + 1u,
+    kNameCalibrationMismatch, kNameInterruptsOff, kNameNoHandler, kNameMoved, kNameBusTooSlow};
+static_assert(sizeof kNames / sizeof kNames[0] == static_cast<uint8_t>(MpuStatus::BusTooSlow) + 1u,
               "one name per MpuStatus, in order");
 
 inline uint8_t rangeIndex(uint8_t bits) { return static_cast<uint8_t>((bits >> 3) & 3u); }

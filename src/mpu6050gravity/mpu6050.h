@@ -106,9 +106,12 @@ enum class MpuStatus : uint8_t {
     InterruptsOff,        // a blocking call with global interrupts disabled
     NoHandler,            // the INT pin's interrupt vector has no handler (MPU6050_DATA_READY_ISR,
                           // MPU6050_DATA_READY_ISR_PIN3, or attachInterrupt() defines one)
-    Moved                 // calibrate(): the sensor turned while the samples were taken (a gyro
+    Moved,                // calibrate(): the sensor turned while the samples were taken (a gyro
                           // reading more than MPU6050_CALIBRATION_STILL_DPS off the first);
                           // the calibration it had is kept
+    BusTooSlow            // MPU6050Gravity::begin(): the sample rate asks more of the bus than it
+                          // carries (a 14-byte read per sample: 0.45 ms at 400 kHz, 1.6 ms at
+                          // 100 kHz); a larger SMPLRT_DIV or the 400 kHz bus. Nothing was written
 };
 
 // Name of a status ("Ok", "NoAck", ...), a string in flash (PROGMEM) for

@@ -160,6 +160,21 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
         (config.fifoFramesPerRead == 0 || config.fifoFramesPerRead > MPU6050_PIPELINE_FIFO_FRAMES)) {
         return MpuStatus::BadArgument;
     }
+    // A sample rate the bus cannot carry, refused before anything is
+    // written: each sample's 14-byte burst (156 SCL periods with its 19
+    // handlers: 445 us at 400 kHz, 1.6 ms at 100 kHz, test_bus_time) within
+    // 90 % of a period (the part's clock may run 10 % fast, PS 6.6); FIFO
+    // mode's 12-byte frames need about as much. Past it every other sample
+    // or more was lost (counted: 2,502 of 5,004 at 1 kHz on a 100 kHz bus).
+    // Period: 1 kHz, or 8 kHz with the DLPF off (CONFIG 0 or 7), over 1 +
+    // SMPLRT_DIV (RM 4.2).
+    {
+        const uint8_t dlpf = config.sensor.dlpf;
+        const uint16_t base_us = dlpf == 0 || dlpf == 7 ? 125u : 1000u;
+        const uint32_t period = (uint32_t)base_us * (1u + config.sensor.sampleRateDivider);
+        const uint16_t read_us = config.sensor.busClock == TwiClock::Fast400kHz ? 445u : 1600u;
+        if (period - period / 10u < read_us) return MpuStatus::BusTooSlow;
+    }
     MpuStatus st = device_.begin(config.sensor);
     if (st != MpuStatus::Ok) return st;
     // The self-test before the calibration: both want the part still, and

@@ -254,7 +254,12 @@ public:
     // step that failed (NoAck: nothing at the address; BadWhoAmI: see
     // device().whoAmI(); Moved: the board turned during the calibration,
     // call again with it still; Timeout; ...); nothing runs after a failure.
-    // BadArgument when an estimator setting is out of range.
+    // BadArgument when an estimator setting is out of range. BusTooSlow, with
+    // nothing written, when the sample rate asks more of the bus than it
+    // carries: each sample's 14-byte read (0.45 ms at 400 kHz, 1.6 ms at
+    // 100 kHz) within 90 % of a period, so at 100 kHz 500 Hz at most (a
+    // divider of 1 or more with the DLPF on), at 400 kHz 2 kHz at most
+    // (the DLPF off: a divider of 3 or more).
     //
     // begin() takes the defaults and links only what they use: not the
     // FIFO mode's code (about 1.7 KB of flash) nor the paper model's

@@ -315,6 +315,7 @@ public:
         case MpuStatus::InterruptsOff: return PSTR("InterruptsOff");
         case MpuStatus::NoHandler: return PSTR("NoHandler");
         case MpuStatus::Moved: return PSTR("Moved");
+        case MpuStatus::BusTooSlow: return PSTR("BusTooSlow");
         }
         return PSTR("Unknown");
     }

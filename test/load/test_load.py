@@ -14,9 +14,7 @@ What is checked, against the simulator (independent of the firmware):
     with the loop blocked for 50 ms every 500 ms;
   - rows: t_ms equals samples x 1 ms (one period per sample, in order),
     one row per 20 results, no MG_DROPPED;
-  - losses are counted, never silent: 1 kHz on a 100 kHz bus (a burst is
-    longer than the period: about half dropped, every row flagged);
-    interrupt-driven reads with 50 ms
+  - losses are counted, never silent: interrupt-driven reads with 50 ms
     blocks (the 4-sample queue overflows) and FIFO mode with 200 ms blocks
     (2,400 bytes > 1024: overflow): processed + dropped equals the sensor's
     count (within 2 samples for the FIFO: a pulse during the reset), the
@@ -216,18 +214,6 @@ def counted_loss(r, blocks, block_ms, slack):
           % (n, e.get("processed", 0), e.get("dropped", 0), r.after, r.awake_pct()))
 
 
-def bus_too_slow(r):
-    n = r.name
-    flagged = losses_counted(r, 0)
-    e = r.end
-    share = e.get("dropped", 0) / max(1, r.after)
-    check("%s: about every other sample dropped" % n, 0.4 <= share <= 0.6, "dropped %.1f %%" % (100 * share))
-    check("%s: the rows say so (MG_DROPPED)" % n, r.rows and len(flagged) >= 0.9 * len(r.rows),
-          "%d of %d rows flagged" % (len(flagged), len(r.rows)))
-    print("# %s: processed=%d dropped=%d sensor=%d (%.1f %% dropped)"
-          % (n, e.get("processed", 0), e.get("dropped", 0), r.after, 100 * share))
-
-
 def main():
     # 60 simulated seconds at 1 kHz, DLPF 1 (188 Hz) and DLPF 4 (20 Hz).
     for name in ("load", "dlpf4"):
@@ -239,9 +225,6 @@ def main():
     # so the health check's reads have no room between two bursts (they
     # cost a sample every 25 when they ran there).
     no_loss(LoadRun("bus100", 12), AWAKE_BOUND_PCT, period_ms=2)
-    # 1 kHz on a 100 kHz bus: a burst (about 1.6 ms) is longer than the
-    # period, so every other pulse finds the bus busy. Lost, but counted.
-    bus_too_slow(LoadRun("bus100_1k", 7))
     # Losses counted: 200 ms blocks in FIFO mode (overflow), 50 ms blocks
     # with the interrupt-driven reads (queue of 4). Blocks start 1 s apart
     # (0.5 s) after begin(); the run is 10 s (5 s).
