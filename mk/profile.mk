@@ -4,7 +4,9 @@
 #
 #   make profile   build/profile.txt
 #
-# The run: still and flat with the datasheet's noise (seed 5), 6 simulated
+# The run: still and flat with the datasheet's noise (seed 5), the part's
+# clock 0.1 % fast (as test/load/test_load.py: a mean over every phase
+# against the AVR's 1 ms timer, not the one begin() happened to leave), 6 simulated
 # seconds, profiled from begin()'s return on (marker 4; the firmware's
 # marker 5, the sensor put to sleep, comes after 60 s: not in this run).
 # The count for "per" is the samples taken in that window (marker 1).
@@ -13,7 +15,7 @@ PROFILE_DIR := $(BUILD)/profile
 .PHONY: profile
 profile: $(BUILD)/firmware/load.elf $(MPUSIM)
 	@mkdir -p $(PROFILE_DIR)
-	@printf '#! noise datasheet\n#! seed 5\nt,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n' > $(PROFILE_DIR)/still.csv
+	@printf '#! noise datasheet\n#! seed 5\n#! clock_ppm 1000\nt,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n' > $(PROFILE_DIR)/still.csv
 	$(MPUSIM) --scenario $(PROFILE_DIR)/still.csv --seconds 6 --load --profile $(PROFILE_DIR)/load.csv \
 	  --profile-window 4:5 --markers $(PROFILE_DIR)/markers.csv $< > /dev/null
 	@n=$$(awk -F, 'NR > 1 { if ($$2 == 4) on = 1; else if ($$2 == 5) on = 0; else if (on && $$2 == 1) n++ } \

@@ -41,7 +41,7 @@ MG_STALE = 0x0400
 # compensation, integrator: about 4,000 cycles of the 16,000 a 1 kHz
 # sample period has) plus the driver's interrupt-driven burst and the
 # pipeline's bookkeeping and fault rules. Measured today: see the printed
-# values (about 48 % at DLPF 1, 46 % at DLPF 4); the bound sits a few points
+# values (about 48 % at DLPF 1, 47 % at DLPF 4); the bound sits a few points
 # above, so that a regression fails. Tighten it as the work gets faster.
 AWAKE_BOUND_PCT = 52.0
 # FIFO mode: two transfers per read (FIFO_COUNT, then the frames), on the
@@ -68,10 +68,15 @@ def load_root(name):
 
 def scenario():
     # Flat and still with the datasheet's noise (its bandwidth follows the
-    # DLPF setting), so every sample differs as on a real part.
+    # DLPF setting), so every sample differs as on a real part. The part's
+    # clock 0.1 % fast (PS 6.6: the gyro PLL is within 1 %), as no two real
+    # clocks agree: its samples then slide against the AVR's 1 ms timer
+    # once a second, and the awake share is the mean over every phase. With
+    # both clocks exact the phase that begin() left held for the whole run,
+    # and moving the code by 12 bytes moved the share from 47.9 to 49.8 %.
     path = testlib.tmp("load-still-noise.csv")
     with open(path, "w") as f:
-        f.write("#! noise datasheet\n#! seed 5\nt,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n")
+        f.write("#! noise datasheet\n#! seed 5\n#! clock_ppm 1000\nt,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n")
     return path
 
 

@@ -51,7 +51,9 @@ check("the 32U4 rows equal the 328P rows, bit for bit", len(a) == len(b) and not
 def load_run(elf, *opts):
     sc = tmp("load32u4-still-noise.csv")
     with open(sc, "w") as f:
-        f.write("#! noise datasheet\n#! seed 5\nt,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n")
+        # The part's clock 0.1 % fast, as in test/load/test_load.py: the
+        # share is the mean over every phase against the AVR's timer.
+        f.write("#! noise datasheet\n#! seed 5\n#! clock_ppm 1000\nt,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n")
     rc, out, err = mpusim(elf, *opts, "--scenario", sc, "--seconds", "70", "--load")
     end = [l for l in out.splitlines() if l.startswith("# end")]
     kv = dict(t.split("=") for t in err.split("load: ")[-1].split()) if "load: " in err else {}
