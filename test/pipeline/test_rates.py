@@ -20,12 +20,14 @@ import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
 from testlib import check, finish, mpusim, tmp, kv_lines  # noqa: E402
+import vcd  # noqa: E402
 
 sc = tmp("rates.csv")
 with open(sc, "w") as f:
     f.write("#! noise datasheet\n#! seed 4\nt,roll,pitch,yaw,ax,ay,az\n0,0,0,0,0,0,0\n")
-marks, vcd = tmp("rates_markers.csv"), tmp("rates.vcd")
-rc, out, err = mpusim("pipeline_rates.elf", "--scenario", sc, "--seconds", "8", "--markers", marks, "--vcd", vcd)
+marks, vcd_path = tmp("rates_markers.csv"), tmp("rates.vcd")
+rc, out, err = mpusim("pipeline_rates.elf", "--scenario", sc, "--seconds", "8", "--markers", marks,
+                      "--vcd", vcd_path)
 check("rates_ran", rc == 0 and "done=1" in out, "rc=%d out=%r err=%r" % (rc, out[-300:], err[-300:]))
 lines = {}
 for line in out.splitlines():
@@ -52,20 +54,7 @@ with open(marks) as f:
         if int(v) == 1:
             mark1 = int(c)
             break
-first_start = None
-t = 0
-with open(vcd) as f:
-    ids = {}
-    for line in f:
-        line = line.strip()
-        if line.startswith("$var"):
-            p = line.split()
-            ids[p[3]] = p[4]
-        elif line.startswith("#"):
-            t = int(line[1:])
-        elif line[:1] == "1" and ids.get(line[1:]) == "twi_start":
-            first_start = t * 16 // 1000
-            break
+first_start = next((c for c, name, v in vcd.events(vcd_path) if name == "twi_start" and v == 1), None)
 check("refused configurations put nothing on the bus",
       mark1 is not None and first_start is not None and first_start > mark1,
       "first TWI START at cycle %s, mark 1 at %s" % (first_start, mark1))

@@ -27,7 +27,10 @@ Checked:
     --no-bus-time less (both printed).
 """
 import os
+import sys
 from simtest import FW, BUILD, sim, tmp, read_csv, check, finish
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
+import vcd  # noqa: E402
 
 TWITIME = FW("twitime")
 SETTINGS = [(12, 0), (72, 0), (72, 1), (10, 2), (3, 3)]
@@ -116,36 +119,24 @@ for k, (twbr, twps) in enumerate(SETTINGS):
 
 # ---- the driver's burst read at 400 kHz, from the VCD ---------------------------
 def vcd_transfers(path):
-    """(first SLA, STOP) cycle pairs of every transfer in mpusim's VCD (1 ns
-    timescale, 62.5 ns a cycle), with the number of data bytes between."""
-    ids, t, out, cur = {}, 0, [], None
-    with open(path) as f:
-        for line in f:
-            line = line.strip()
-            if line.startswith("$var"):
-                p = line.split()
-                ids[p[3]] = p[4]
-            elif line.startswith("#"):
-                t = int(line[1:])
-            elif line.startswith("b"):
-                v, i = line[1:].split()
-                if ids.get(i) == "twi_data" and cur is not None:
-                    cur[2] += 1
-            elif len(line) > 1 and line[0] in "01":
-                name = ids.get(line[1:])
-                if name == "twi_start" and line[0] == "1" and cur is None:
-                    cur = [t, None, 0]
-                elif name == "twi_stop" and line[0] == "1" and cur is not None:
-                    cur[1] = t
-                    out.append((cur[0] * 16 // 1000, cur[1] * 16 // 1000, cur[2]))
-                    cur = None
+    """(first SLA, STOP) cycle pairs of every transfer in mpusim's VCD, with
+    the number of data bytes between."""
+    out, cur = [], None
+    for c, name, v in vcd.events(path):
+        if name == "twi_data" and cur is not None:
+            cur[2] += 1
+        elif name == "twi_start" and v == 1 and cur is None:
+            cur = [c, None, 0]
+        elif name == "twi_stop" and v == 1 and cur is not None:
+            out.append((cur[0], c, cur[2]))
+            cur = None
     return out
 
 
 LOAD = os.path.join(BUILD, "firmware", "load.elf")
-vcd = tmp("bus_time_load.vcd")
-rc, out, err = sim(LOAD, "--seconds", "1.2", "--vcd", vcd)
-bursts = [(b, e) for b, e, n in vcd_transfers(vcd) if n == 15] if rc == 0 else []
+vcd_path = tmp("bus_time_load.vcd")
+rc, out, err = sim(LOAD, "--seconds", "1.2", "--vcd", vcd_path)
+bursts = [(b, e) for b, e, n in vcd_transfers(vcd_path) if n == 15] if rc == 0 else []
 # From SLA+W: SLA+W, register, repeated START, SLA+R, 14 bytes, then the
 # STOP written in the last byte's interrupt: 17 bytes of 9 periods and one
 # period, 6,160 cycles at 40 a period, plus the handlers between them (SCL
