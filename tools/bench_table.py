@@ -64,6 +64,7 @@ def main():
                        ("flash_modules_bytes", "the modules without the pipeline class (ModulesWithoutPipeline)"),
                        ("ram_modules_bytes", "static RAM of the modules without the pipeline class"),
                        ("flash_config_bytes", "begin(config), default configuration (ConfigPipeline)"),
+                       ("flash_fifo_bytes", "begin(config) with useFifo (FifoPipeline)"),
                        ("flash_paper_bytes", "begin(config) with GcMode::Paper (PaperPipeline)"),
                        ("flash_selftest_bytes", "begin(config, selfTest): the factory self-test (SelfTestPipeline)"),
                        ("compensation_flash_bytes", "flash of the compensation module"),

@@ -75,7 +75,7 @@ struct EstimatorSettings {
     uint16_t stillAccel_mg;        // ... and linear acceleration below this [20]
     uint16_t stillTime_ms;         // ... for this long [80]
     uint16_t biasTimeConstant_s;   // bias tracking time constant while still; 0 = off [8]
-    EstimatorSettings()
+    __attribute__((always_inline)) EstimatorSettings()
         : samplePeriod_us(1000), accelLsbPerG(16384), gyroLsbPerDps_x10(1310),
           timeConstant_ms(500), rejectThreshold_mg(50), rejectHold_ms(200), rejectTimeout_ms(5000),
           stillGyro_cdps(100), stillAccel_mg(20), stillTime_ms(80), biasTimeConstant_s(8) {}

@@ -220,7 +220,7 @@ struct Mpu6050Config {
     // startPolledRead()). Anything else: BadArgument. [MPU6050_INT_PIN: 2,
     // or 7 on the ATmega32U4]
     uint8_t intPin;
-    constexpr Mpu6050Config()
+    __attribute__((always_inline)) constexpr Mpu6050Config()
         : address(MPU6050_ADDRESS_AD0_LOW), acceptIds(0), accelRange(MpuAccelRange::G2),
           gyroRange(MpuGyroRange::Dps250), dlpf(3), sampleRateDivider(9),
           clock(MpuClock::PllGyroX), busClock(TwiClock::Fast400kHz), internalPullups(false), intPin(MPU6050_INT_PIN) {}

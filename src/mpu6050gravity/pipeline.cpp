@@ -99,6 +99,7 @@ const uint32_t kRetry_us = 10000;     // re-initialisation tries while lost
 const uint32_t kWarmup_us = 30000;    // gyro start-up after waking (PS 6.1)
 const uint8_t kLostRetryCalls = 64;   // no clock: re-init try every 64 update() calls
 const uint8_t kBurstSkipCalls = 24;   // update() calls per burst that skip the clock (fast path)
+const uint8_t kBridgeMax = 100;       // lost periods the integrator bridges (bridgeGap())
 
 bool fullScale(int16_t v) { return v == INT16_MAX || v == INT16_MIN; }
 
@@ -154,6 +155,7 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     yawOffset_ = 0;
     droppedBase_ = 0;
     fifoDropped_ = 0;
+    bridge_ = 0;
     fifoFill_ = fifoPos_ = 0;
     fifoIo_ = FifoIoNone;
     if (config.useFifo &&
@@ -307,6 +309,7 @@ void MPU6050Gravity::fifoOverflow(uint32_t now)
     if (lost == 0) lost = 1;   // an overflow always loses bytes
     fifoTaken_ = d;
     fifoDropped_ += lost;
+    addBridge(lost > 0xFFFFu ? 0xFFFFu : (uint16_t)lost);
     pendingFlags_ |= MG_DROPPED;
     // The part answered: not a gap for the fault rules (no probe, no held
     // rows for the samples counted as dropped).
@@ -599,6 +602,7 @@ void MPU6050Gravity::enterLost(uint32_t now)
     device_.disableDataReadyInterrupt();
     droppedBase_ = (uint16_t)(droppedBase_ + device_.overrunCount() + device_.droppedCount());
     lastDropped_ = 0;
+    bridge_ = 0;   // held results keep the time from now on (heldResult())
     lostCalls_ = 0;
     healthPending_ = false;   // the restore starts the count again
     // Try again at once (the next update()): a reset part answers.
@@ -774,6 +778,7 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
     const uint16_t dropped = (uint16_t)(device_.overrunCount() + device_.droppedCount());
     if (dropped != lastDropped_) {
         flags |= MG_DROPPED;
+        addBridge((uint16_t)(dropped - lastDropped_));
         lastDropped_ = dropped;
     }
     // Against the previous sample, before it is replaced (one field-wise
@@ -832,6 +837,23 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
     pendingFlags_ |= flags;
     process(s);
     return true;
+}
+
+void MPU6050Gravity::addBridge(uint16_t lost)
+{
+    const uint16_t n = (uint16_t)(bridge_ + lost);
+    bridge_ = n < lost ? 0xFFFFu : n;   // saturates: 65535 periods is a minute at 1 kHz
+}
+
+uint8_t MPU6050Gravity::bridgeGap(bangle_t yaw, bool still)
+{
+    uint8_t f = 0;
+    for (uint16_t n = bridge_; n > 0; --n) {
+        if (n <= kBridgeMax) f |= integrator_.update(&comp_.linear.x, yaw, still);
+        advanceTime();
+    }
+    bridge_ = 0;
+    return f;
 }
 
 void MPU6050Gravity::paperSetup(MPU6050Gravity &self)
@@ -903,10 +925,14 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     haveFeed_ = (flags & MG_INITIALISING) == 0;
 
     // 4. Velocity and displacement in world axes, from the levelled linear
-    // acceleration of either mode.
-    if (integrator_.update(&comp_.linear.x, yaw, estimator_.still()) & INT_SATURATED) {
-        flags |= MG_SATURATED;
-    }
+    // acceleration of either mode; first through the periods of samples
+    // lost before this one, if any (bridgeGap()).
+    const bool still = estimator_.still();
+    // (MG_DROPPED is set whenever bridge_ is: a bit of a byte at hand
+    // tests first, not a member beyond the reach of a displacement.)
+    uint8_t intFlags = (pendingFlags_ & MG_DROPPED) && bridge_ ? bridgeGap(yaw, still) : 0;
+    intFlags |= integrator_.update(&comp_.linear.x, yaw, still);
+    if (intFlags & INT_SATURATED) flags |= MG_SATURATED;
 
     advanceTime();
     pendingFlags_ |= flags;

@@ -143,6 +143,11 @@ static const uint16_t MG_FAULT = MG_SENSOR_ERROR | MG_STALE | MG_NO_INT;
 // the last frame taken (within one sample of the truth: a pulse during the
 // reset's own transaction), and MG_DROPPED flags the next result. At 1 kHz
 // the FIFO holds 84 ms: a loop blocked for longer loses that much, counted.
+// Lost samples (FIFO overflows, or overruns of the 4-sample queue) do not
+// lose time: the next sample processed moves t_ms on by the lost periods,
+// and the integrator holds its acceleration over up to 100 of them
+// (velocity and displacement go on); the attitude is not bridged (yaw
+// misses a turn made during the gap).
 // Without pulses (MG_NO_INT, polled mode) FIFO_COUNT is polled every T/4
 // and a loss is counted from the time since the last sample taken.
 
@@ -176,7 +181,7 @@ enum class PipelineState : uint8_t {
 // One output sample, in the units of the names.
 struct MotionResult {
     uint32_t sample;        // samples processed since begin()
-    uint32_t t_ms;          // sample times the sample period, ms
+    uint32_t t_ms;          // the sensor's samples (processed, lost, held) times the sample period, ms
     // Z-Y-X Euler angles, centi-degrees: roll +-18000, pitch +-9000, yaw +-18000.
     int16_t roll_cdeg, pitch_cdeg, yaw_cdeg;
     // The angles fed to the compensation: alpha = roll, beta = -pitch, mu.
@@ -214,7 +219,7 @@ struct PipelineConfig {
     // else begin() returns BadArgument). [false, 4]
     bool useFifo;
     uint8_t fifoFramesPerRead;
-    PipelineConfig()
+    __attribute__((always_inline)) PipelineConfig()
         : mode(GcMode::Exact), muFromYaw(false), calibrationSamples(512), calibrateAccel(true),
           useStoredCalibration(false), calibrationStill_dps(MPU6050_CALIBRATION_STILL_DPS), eepromAddress(0),
           clock_us(nullptr), useFifo(false),
@@ -244,7 +249,7 @@ public:
           fifoStatus_(MpuStatus::Ok), fifoFramesPerRead_(0), lostCalls_(0), period_us_(0), polledLost_us_(0),
           droppedBase_(0), lastProbe_us_(0), pulsesAtPoll_(0), warmStart_us_(0), device_(), estimator_(), integrator_(), comp_(),
           feedLinear_(), result_(), faults_(), fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0),
-          fifoIo_(FifoIoNone), fifoReading_(0), fifoPulses_(0)
+          fifoIo_(FifoIoNone), fifoReading_(0), fifoPulses_(0), bridge_(0)
     {
     }
 
@@ -262,14 +267,18 @@ public:
     // (the DLPF off: a divider of 3 or more).
     //
     // begin() takes the defaults and links only what they use: not the
-    // FIFO mode's code (about 1.7 KB of flash) nor the paper model's
-    // (GcMode::Paper, about 2.3 KB), which begin(config) brings in for
-    // config.useFifo and config.mode (make bench: the flash_config_bytes
-    // and flash_paper_bytes sketches against flash_bytes).
+    // FIFO mode's code (about 2 KB of flash) nor the paper model's
+    // (GcMode::Paper, about 2.3 KB). begin(config) brings them in for
+    // config.useFifo and config.mode, and only for those where the
+    // compiler sees the configuration in the sketch (fifoFor(), paperFor():
+    // a local PipelineConfig set just before the call); one it cannot see
+    // through (read from EEPROM, or a call between setting it and begin())
+    // links both (make bench: flash_config_bytes, flash_fifo_bytes and
+    // flash_paper_bytes against flash_bytes).
     MpuStatus begin() { return beginWith(PipelineConfig(), nullptr, nullptr, nullptr, nullptr); }
-    MpuStatus begin(const PipelineConfig &config)
+    __attribute__((always_inline)) MpuStatus begin(const PipelineConfig &config)
     {
-        return beginWith(config, &MPU6050Gravity::fifoHook, &MPU6050Gravity::paperSetup, nullptr, nullptr);
+        return beginWith(config, fifoFor(config), paperFor(config), nullptr, nullptr);
     }
     // begin(config) with the factory self-test (MPU6050Device::selfTest(),
     // self_test.h: keep the sensor still) run once the sensor is up, before
@@ -282,10 +291,9 @@ public:
     // and nothing started. About 0.45 s longer; links the self-test (2.6 KB
     // of flash against begin(config): make bench, flash_selftest_bytes),
     // which the other begin()s do not.
-    MpuStatus begin(const PipelineConfig &config, Mpu6050SelfTest &selfTest)
+    __attribute__((always_inline)) MpuStatus begin(const PipelineConfig &config, Mpu6050SelfTest &selfTest)
     {
-        return beginWith(config, &MPU6050Gravity::fifoHook, &MPU6050Gravity::paperSetup,
-                         &MPU6050Gravity::selfTestHook, &selfTest);
+        return beginWith(config, fifoFor(config), paperFor(config), &MPU6050Gravity::selfTestHook, &selfTest);
     }
 
     // Process the newest sample if one has arrived: true when result() is
@@ -384,6 +392,8 @@ private:
     void pollIfDue(uint32_t now);
     bool heldResult(uint32_t now, uint16_t flags);
     void advanceTime();
+    void addBridge(uint16_t lost);
+    uint8_t bridgeGap(bangle_t yaw, bool still) __attribute__((noinline));
     // A failure path: one copy, not one inlined into every caller.
     void busError(uint32_t now) __attribute__((noinline));
     void enterLost(uint32_t now);
@@ -410,6 +420,23 @@ private:
     // passes.
     typedef MpuStatus (*SelfTestHook)(MPU6050Device &device, Mpu6050SelfTest &out);
     static MpuStatus selfTestHook(MPU6050Device &device, Mpu6050SelfTest &out);
+    // The hooks a configuration needs, chosen in the sketch's own code
+    // (these are inline): where the configuration is known there (a local
+    // PipelineConfig with its fields set, as the examples do), the compiler
+    // folds the choice and the FIFO mode or the paper model is not linked
+    // unless asked for. Left to the link-time optimiser inside beginWith(),
+    // the fold came and went with its inlining decisions (2.6 KB, make bench:
+    // flash_config_bytes). always_inline, here and on the configuration's
+    // constructors, because the fold must happen when the sketch is
+    // compiled: the link-time optimiser starts from what that left.
+    __attribute__((always_inline)) static FifoHook fifoFor(const PipelineConfig &config)
+    {
+        return config.useFifo ? &MPU6050Gravity::fifoHook : nullptr;
+    }
+    __attribute__((always_inline)) static PaperSetup paperFor(const PipelineConfig &config)
+    {
+        return config.mode != GcMode::Exact ? &MPU6050Gravity::paperSetup : nullptr;
+    }
     MpuStatus beginWith(const PipelineConfig &config, FifoHook fifo, PaperSetup paper, SelfTestHook selfTest,
                         Mpu6050SelfTest *selfTestOut);
     MpuStatus startSampling();
@@ -488,6 +515,9 @@ private:
     uint8_t fifoIo_;          // the read on the bus: FifoIoNone, FifoIoCount, FifoIoFrames
     uint8_t fifoReading_;     // frames the FifoIoFrames read brings
     uint16_t fifoPulses_;     // dataReadyCount() when the count read started
+    // Sample periods lost since the last sample processed (overruns, FIFO
+    // overflows): the next one processed bridges them (bridgeGap()).
+    uint16_t bridge_;
     enum : uint8_t { FifoIoNone = 0, FifoIoCount = 1, FifoIoFrames = 2 };
     // The FIFO buffer is the driver's AutoRead queue storage
     // (MPU6050Device::scratch(): unused in FIFO mode): the frames from byte

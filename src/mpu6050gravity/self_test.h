@@ -61,7 +61,7 @@ struct Mpu6050SelfTest {
     bool passed() const { return failed == 0 && moved == 0; }
     // Not run yet: every field 0 but failed (all six axes), so that a
     // result no test has filled never reads as passed.
-    Mpu6050SelfTest()
+    __attribute__((always_inline)) Mpu6050SelfTest()
         : code(), trim(), response(), change_permille(), failed(0x3F), noTrim(0), moved(0) {}
 };
 

@@ -39,6 +39,8 @@ def public_methods(text, cls):
     def statement(s):
         if access != "public":
             return
+        # GNU attributes (__attribute__((always_inline))) are not names.
+        s = re.sub(r"__attribute__\s*\(\((?:[^()]|\([^()]*\))*\)\)", " ", s)
         f = re.search(r"(~?\b\w+)\s*\(", s)
         if f and f.group(1).lstrip("~") != cls and f.group(1) not in ("if", "while", "for", "switch", "return"):
             names.append(f.group(1))

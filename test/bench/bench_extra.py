@@ -13,10 +13,12 @@
   (sketches/CoreAndSerial), and flash_modules_bytes, ram_modules_bytes: the
   driver, estimator, levelling and integrator wired without the pipeline
   class (sketches/ModulesWithoutPipeline): where MinimalPipeline's bytes go;
-- flash_config_bytes, ram_config_bytes and flash_paper_bytes,
-  ram_paper_bytes: MinimalPipeline through begin(config) with the default
-  configuration (sketches/ConfigPipeline) and with GcMode::Paper
-  (sketches/PaperPipeline): what the FIFO code and the paper model add;
+- flash_config_bytes, ram_config_bytes, flash_fifo_bytes, ram_fifo_bytes
+  and flash_paper_bytes, ram_paper_bytes: MinimalPipeline through
+  begin(config) with the default configuration (sketches/ConfigPipeline:
+  nothing more than begin()), with useFifo (sketches/FifoPipeline) and with
+  GcMode::Paper (sketches/PaperPipeline): what the FIFO code and the paper
+  model add;
   flash_selftest_bytes, ram_selftest_bytes: ConfigPipeline through
   begin(config, selfTest) (sketches/SelfTestPipeline): what the self-test
   adds.
@@ -71,7 +73,7 @@ def sketch_size():
     rows = []
     for sketch, suffix in (("MinimalPipeline", ""), ("CoreAndSerial", "_core"),
                            ("ModulesWithoutPipeline", "_modules"), ("ConfigPipeline", "_config"),
-                           ("PaperPipeline", "_paper"), ("SelfTestPipeline", "_selftest")):
+                           ("FifoPipeline", "_fifo"), ("PaperPipeline", "_paper"), ("SelfTestPipeline", "_selftest")):
         f, r = build_size(sketch)
         rows += [("flash%s_bytes" % suffix, f, f, f), ("ram%s_bytes" % suffix, r, r, r)]
     return rows

@@ -5,13 +5,14 @@ Runs the same benchmark firmware as `make bench` (bench_gc, bench_filter,
 bench_pipeline in build/mpusim), the TWI handler profile (read_sample), the
 smallest pipeline sketch's build (and the sketches that split its size:
 the core alone, the modules without the pipeline class; and what
-begin(config) and the paper model add), avr-size of
+begin(config), the FIFO mode and the paper model add), avr-size of
 the compensation objects,
 formats the table with tools/bench_table.py's own code and checks that
 README.md holds that table line for line and the size figures in its
 bullets. A change that makes a stage faster or slower, or the library larger
 or smaller, fails here until the README says so (rerun `make bench` and paste
-its table)."""
+its table). Also: begin(config) with the default configuration links no
+more than begin() (the same flash)."""
 import os
 import re
 import sys
@@ -83,7 +84,14 @@ def main():
         want_text = "%s %s bytes; static RAM %s bytes" % (label, grouped(f), grouped(r))
         check("readme_%s_size" % key, want_text in re.sub(r"\s+", " ", text),
               "README should say '%s' for %s" % (want_text, sketch))
+    # begin(config) with the defaults links what begin() links (the hooks
+    # are chosen where the sketch's configuration is known: pipeline.h).
+    fc = int(data["flash_config_bytes"]["max_cycles"])
+    check("config_links_no_more_than_begin", fc == flash,
+          "ConfigPipeline %d bytes, MinimalPipeline %d: begin(config) linked the FIFO or paper code "
+          "for a configuration that leaves both off" % (fc, flash))
     for key, label, sketch in (("config", "`ConfigPipeline`:", "ConfigPipeline"),
+                               ("fifo", "`config.useFifo = true`:", "FifoPipeline"),
                                ("paper", "`config.mode = GcMode::Paper`:", "PaperPipeline"),
                                ("selftest", "`begin(config, selfTest)`, `SelfTestPipeline`:", "SelfTestPipeline")):
         want_text = "%s %s bytes" % (label, grouped(int(data["flash_%s_bytes" % key]["max_cycles"])))

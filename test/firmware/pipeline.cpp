@@ -39,6 +39,8 @@
 //   PIPELINE_WATCHDOG   defined: the watchdog in reset mode
 //   PIPELINE_FIFO       defined: FIFO mode (PipelineConfig::useFifo)
 //   PIPELINE_STILL_DPS  PipelineConfig::calibrationStill_dps [the library's]
+//   PIPELINE_BLOCK_MS   defined: the loop blocks for this long after each row
+//                       (longer than the 4-sample queue: samples are lost)
 //   PIPELINE_POKE       defined: the loop also calls imu.device().pollSample()
 //                       (a sketch using the driver beside the pipeline: it
 //                       takes the driver's pending error first)
@@ -119,6 +121,9 @@ int main(void)
                 n = 0;
                 fw_mark(3);
                 fw_print_row(imu.result(), imu);
+#ifdef PIPELINE_BLOCK_MS
+                _delay_ms(PIPELINE_BLOCK_MS);
+#endif
             }
         } else {
             // Nothing to do until the next interrupt (data-ready, TWI, UART,

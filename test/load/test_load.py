@@ -19,7 +19,8 @@ What is checked, against the simulator (independent of the firmware):
     (2,400 bytes > 1024: overflow): processed + dropped equals the sensor's
     count (within 2 samples for the FIFO: a pulse during the reset), the
     dropped count matches the blocked time, MG_DROPPED flags a row after
-    each block;
+    each block, and t_ms is (samples + dropped) x 1 ms (the lost periods
+    are bridged: time does not fall behind);
   - CPU awake share (`--load`: awake / cycles), printed, and bounded.
 """
 import os
@@ -215,6 +216,16 @@ def counted_loss(r, blocks, block_ms, slack):
           lo <= e.get("dropped", -1) <= hi, "dropped=%r, expected %d..%d" % (e.get("dropped"), lo, hi))
     check("%s: MG_DROPPED on a row after each block" % n, len(flagged) >= blocks,
           "%d flagged rows for %d blocks" % (len(flagged), blocks))
+    # The lost periods still pass (MPU6050Gravity::bridgeGap): t_ms counts
+    # the samples the sensor made, not only those that got through. A row's
+    # dropped count is read after its sample was taken, and may already hold
+    # losses that the next sample bridges: up to the queue's 4 samples.
+    behind = [((x["samples"] + x["dropped"]) * PERIOD_MS - x["t_ms"], x["t_ms"]) for x in r.rows]
+    bad_t = [b for b in behind if not 0 <= b[0] <= 4 * PERIOD_MS]
+    check("%s: every row's t_ms is (samples + dropped) x %d ms, up to 4 samples behind" % (n, PERIOD_MS),
+          r.rows and not bad_t, "%d rows, first bad (ms behind, t_ms) %r" % (len(r.rows), bad_t[:3]))
+    check("%s: the final row's t_ms is (samples + dropped) x %d ms" % (n, PERIOD_MS),
+          r.rows and behind[-1][0] == 0, "final row %r ms behind" % (behind[-1:],))
     print("# %s: processed=%d dropped=%d sensor=%d awake %.1f %%"
           % (n, e.get("processed", 0), e.get("dropped", 0), r.after, r.awake_pct()))
 

@@ -10,50 +10,15 @@ sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
 import testlib
 from testlib import check
 import pipeline_run as pr
+import move_scenario as ms
 
-G = 9.80665
-T0 = 3.0   # start of the move (after calibration)
-# Trapezoid pulses: +A for 0.1..0.9 s, -A for 1.1..1.9 s with 0.1 s ramps.
-# Velocity at t = 1 s is A * 0.9 s, and by symmetry the distance is
-# 2 * integral over the first second = A * (0.9 - ...) (computed below).
-def profile(A):
-    return [(T0, 0), (T0 + 0.1, A), (T0 + 0.9, A), (T0 + 1.1, -A), (T0 + 1.9, -A), (T0 + 2.0, 0)]
-
-
-def distance(A, dt=1e-4):
-    keys = profile(A)
-    v = x = 0.0
-    t = T0
-    while t < T0 + 2.0:
-        for (ta, a0), (tb, a1) in zip(keys, keys[1:]):
-            if ta <= t < tb:
-                a = a0 + (a1 - a0) * (t - ta) / (tb - ta)
-                break
-        v += a * G * dt
-        x += v * dt
-        t += dt
-    return x
-
-
-A = 1.0 / distance(1.0)   # in g, for 1 m
-keys = [(0, 0, 0, 0, 0, 0, 0)] + [(t, 0, 0, 0, a, 0, 0) for t, a in profile(A)] + [(T0 + 5, 0, 0, 0, 0, 0, 0)]
-path = pr.write_scenario("move1m.csv", ["noise datasheet", "seed 9", "accel_bias_g 0.03 0.02 -0.04",
-                                        "gyro_bias_dps 0.5 -0.8 1.2"], keys)
-run = pr.Run("pipeline.elf", path, T0 + 5)
+T0 = ms.T0
+path = ms.write("move1m.csv")
+run = pr.Run("pipeline.elf", path, ms.END)
 check("displacement: firmware ran", run.rc == 0 and len(run.rows) > 200, "rc=%d" % run.rc)
 
-# True displacement from the truth file (lin_x in g at every tick).
-truth = testlib.read_csv(run.truth_path)
-x = v = 0.0
-prev = None
-for r in truth:
-    t = float(r["t"])
-    if prev is not None:
-        dt = t - prev
-        v += float(r["lin_x"]) * G * dt
-        x += v * dt
-    prev = t
-print("# displacement: peak acceleration %.4f g, true distance %.4f m" % (A, x))
+x = ms.true_distance(run.truth_path)
+print("# displacement: peak acceleration %.4f g, true distance %.4f m" % (ms.PEAK_G, x))
 check("displacement: scenario moves 1 m", abs(x - 1.0) < 0.01, "true distance %.4f m" % x)
 
 rows = run.good()

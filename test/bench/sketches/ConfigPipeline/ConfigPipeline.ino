@@ -1,6 +1,8 @@
-// MinimalPipeline through begin(config) with the default configuration:
-// against MinimalPipeline, what begin(config) links that begin() does not
-// (the FIFO mode's code) (`make bench`: flash_config_bytes).
+// MinimalPipeline through begin(config) with the default configuration
+// (`make bench`: flash_config_bytes). begin(config) picks the FIFO and
+// paper-model code in the sketch's own code, where the compiler sees that
+// this configuration leaves both off: it links no more than begin() does
+// (test/bench/test_readme_table.py checks the two sizes are equal).
 #include <MPU6050Gravity.h>
 
 MPU6050Gravity imu;

@@ -1,0 +1,56 @@
+#!/usr/bin/python3
+"""Lost samples do not lose time: the 1 m move of test_displacement with a
+loop that blocks for 20 ms after every row (pipeline_block.cpp), so that the
+4-sample queue overflows and about 6 samples of every 16 are lost (counted,
+MG_DROPPED). The sample after a gap bridges it (MPU6050Gravity::
+bridgeGap: time goes on by the lost periods, and the integrator holds that
+sample's acceleration over them), so:
+  - t_ms keeps the sensor's time: within 12 ms of the simulated time at
+    every row (the queue holds 8 ms: a row's sample is taken up to that
+    late), where counting only the samples taken would fall 37 % behind;
+  - the displacement is still within 100 mm of the true 1 m, and the
+    velocity mid-way within 10 % of the truth."""
+import bisect
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
+from testlib import check
+import testlib
+import pipeline_run as pr
+import move_scenario as ms
+
+MG_DROPPED = 0x0100
+path = ms.write("move1m-gaps.csv")
+run = pr.Run("pipeline_block.elf", path, ms.END)
+rows = run.good()
+check("gaps: firmware ran", run.rc == 0 and len(rows) > 100, "rc=%d, %d rows" % (run.rc, len(rows)))
+final = rows[-1]
+lost_share = final["dropped"] / float(final["samples"] + final["dropped"])
+print("# gaps: %d samples taken, %d lost (%.1f %%), %d rows flagged MG_DROPPED" %
+      (final["samples"], final["dropped"], 100 * lost_share, sum(1 for r in rows if r["flags"] & MG_DROPPED)))
+check("gaps: the blocked loop loses samples (over 25 %)", lost_share > 0.25, "%.3f" % lost_share)
+check("gaps: every row after a gap is flagged MG_DROPPED",
+      all(r["flags"] & MG_DROPPED for r in rows[1:] if r["dropped"] != rows[rows.index(r) - 1]["dropped"]))
+
+# t_ms against the simulated time of the row's sample (its marker).
+first = rows[0]
+worst = max(rows, key=lambda r: abs((r["t_ms"] - first["t_ms"]) - 1000.0 * (r["t_sim"] - first["t_sim"])))
+lag = (worst["t_ms"] - first["t_ms"]) - 1000.0 * (worst["t_sim"] - first["t_sim"])
+print("# gaps: t_ms off the simulated time by %.1f ms at worst (t_sim %.3f s)" % (lag, worst["t_sim"]))
+check("gaps: t_ms within 12 ms of the simulated time", abs(lag) <= 12.0,
+      "%.1f ms at t_sim %.3f s" % (lag, worst["t_sim"]))
+
+x = ms.true_distance(run.truth_path)
+err_mm = final["pos_x"] - x * 1000.0
+print("# gaps: pos_x %d mm against %.1f mm (error %.1f mm)" % (final["pos_x"], x * 1000, err_mm))
+check("gaps: final position error <= 100 mm", abs(err_mm) <= 100.0, "%.1f mm" % err_mm)
+# Velocity mid-way against the truth's at the time of each row's sample.
+motion = ms.true_motion(run.truth_path)
+times = [m[0] for m in motion]
+mid = [r for r in rows if ms.T0 + 0.7 <= r["t_sim"] <= ms.T0 + 1.3]
+pairs = [(r["vel_x"], 1000.0 * motion[max(0, bisect.bisect_right(times, r["t_sim"]) - 1)][1]) for r in mid]
+worst_v = max((abs(v - t) / t for v, t in pairs), default=1.0)
+print("# gaps: vel_x mid-way (mm/s, firmware/truth) %s" % " ".join("%d/%.0f" % p for p in pairs))
+check("gaps: velocity mid-way within 10 % of the truth", pairs and worst_v <= 0.10, "%.3f" % worst_v)
+testlib.finish()
