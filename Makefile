@@ -31,7 +31,7 @@ LIB_AVR      := $(BUILD)/avr/libmpu6050gravity.a
 # The pure math: no register, no interrupt. Built for the host as well, where
 # it gives bit-identical results (checked by the tests).
 # Everything but the files that touch AVR registers, interrupts or EEPROM.
-HOST_EXCLUDE   := twi_master mpu6050 mpu6050_self_test calibration_store pipeline
+HOST_EXCLUDE   := twi_master mpu6050 mpu6050_self_test calibration_store pipeline pipeline_int_pin
 HOST_LIB_SRCS  := $(filter-out $(addprefix $(LIB_DIR)/,$(addsuffix .cpp,$(HOST_EXCLUDE))),$(LIB_SRCS))
 HOST_LIB_OBJS  := $(patsubst src/%.cpp,$(BUILD)/host/%.o,$(HOST_LIB_SRCS))
 HOST_LIB       := $(BUILD)/host/libmpu6050gravity-math.a

@@ -18,6 +18,7 @@
 #include "serial_in.h"
 #include "trace.h"
 #include "twi_timing.h"
+#include "int_response.h"
 #include "vmpu6050.h"
 
 enum { EXIT_OK = 0, EXIT_CRASH = 1, EXIT_USAGE = 2, EXIT_SCENARIO = 3 };
@@ -48,6 +49,9 @@ static const char usage_text[] =
 "                     bus is timed from TWBR and TWPS: a byte takes 9 SCL\n"
 "                     periods of 16 + 2 TWBR 4^TWPS cycles, a START one, after\n"
 "                     the bus is free (one period after a STOP)\n"
+"  --no-int-response  simavr 1.6's own interrupt entry: no cycles. Without it\n"
+"                     taking an interrupt costs 4 cycles, 8 when it wakes\n"
+"                     the core from sleep (datasheet 6.7)\n"
 "  --vcd FILE.vcd     TWI messages and INT pin as a VCD trace\n"
 "  --profile FILE.csv awake CPU cycles per flash address as pc,cycles\n"
 "                     (byte address; tools/profile.py sums them by function)\n"
@@ -169,6 +173,7 @@ static int count_vectors(const char *path, const avr_t *avr)
 /* ---- simavr hooks ------------------------------------------------------- */
 
 static uint64_t asleep_cycles;
+static int_response_t int_response;   /* its fields are read only when it is on */
 
 static void sleep_hook(avr_t *avr, avr_cycle_count_t how_long)
 {
@@ -176,6 +181,7 @@ static void sleep_hook(avr_t *avr, avr_cycle_count_t how_long)
 	 * 1 + how_long (sim_avr.c, avr_callback_run_raw). */
 	(void)avr;
 	asleep_cycles += how_long + 1;
+	int_response_slept(&int_response);
 }
 
 static void uart_hook(struct avr_irq_t *irq, uint32_t value, void *param)
@@ -261,7 +267,7 @@ int main(int argc, char **argv)
 		   *serial_path = NULL, *second_path = NULL;
 	double seconds = 10.0;
 	uint64_t seed = 0;
-	int have_seed = 0, load = 0, bus_time = 1;
+	int have_seed = 0, load = 0, bus_time = 1, int_resp = 1;
 	uint8_t addr7 = 0x68;
 	const char *int_pin_arg = NULL;   /* --int-pin, checked against --mcu */
 
@@ -273,6 +279,10 @@ int main(int argc, char **argv)
 		}
 		if (!strcmp(a, "--load")) {
 			load = 1;
+			continue;
+		}
+		if (!strcmp(a, "--no-int-response")) {
+			int_resp = 0;
 			continue;
 		}
 		if (!strcmp(a, "--no-bus-time")) {
@@ -493,6 +503,11 @@ int main(int argc, char **argv)
 
 	static twi_timing_t bus;
 	if (bus_time && twi_timing_init(&bus, avr)) {
+		trace_close(&tr);
+		return EXIT_USAGE;
+	}
+	if (int_resp && int_response_init(&int_response, avr)) {
+		fprintf(stderr, "mpusim: an interrupt vector without its IRQ\n");
 		trace_close(&tr);
 		return EXIT_USAGE;
 	}

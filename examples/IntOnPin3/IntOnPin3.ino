@@ -7,8 +7,10 @@
 // needed: cfg.sensor.intPin = 3, and the pin's interrupt handler, defined
 // once at file scope by MPU6050_DATA_READY_ISR_PIN3. Without the handler
 // begin() returns NoHandler (an armed interrupt without one would reset the
-// board at its first edge). attachInterrupt() cannot be used in the same
-// sketch: Arduino's own handlers take every external interrupt vector.
+// board at its first edge). A sketch that also uses attachInterrupt()
+// cannot define the handler (the core's handlers take every external
+// interrupt vector): it hands the pin over instead, as WithAttachInterrupt
+// shows for pin 2.
 //
 // Output (Serial Monitor at 115200 baud), one line every 100 ms:
 //   roll_cdeg=3002 pitch_cdeg=-15 flags=0x0

@@ -45,10 +45,16 @@ int32_t MPU6050Gravity::umToMm(int32_t um)
     return um >= 0 ? q : -q;
 }
 
-// The INT pin's rising edge: start the burst read (MpuIntMode::AutoRead).
-ISR(MPU6050_INT_vect)
+// The INT pin's edge through attachInterrupt() (MPU6050_ATTACH_INTERRUPT);
+// without it, pipeline_int_pin.cpp's own handler does the same.
+void MPU6050Gravity::dataReady()
 {
-    if (MPU6050Gravity::active_) MPU6050Gravity::active_->device().handleDataReady();
+    if (active_) active_->device_.handleDataReady();
+}
+
+void MPU6050Gravity::activate(MPU6050Gravity &self)
+{
+    active_ = &self;
 }
 
 namespace {
@@ -118,7 +124,7 @@ MpuStatus MPU6050Gravity::selfTestHook(MPU6050Device &device, Mpu6050SelfTest &o
 }
 
 MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo, PaperSetup paper,
-                                    SelfTestHook selfTest, Mpu6050SelfTest *selfTestOut)
+                                    SelfTestHook selfTest, Mpu6050SelfTest *selfTestOut, Activate activateHook)
 {
     // The settings used after the first call, read before it: for begin()
     // the compiler then still knows them (the defaults) and leaves out what
@@ -237,7 +243,7 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     t_frac_us_ = 0;
     haveFeed_ = false;
     pendingFlags_ = MG_INITIALISING;
-    active_ = this;
+    activateHook(*this);   // the pulses go to this pipeline from now on
     st = startSampling();
     lastDropped_ = 0;
     if (st != MpuStatus::Ok) return st;

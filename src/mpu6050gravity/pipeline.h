@@ -25,11 +25,24 @@
 //
 // Resources: the TWI unit and TWI_vect (no Wire in the same sketch), the
 // external interrupt of pin 2 (INT0 on the UNO and Nano, INT4 on the Mega;
-// pin 7, INT6, on the ATmega32U4), whose vector this file defines: a sketch using this class cannot also
-// attachInterrupt() that pin. With the INT wire on pin 3
-// (config.sensor.intPin = 3, UNO, Nano and Mega) the sketch defines that pin's vector, once:
+// pin 7, INT6, on the ATmega32U4), whose vector the library defines
+// (pipeline_int_pin.cpp). With the INT wire on pin 3 (config.sensor.intPin
+// = 3, UNO, Nano and Mega) the sketch defines that pin's vector, once:
 // MPU6050_DATA_READY_ISR_PIN3(imu.device()) (begin() returns NoHandler
 // without it). No timer. No heap.
+//
+// A sketch that uses attachInterrupt() (for anything, on any pin) cannot
+// have the library's handler: the Arduino core then defines every external
+// interrupt vector, and the link fails ("multiple definition of
+// `__vector_1'"). Such a sketch defines MPU6050_ATTACH_INTERRUPT before it
+// includes this header, and hands the INT wire's pin to the library:
+//     #define MPU6050_ATTACH_INTERRUPT
+//     #include <MPU6050Gravity.h>
+//     ... attachInterrupt(digitalPinToInterrupt(MPU6050_INT_PIN), MPU6050Gravity::dataReady, RISING);
+// (pin 3 likewise, with config.sensor.intPin = 3 and no
+// MPU6050_DATA_READY_ISR_PIN3). Without that attachInterrupt() the pulse
+// never reaches the library: it polls instead (MG_NO_INT on every result).
+// Define it in every file of the sketch that includes this header.
 #ifndef MPU6050GRAVITY_PIPELINE_H
 #define MPU6050GRAVITY_PIPELINE_H
 
@@ -38,6 +51,15 @@
 #include "estimator.h"
 #include "compensation.h"
 #include "integrator.h"
+
+// Which begin() hook makes a pipeline the one the pulses go to: with the
+// library's own handler of the INT pin (linked by that reference), or
+// without it for a sketch that uses attachInterrupt() (see above).
+#ifdef MPU6050_ATTACH_INTERRUPT
+#define MPU6050GRAVITY_ACTIVATE (&MPU6050Gravity::activate)
+#else
+#define MPU6050GRAVITY_ACTIVATE (&MPU6050Gravity::activateWithPinHandler)
+#endif
 #include "calibration_store.h"
 
 // Flags of a result: every condition seen in a sample since the previous
@@ -275,10 +297,10 @@ public:
     // through (read from EEPROM, or a call between setting it and begin())
     // links both (make bench: flash_config_bytes, flash_fifo_bytes and
     // flash_paper_bytes against flash_bytes).
-    MpuStatus begin() { return beginWith(PipelineConfig(), nullptr, nullptr, nullptr, nullptr); }
+    MpuStatus begin() { return beginWith(PipelineConfig(), nullptr, nullptr, nullptr, nullptr, MPU6050GRAVITY_ACTIVATE); }
     __attribute__((always_inline)) MpuStatus begin(const PipelineConfig &config)
     {
-        return beginWith(config, fifoFor(config), paperFor(config), nullptr, nullptr);
+        return beginWith(config, fifoFor(config), paperFor(config), nullptr, nullptr, MPU6050GRAVITY_ACTIVATE);
     }
     // begin(config) with the factory self-test (MPU6050Device::selfTest(),
     // self_test.h: keep the sensor still) run once the sensor is up, before
@@ -293,7 +315,8 @@ public:
     // which the other begin()s do not.
     __attribute__((always_inline)) MpuStatus begin(const PipelineConfig &config, Mpu6050SelfTest &selfTest)
     {
-        return beginWith(config, fifoFor(config), paperFor(config), &MPU6050Gravity::selfTestHook, &selfTest);
+        return beginWith(config, fifoFor(config), paperFor(config), &MPU6050Gravity::selfTestHook, &selfTest,
+                         MPU6050GRAVITY_ACTIVATE);
     }
 
     // Process the newest sample if one has arrived: true when result() is
@@ -379,7 +402,15 @@ public:
     static int32_t countsToMg(int32_t counts, uint8_t shift);
     static int32_t umToMm(int32_t um);
 
-    // For the INT pin's interrupt (defined in pipeline.cpp).
+    // The INT pin's edge, for a sketch that uses attachInterrupt() and so
+    // defines MPU6050_ATTACH_INTERRUPT (see the top of this file):
+    //     attachInterrupt(digitalPinToInterrupt(MPU6050_INT_PIN), MPU6050Gravity::dataReady, RISING);
+    // It goes to the pipeline begin() last started; before that it does
+    // nothing. Interrupt context only.
+    static void dataReady();
+
+    // The pipeline the INT pin's edges go to (begin() sets it), for the
+    // pin's handler (pipeline_int_pin.cpp) and dataReady().
     static MPU6050Gravity *active_;
 
 private:
@@ -437,8 +468,15 @@ private:
     {
         return config.mode != GcMode::Exact ? &MPU6050Gravity::paperSetup : nullptr;
     }
+    // Makes this the pipeline that the INT pin's edges go to (active_):
+    // activateWithPinHandler (pipeline_int_pin.cpp, linked with the pin's
+    // handler it sits beside) or, with MPU6050_ATTACH_INTERRUPT, activate
+    // (the sketch's attachInterrupt() calls dataReady()).
+    typedef void (*Activate)(MPU6050Gravity &self);
+    static void activate(MPU6050Gravity &self);
+    static void activateWithPinHandler(MPU6050Gravity &self);
     MpuStatus beginWith(const PipelineConfig &config, FifoHook fifo, PaperSetup paper, SelfTestHook selfTest,
-                        Mpu6050SelfTest *selfTestOut);
+                        Mpu6050SelfTest *selfTestOut, Activate activateHook);
     MpuStatus startSampling();
     MpuStatus fifoStart();
     bool fifoUpdate(uint32_t now);

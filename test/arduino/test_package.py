@@ -10,7 +10,8 @@ exists in src/, dot_a_linkage=true), no unknown field.
 keywords.txt: lines NAME<TAB>KEYWORD1|KEYWORD2|LITERAL1; every KEYWORD2 is a
 function declared in a public header; every public method of MPU6050Gravity,
 MPU6050Device and MPU6050Wire is a KEYWORD2; every KEYWORD1 is a type and
-every LITERAL1 a constant defined in a header.
+every LITERAL1 a constant defined in a header (or a setting a header
+tests with #ifdef, for the sketch to define).
 """
 import glob
 import os
@@ -91,8 +92,12 @@ notfn = [k for k in k2 if not re.search(r"\b%s\s*\(" % k, code)]
 check("keywords2_declared", k2 and not notfn, "KEYWORD2 not declared as a function in src/*.h: %s" % notfn)
 nottype = [k for k in k1 if not re.search(r"\b(class|struct|enum\s+class|enum|typedef[^;]*)\s*%s\b" % k, code)]
 check("keywords1_types", k1 and not nottype, "KEYWORD1 not a class/struct/enum in src/*.h: %s" % nottype)
-notconst = [k for k in l1 if not re.search(r"(#define\s+%s\b|\bconst\s+\w+\s+%s\s*=)" % (k, k), code)]
-check("literal1_constants", l1 and not notconst, "LITERAL1 not a #define or constant in src/*.h: %s" % notconst)
+# A constant, or a setting the sketch defines and a header tests
+# (#ifdef MPU6050_ATTACH_INTERRUPT).
+notconst = [k for k in l1 if not re.search(r"(#define\s+%s\b|\bconst\s+\w+\s+%s\s*=|#ifn?def\s+%s\b)" % (k, k, k),
+                                           code)]
+check("literal1_constants", l1 and not notconst,
+      "LITERAL1 not a #define, constant or #ifdef-tested setting in src/*.h: %s" % notconst)
 for cls, hdr in (("MPU6050Gravity", "pipeline.h"), ("MPU6050Device", "mpu6050.h"), ("MPU6050Wire", "wire_transport.h")):
     methods = public_methods(open(os.path.join(ROOT, "src", "mpu6050gravity", hdr), encoding="utf-8").read(), cls)
     check("keywords_class_%s" % cls, kw.get(cls) == "KEYWORD1", "%s is not a KEYWORD1" % cls)

@@ -5,10 +5,11 @@ with GPIOR0 markers 3 and 4. `mpusim --profile --profile-window 3:4` gives
 the cycles of every instruction executed in those brackets; the handlers'
 share is the cycles at addresses of __vector_24 (the short handler of the
 expected steps) and twi_isr_general / twi_step_general (everything else).
-simavr charges nothing for taking an interrupt; silicon takes 4 cycles
-(datasheet 6.7, "Interrupt Response Time") plus 3 for the vector's jmp,
-which simavr runs but at the vector table, outside the handlers: 7 cycles
-per interrupt are added. The interrupts are counted exactly: each one executes the first
+Taking an interrupt costs 4 cycles on silicon (datasheet 6.7, "Interrupt
+Response Time"; mpusim charges them, sim/int_response.c, to the instruction
+the interrupt came after) plus 3 for the vector's jmp (at the vector
+table): neither is at the handlers' addresses, so 7 cycles per interrupt
+are added here. (A wake from sleep adds 4 more: not the handlers' own.) The interrupts are counted exactly: each one executes the first
 instruction of __vector_24 (a 2-cycle push) once. A read takes 19 of them
 by the protocol (START, SLA+W, register, repeated START, SLA+R, 14 data
 bytes: Tables 22-2, 22-3)."""

@@ -1,0 +1,37 @@
+/* The AVR's interrupt response time, which simavr 1.6 does not charge
+ * (mpusim's default; --no-int-response: simavr's).
+ *
+ * simavr 1.6 pushes the return address and moves the PC to the vector in no
+ * time at all; the JMP at the vector (3 cycles) and the RETI (4) it charges
+ * as instructions. The ATmega328P takes 4 cycles to respond (datasheet 6.7,
+ * "Interrupt Response Time": the PC pushed, the I bit cleared, the jump to
+ * the vector; the ATmega32U4 the same, 4.8), and 4 more when the interrupt
+ * wakes the core from a sleep mode, on top of that mode's start-up time
+ * (none for idle mode, the only one the library uses). This module adds
+ * those cycles to the core's clock as each interrupt is taken, through the
+ * vector's own "running" IRQ (raised with 1 on entry, 0 on RETI), so that
+ * the timers, the TWI and the profile see them. A profile charges them to
+ * the instruction the interrupt came after (sim/README.md). */
+#ifndef MPUSIM_INT_RESPONSE_H
+#define MPUSIM_INT_RESPONSE_H
+
+#include <stdint.h>
+#include <sim_avr.h>
+
+typedef struct int_response {
+	avr_t *avr;
+	int slept;         /* the core slept since the last interrupt was taken */
+	uint64_t taken;    /* interrupts taken, and of those, how many woke the core */
+	uint64_t woken;
+} int_response_t;
+
+/* Hook every interrupt vector the MCU's modules registered. Call after
+ * avr_init() and the parts' set-up. 0, or -1 if a vector has no IRQ. */
+int int_response_init(int_response_t *r, avr_t *avr);
+/* From the core's sleep callback. The core leaves a sleep mode only
+ * through an interrupt (simavr ends the run on a sleep with interrupts
+ * off), so the next interrupt taken after a sleep is the one that woke it;
+ * simavr takes it one step after the sleeping one. */
+static inline void int_response_slept(int_response_t *r) { r->slept = 1; }
+
+#endif
