@@ -1,6 +1,22 @@
 /* Interrupt response time for simavr 1.6: see int_response.h. */
 #include "int_response.h"
 
+#define OPCODE_SLEEP 0x9588
+
+void int_response_step(int_response_t *r)
+{
+	r->step++;
+	/* A SLEEP about to run: with an interrupt pending simavr does not
+	 * sleep and takes the interrupt one instruction later (its latency
+	 * after SEI), where the AVR enters the sleep mode and wakes at once. */
+	const avr_t *avr = r->avr;
+	if (avr->state == cpu_Running && avr->pc + 1 < avr->flashend &&
+	    (uint16_t)(avr->flash[avr->pc] | (avr->flash[avr->pc + 1] << 8)) == OPCODE_SLEEP) {
+		r->sleep_op = 1;
+		r->sleep_op_step = r->step;
+	}
+}
+
 #include <sim_interrupts.h>
 #include <sim_irq.h>
 
@@ -16,10 +32,12 @@ static void on_running(struct avr_irq_t *irq, uint32_t value, void *param)
 		return;   /* RETI: its 4 cycles are simavr's own */
 	r->avr->cycle += RESPONSE_CYCLES;
 	r->taken++;
-	if (r->slept) {
+	const int woke = (r->slept && r->step - r->slept_step <= 1) ||
+			 (r->sleep_op && r->step - r->sleep_op_step <= 2);
+	r->slept = r->sleep_op = 0;
+	if (woke) {
 		r->avr->cycle += WAKE_EXTRA_CYCLES;
 		r->woken++;
-		r->slept = 0;
 	}
 }
 
@@ -27,6 +45,8 @@ int int_response_init(int_response_t *r, avr_t *avr)
 {
 	r->avr = avr;
 	r->slept = 0;
+	r->step = r->slept_step = r->sleep_op_step = 0;
+	r->sleep_op = 0;
 	r->taken = r->woken = 0;
 	avr_int_table_p table = &avr->interrupts;
 	for (int i = 0; i < table->vector_count; i++) {

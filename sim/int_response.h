@@ -20,18 +20,31 @@
 
 typedef struct int_response {
 	avr_t *avr;
-	int slept;         /* the core slept since the last interrupt was taken */
-	uint64_t taken;    /* interrupts taken, and of those, how many woke the core */
+	uint64_t step;       /* simulation steps so far (int_response_step()) */
+	uint64_t slept_step; /* the last step that slept, if slept */
+	int slept;
+	uint64_t sleep_op_step; /* the last step that ran a SLEEP, if sleep_op */
+	int sleep_op;
+	uint64_t taken;      /* interrupts taken, and of those, how many woke the core */
 	uint64_t woken;
 } int_response_t;
 
 /* Hook every interrupt vector the MCU's modules registered. Call after
  * avr_init() and the parts' set-up. 0, or -1 if a vector has no IRQ. */
 int int_response_init(int_response_t *r, avr_t *avr);
-/* From the core's sleep callback. The core leaves a sleep mode only
- * through an interrupt (simavr ends the run on a sleep with interrupts
- * off), so the next interrupt taken after a sleep is the one that woke it;
- * simavr takes it one step after the sleeping one. */
-static inline void int_response_slept(int_response_t *r) { r->slept = 1; }
+/* Before each simulation step (avr_run()). */
+void int_response_step(int_response_t *r);
+/* From the core's sleep callback: this step slept. An interrupt taken in
+ * it or the next step woke the core (simavr services it once the step that
+ * slept has raised it); one taken later did not (a watchdog reset, or an
+ * interrupt withdrawn before it was taken, in between). A SLEEP executed
+ * with an interrupt already pending does not sleep in simavr, where the
+ * AVR enters the sleep mode and wakes at once: an interrupt taken within
+ * two steps of a SLEEP is a wake-up too (int_response_step()). */
+static inline void int_response_slept(int_response_t *r)
+{
+	r->slept = 1;
+	r->slept_step = r->step;
+}
 
 #endif

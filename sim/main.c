@@ -553,6 +553,8 @@ int main(int argc, char **argv)
 		const avr_flashaddr_t pc = avr->pc;
 		const avr_cycle_count_t c0 = avr->cycle;
 		const uint64_t s0 = asleep_cycles;
+		if (int_resp)
+			int_response_step(&int_response);
 		state = avr_run(avr);
 		if (prof_cycles && prof_active && pc / 2 < prof_words)
 			prof_cycles[pc / 2] += (avr->cycle - c0) - (asleep_cycles - s0);

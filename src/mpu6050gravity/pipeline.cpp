@@ -4,6 +4,7 @@
 #include <avr/interrupt.h>
 #include <avr/pgmspace.h>
 #include <avr/sleep.h>
+#include <util/atomic.h>
 #include <stddef.h>
 #include <string.h>
 
@@ -45,16 +46,12 @@ int32_t MPU6050Gravity::umToMm(int32_t um)
     return um >= 0 ? q : -q;
 }
 
-// The INT pin's edge through attachInterrupt() (MPU6050_ATTACH_INTERRUPT);
-// without it, pipeline_int_pin.cpp's own handler does the same.
-void MPU6050Gravity::dataReady()
-{
-    if (active_) active_->device_.handleDataReady();
-}
-
+// Written with interrupts off: the pin's handler reads the pointer, and
+// with MPU6050_ATTACH_INTERRUPT the sketch may unmask the pin before
+// begin() (two byte stores on the AVR).
 void MPU6050Gravity::activate(MPU6050Gravity &self)
 {
-    active_ = &self;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { active_ = &self; }
 }
 
 namespace {
@@ -105,7 +102,7 @@ const uint32_t kRetry_us = 10000;     // re-initialisation tries while lost
 const uint32_t kWarmup_us = 30000;    // gyro start-up after waking (PS 6.1)
 const uint8_t kLostRetryCalls = 64;   // no clock: re-init try every 64 update() calls
 const uint8_t kBurstSkipCalls = 24;   // update() calls per burst that skip the clock (fast path)
-const uint8_t kBridgeMax = 100;       // lost periods the integrator bridges (bridgeGap())
+const uint8_t kBridgeMax = 64;        // lost periods the integrator bridges (bridgeGap())
 
 bool fullScale(int16_t v) { return v == INT16_MAX || v == INT16_MIN; }
 
@@ -149,7 +146,10 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     fifo_ = config.useFifo ? fifo : nullptr;
     fifoFramesPerRead_ = config.fifoFramesPerRead;
     clock_us_ = config.clock_us;
-    if (active_ == this) active_ = nullptr;
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE)
+    {
+        if (active_ == this) active_ = nullptr;
+    }
     state_ = PipelineState::Idle;
     if (!clock_us_ && micros) clock_us_ = reinterpret_cast<uint32_t (*)()>(micros);
     haveClock_ = clock_us_ != nullptr;
@@ -161,7 +161,7 @@ MpuStatus MPU6050Gravity::beginWith(const PipelineConfig &config, FifoHook fifo,
     yawOffset_ = 0;
     droppedBase_ = 0;
     fifoDropped_ = 0;
-    bridge_ = 0;
+    bridge_ = heldSince_ = 0;
     fifoFill_ = fifoPos_ = 0;
     fifoIo_ = FifoIoNone;
     if (config.useFifo &&
@@ -315,7 +315,8 @@ void MPU6050Gravity::fifoOverflow(uint32_t now)
     if (lost == 0) lost = 1;   // an overflow always loses bytes
     fifoTaken_ = d;
     fifoDropped_ += lost;
-    addBridge(lost > 0xFFFFu ? 0xFFFFu : (uint16_t)lost);
+    // Lost (the reset failed, busError() above): held results keep the time.
+    if (state_ != PipelineState::Lost) addBridge(lost > 0xFFFFu ? 0xFFFFu : (uint16_t)lost);
     pendingFlags_ |= MG_DROPPED;
     // The part answered: not a gap for the fault rules (no probe, no held
     // rows for the samples counted as dropped).
@@ -571,6 +572,7 @@ bool MPU6050Gravity::heldResult(uint32_t now, uint16_t flags)
     if (now - lastSlot_us_ < twoPeriods_us_) return false;
     lastSlot_us_ += period_us_;
     ++faults_.stale;
+    if (heldSince_ != 0xFFFFu) ++heldSince_;   // these periods' time is kept: not bridged again (addBridge())
     pendingFlags_ |= MG_STALE;
     advanceTime();
     return true;
@@ -608,7 +610,7 @@ void MPU6050Gravity::enterLost(uint32_t now)
     device_.disableDataReadyInterrupt();
     droppedBase_ = (uint16_t)(droppedBase_ + device_.overrunCount() + device_.droppedCount());
     lastDropped_ = 0;
-    bridge_ = 0;   // held results keep the time from now on (heldResult())
+    bridge_ = heldSince_ = 0;   // held results keep the time from now on (heldResult())
     lostCalls_ = 0;
     healthPending_ = false;   // the restore starts the count again
     // Try again at once (the next update()): a reset part answers.
@@ -787,6 +789,7 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
         addBridge((uint16_t)(dropped - lastDropped_));
         lastDropped_ = dropped;
     }
+    heldSince_ = 0;
     // Against the previous sample, before it is replaced (one field-wise
     // copy instead of two struct copies): all seven words the same is a
     // frozen part; the gyro words changing is noise.
@@ -845,20 +848,57 @@ bool MPU6050Gravity::takeSample(const Mpu6050Raw &s, uint32_t now, bool polled)
     return true;
 }
 
+// Samples were lost before the next one processed (overruns of the
+// 4-sample queue, a FIFO overflow: counted in droppedSamples(),
+// MG_DROPPED). Their periods still passed and the body kept moving, so time
+// and the integrals go on through them: t_ms counts the sensor's samples,
+// not only those that got through, and the integrator takes that sample's
+// gravity-free acceleration for each lost period (a hold: the best there
+// is without the data), up to kBridgeMax periods (about 1,000 cycles each,
+// make bench's integrate: 4 ms at 1 kHz for the whole 64, so the catch-up
+// itself loses few samples); beyond, t_ms alone goes on (advanceTimeBy()).
+// The attitude is not bridged: a gyro hold through the estimator costs
+// about 3,500 cycles a period, and its catch-up lost a quarter more real
+// samples than it bridged. Roll and pitch come back with the
+// accelerometer; yaw misses a turn made during the gap.
+// addBridge() adds lost periods; process() calls bridgeGap() whenever some
+// are pending, before its own integrator step.
 void MPU6050Gravity::addBridge(uint16_t lost)
 {
+    // Held results since the last sample (a burst that hung: its pulses
+    // counted as overruns) have kept the time of as many periods already.
+    if (lost <= heldSince_) {
+        heldSince_ = (uint16_t)(heldSince_ - lost);
+        return;
+    }
+    lost = (uint16_t)(lost - heldSince_);
+    heldSince_ = 0;
     const uint16_t n = (uint16_t)(bridge_ + lost);
     bridge_ = n < lost ? 0xFFFFu : n;   // saturates: 65535 periods is a minute at 1 kHz
 }
 
+// t_ms on by k periods at once: the periods beyond what bridgeGap()
+// integrates (one 32-bit division instead of k steps of advanceTime()).
+void MPU6050Gravity::advanceTimeBy(uint16_t k)
+{
+    const uint32_t us = (uint32_t)k * periodRem_us_ + t_frac_us_;   // < 65535 x 1000 + 1000
+    t_ms_ += (uint32_t)k * periodWhole_ms_ + us / 1000u;
+    t_frac_us_ = (uint16_t)(us % 1000u);
+}
+
 uint8_t MPU6050Gravity::bridgeGap(bangle_t yaw, bool still)
 {
+    uint16_t n = bridge_;
+    bridge_ = 0;
+    if (n > kBridgeMax) {
+        advanceTimeBy((uint16_t)(n - kBridgeMax));
+        n = kBridgeMax;
+    }
     uint8_t f = 0;
-    for (uint16_t n = bridge_; n > 0; --n) {
-        if (n <= kBridgeMax) f |= integrator_.update(&comp_.linear.x, yaw, still);
+    for (; n > 0; --n) {
+        f |= integrator_.update(&comp_.linear.x, yaw, still);
         advanceTime();
     }
-    bridge_ = 0;
     return f;
 }
 
@@ -934,9 +974,7 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     // acceleration of either mode; first through the periods of samples
     // lost before this one, if any (bridgeGap()).
     const bool still = estimator_.still();
-    // (MG_DROPPED is set whenever bridge_ is: a bit of a byte at hand
-    // tests first, not a member beyond the reach of a displacement.)
-    uint8_t intFlags = (pendingFlags_ & MG_DROPPED) && bridge_ ? bridgeGap(yaw, still) : 0;
+    uint8_t intFlags = bridge_ ? bridgeGap(yaw, still) : 0;
     intFlags |= integrator_.update(&comp_.linear.x, yaw, still);
     if (intFlags & INT_SATURATED) flags |= MG_SATURATED;
 
@@ -944,9 +982,9 @@ void MPU6050Gravity::process(const Mpu6050Raw &raw)
     pendingFlags_ |= flags;
 }
 
-const MotionResult &MPU6050Gravity::result()
+MotionResult MPU6050Gravity::result()
 {
-    MotionResult &r = result_;
+    MotionResult r;   // every field set below; returned in the caller's storage
     r.sample = processed_;
     r.t_ms = t_ms_;
     r.roll_cdeg = estimator_.roll_cdeg();
@@ -972,19 +1010,25 @@ const MotionResult &MPU6050Gravity::result()
                       offsetof(MotionResult, posY_mm) == offsetof(MotionResult, posX_mm) + 4 &&
                       offsetof(MotionResult, posZ_mm) == offsetof(MotionResult, posX_mm) + 8,
                   "MotionResult and GcVector: X, Y, Z side by side");
-    uint8_t *const base = reinterpret_cast<uint8_t *>(&r);
+    // One pointer walks the X, Y, Z of the four groups: the stores then
+    // sit within a displacement of it (the result's last fields lie beyond
+    // the 63 bytes an AVR displacement reaches from its start).
+    static const uint8_t kLin = offsetof(MotionResult, linX_mg) - offsetof(MotionResult, xSum_mg);
+    static const uint8_t kVel = offsetof(MotionResult, velX_mm_s) - offsetof(MotionResult, xSum_mg);
+    static const uint8_t kPos = offsetof(MotionResult, posX_mm) - offsetof(MotionResult, xSum_mg);
+    uint8_t *p = reinterpret_cast<uint8_t *>(&r) + offsetof(MotionResult, xSum_mg);
     const uint8_t *const sum = reinterpret_cast<const uint8_t *>(&comp_.sum);
-    for (uint8_t i = 0; i < 3; ++i) {
+    for (uint8_t i = 0; i < 3; ++i, p += 4) {
         int32_t counts;
         memcpy(&counts, sum + 4u * i, 4);
         const int32_t mg = countsToMg(counts, sh);
-        memcpy(base + offsetof(MotionResult, xSum_mg) + 4u * i, &mg, 4);
+        memcpy(p, &mg, 4);
         const int32_t lin = countsToMg(integrator_.accelWorld(i), sh);
         const int32_t vel = umToMm(integrator_.velocity_um_s(i));
         const int32_t pos = umToMm(integrator_.position_um(i));
-        memcpy(base + offsetof(MotionResult, linX_mg) + 4u * i, &lin, 4);
-        memcpy(base + offsetof(MotionResult, velX_mm_s) + 4u * i, &vel, 4);
-        memcpy(base + offsetof(MotionResult, posX_mm) + 4u * i, &pos, 4);
+        memcpy(p + kLin, &lin, 4);
+        memcpy(p + kVel, &vel, 4);
+        memcpy(p + kPos, &pos, 4);
     }
     // No attitude without a successful begin() (the zeroed object's
     // pendingFlags_ is 0: the state says it instead).

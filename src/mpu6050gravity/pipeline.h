@@ -40,9 +40,14 @@
 //     #include <MPU6050Gravity.h>
 //     ... attachInterrupt(digitalPinToInterrupt(MPU6050_INT_PIN), MPU6050Gravity::dataReady, RISING);
 // (pin 3 likewise, with config.sensor.intPin = 3 and no
-// MPU6050_DATA_READY_ISR_PIN3). Without that attachInterrupt() the pulse
-// never reaches the library: it polls instead (MG_NO_INT on every result).
-// Define it in every file of the sketch that includes this header.
+// MPU6050_DATA_READY_ISR_PIN3). Without that attachInterrupt() call the
+// pulse never reaches the library, which polls instead (MG_NO_INT on every
+// result); with no attachInterrupt() in the sketch at all, nothing defines
+// the pin's vector and begin() returns NoHandler. Define the macro in every
+// file of the sketch that includes this header. The library's handler is
+// left out only because the library is an archive (library.properties:
+// dot_a_linkage); a build that links its objects one by one (PlatformIO's
+// lib_archive = no) links the handler, and the conflict, anyway.
 #ifndef MPU6050GRAVITY_PIPELINE_H
 #define MPU6050GRAVITY_PIPELINE_H
 
@@ -167,7 +172,7 @@ static const uint16_t MG_FAULT = MG_SENSOR_ERROR | MG_STALE | MG_NO_INT;
 // the FIFO holds 84 ms: a loop blocked for longer loses that much, counted.
 // Lost samples (FIFO overflows, or overruns of the 4-sample queue) do not
 // lose time: the next sample processed moves t_ms on by the lost periods,
-// and the integrator holds its acceleration over up to 100 of them
+// and the integrator holds its acceleration over up to 64 of them
 // (velocity and displacement go on); the attitude is not bridged (yaw
 // misses a turn made during the gap).
 // Without pulses (MG_NO_INT, polled mode) FIFO_COUNT is polled every T/4
@@ -257,7 +262,7 @@ class MPU6050Gravity {
 public:
     // constexpr and every byte zero (its parts' too): a global
     // MPU6050Gravity needs no constructor code (about a kilobyte) and no
-    // initial data in flash (its bytes, about 500, go with the zeroed
+    // initial data in flash (its bytes, about 430, go with the zeroed
     // variables); begin() sets everything it uses. Before a successful
     // begin(), update() returns false and result() is flagged
     // MG_INITIALISING.
@@ -270,8 +275,8 @@ public:
           t_ms_(0), t_frac_us_(0), periodWhole_ms_(0), periodRem_us_(0), muFromYaw_(false),
           fifoStatus_(MpuStatus::Ok), fifoFramesPerRead_(0), lostCalls_(0), period_us_(0), polledLost_us_(0),
           droppedBase_(0), lastProbe_us_(0), pulsesAtPoll_(0), warmStart_us_(0), device_(), estimator_(), integrator_(), comp_(),
-          feedLinear_(), result_(), faults_(), fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0),
-          fifoIo_(FifoIoNone), fifoReading_(0), fifoPulses_(0), bridge_(0)
+          feedLinear_(), faults_(), fifoDropped_(0), fifoTaken_(0), fifoFill_(0), fifoPos_(0),
+          fifoIo_(FifoIoNone), fifoReading_(0), fifoPulses_(0), bridge_(0), heldSince_(0)
     {
     }
 
@@ -300,7 +305,10 @@ public:
     MpuStatus begin() { return beginWith(PipelineConfig(), nullptr, nullptr, nullptr, nullptr, MPU6050GRAVITY_ACTIVATE); }
     __attribute__((always_inline)) MpuStatus begin(const PipelineConfig &config)
     {
-        return beginWith(config, fifoFor(config), paperFor(config), nullptr, nullptr, MPU6050GRAVITY_ACTIVATE);
+        const FifoHook fifo = fifoFor(config);   // see fifoFor()
+        const PaperSetup paper = paperFor(config);
+        const PipelineConfig c = config;
+        return beginWith(c, fifo, paper, nullptr, nullptr, MPU6050GRAVITY_ACTIVATE);
     }
     // begin(config) with the factory self-test (MPU6050Device::selfTest(),
     // self_test.h: keep the sensor still) run once the sensor is up, before
@@ -315,8 +323,10 @@ public:
     // which the other begin()s do not.
     __attribute__((always_inline)) MpuStatus begin(const PipelineConfig &config, Mpu6050SelfTest &selfTest)
     {
-        return beginWith(config, fifoFor(config), paperFor(config), &MPU6050Gravity::selfTestHook, &selfTest,
-                         MPU6050GRAVITY_ACTIVATE);
+        const FifoHook fifo = fifoFor(config);   // see fifoFor()
+        const PaperSetup paper = paperFor(config);
+        const PipelineConfig c = config;
+        return beginWith(c, fifo, paper, &MPU6050Gravity::selfTestHook, &selfTest, MPU6050GRAVITY_ACTIVATE);
     }
 
     // Process the newest sample if one has arrived: true when result() is
@@ -355,10 +365,13 @@ public:
     // for benchmarks. No fault detection runs on it; it counts as processed.
     void processSample(const Mpu6050Raw &raw);
 
-    // The latest result, converted to units (divisions: call at the rate
-    // you print, not necessarily every sample). Reading it clears the
-    // accumulated flags.
-    const MotionResult &result();
+    // The latest result, converted to units (about 2,700 cycles: call it at
+    // the rate you print, not necessarily every sample). Reading it clears
+    // the accumulated flags. Returned by value, into the caller's own
+    // storage (`const MotionResult &r = imu.result();` keeps it for the
+    // scope, as a copy would): the pipeline keeps no 70-byte copy of its
+    // own in static RAM.
+    MotionResult result();
 
     // Velocity and position back to zero (e.g. when the body is placed at a
     // known point).
@@ -407,7 +420,11 @@ public:
     //     attachInterrupt(digitalPinToInterrupt(MPU6050_INT_PIN), MPU6050Gravity::dataReady, RISING);
     // It goes to the pipeline begin() last started; before that it does
     // nothing. Interrupt context only.
-    static void dataReady();
+    static void dataReady()
+    {
+        MPU6050Gravity *const p = active_;
+        if (p) p->device_.handleDataReady();
+    }
 
     // The pipeline the INT pin's edges go to (begin() sets it), for the
     // pin's handler (pipeline_int_pin.cpp) and dataReady().
@@ -424,6 +441,7 @@ private:
     bool heldResult(uint32_t now, uint16_t flags);
     void advanceTime();
     void addBridge(uint16_t lost);
+    void advanceTimeBy(uint16_t k) __attribute__((noinline));
     uint8_t bridgeGap(bangle_t yaw, bool still) __attribute__((noinline));
     // A failure path: one copy, not one inlined into every caller.
     void busError(uint32_t now) __attribute__((noinline));
@@ -459,7 +477,10 @@ private:
     // the fold came and went with its inlining decisions (2.6 KB, make bench:
     // flash_config_bytes). always_inline, here and on the configuration's
     // constructors, because the fold must happen when the sketch is
-    // compiled: the link-time optimiser starts from what that left.
+    // compiled: the link-time optimiser starts from what that left. And
+    // begin() hands beginWith() a copy: the sketch's own configuration
+    // never has its address taken, so in a retry loop (while (begin(cfg)
+    // != Ok)) the compiler still knows it on the second call.
     __attribute__((always_inline)) static FifoHook fifoFor(const PipelineConfig &config)
     {
         return config.useFifo ? &MPU6050Gravity::fifoHook : nullptr;
@@ -542,7 +563,6 @@ private:
     MotionIntegrator integrator_;
     GcResult comp_;
     int32_t feedLinear_[3];   // Paper mode: gravity-free acceleration (sensor axes) fed to the next estimate
-    MotionResult result_;
     PipelineFaults faults_;
 
     // FIFO mode.
@@ -556,6 +576,7 @@ private:
     // Sample periods lost since the last sample processed (overruns, FIFO
     // overflows): the next one processed bridges them (bridgeGap()).
     uint16_t bridge_;
+    uint16_t heldSince_;      // held results since the last sample taken (addBridge())
     enum : uint8_t { FifoIoNone = 0, FifoIoCount = 1, FifoIoFrames = 2 };
     // The FIFO buffer is the driver's AutoRead queue storage
     // (MPU6050Device::scratch(): unused in FIFO mode): the frames from byte

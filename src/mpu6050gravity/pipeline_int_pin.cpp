@@ -13,10 +13,10 @@
 // The INT pin's rising edge: start the burst read (MpuIntMode::AutoRead).
 ISR(MPU6050_INT_vect)
 {
-    if (MPU6050Gravity::active_) MPU6050Gravity::active_->device().handleDataReady();
+    MPU6050Gravity::dataReady();
 }
 
 void MPU6050Gravity::activateWithPinHandler(MPU6050Gravity &self)
 {
-    active_ = &self;
+    activate(self);
 }

@@ -11,10 +11,11 @@ formats the table with tools/bench_table.py's own code and checks that
 README.md holds that table line for line and the size figures in its
 bullets. A change that makes a stage faster or slower, or the library larger
 or smaller, fails here until the README says so (rerun `make bench` and paste
-its table). Also: begin(config) with the default configuration links no
-more than begin() (the same flash)."""
+its table). Also: begin(config) with the default configuration, in a retry
+loop, links neither the FIFO code nor the paper model (avr-nm)."""
 import os
 import re
+import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -84,12 +85,22 @@ def main():
         want_text = "%s %s bytes; static RAM %s bytes" % (label, grouped(f), grouped(r))
         check("readme_%s_size" % key, want_text in re.sub(r"\s+", " ", text),
               "README should say '%s' for %s" % (want_text, sketch))
-    # begin(config) with the defaults links what begin() links (the hooks
-    # are chosen where the sketch's configuration is known: pipeline.h).
-    fc = int(data["flash_config_bytes"]["max_cycles"])
-    check("config_links_no_more_than_begin", fc == flash,
-          "ConfigPipeline %d bytes, MinimalPipeline %d: begin(config) linked the FIFO or paper code "
-          "for a configuration that leaves both off" % (fc, flash))
+    # begin(config) with the defaults, in the examples' retry loop, links
+    # neither the FIFO mode nor the paper model (the hooks are chosen where
+    # the sketch's configuration is known: pipeline.h, fifoFor()); the FIFO
+    # and paper sketches do link theirs (the names are the functions only
+    # those hooks reach).
+    def linked(sketch):
+        elf = os.path.join(BUILD, "bench-sketch", sketch, sketch + ".ino.elf")
+        p = subprocess.run(["avr-nm", "-C", elf], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+        names = p.stdout.decode("latin-1")
+        return {"fifo": "MPU6050Gravity::fifoTakeFrame" in names, "paper": "MPU6050Gravity::paperStep" in names}
+    got_links = {s: linked(s) for s in ("ConfigPipeline", "FifoPipeline", "PaperPipeline")}
+    check("config_links_neither_fifo_nor_paper", got_links["ConfigPipeline"] == {"fifo": False, "paper": False},
+          "ConfigPipeline links %r: begin(config) linked code for a configuration that leaves it off"
+          % got_links["ConfigPipeline"])
+    check("fifo_and_paper_sketches_link_theirs",
+          got_links["FifoPipeline"]["fifo"] and got_links["PaperPipeline"]["paper"], "%r" % got_links)
     for key, label, sketch in (("config", "`ConfigPipeline`:", "ConfigPipeline"),
                                ("fifo", "`config.useFifo = true`:", "FifoPipeline"),
                                ("paper", "`config.mode = GcMode::Paper`:", "PaperPipeline"),

@@ -41,6 +41,8 @@
 //   PIPELINE_STILL_DPS  PipelineConfig::calibrationStill_dps [the library's]
 //   PIPELINE_BLOCK_MS   defined: the loop blocks for this long after each row
 //                       (longer than the 4-sample queue: samples are lost)
+//   PIPELINE_RESULT_ALWAYS defined: the loop also calls result() whenever
+//                       update() returns false (a sketch printing on a timer)
 //   PIPELINE_POKE       defined: the loop also calls imu.device().pollSample()
 //                       (a sketch using the driver beside the pipeline: it
 //                       takes the driver's pending error first)
@@ -126,6 +128,9 @@ int main(void)
 #endif
             }
         } else {
+#ifdef PIPELINE_RESULT_ALWAYS
+            (void)imu.result();
+#endif
             // Nothing to do until the next interrupt (data-ready, TWI, UART,
             // the 1 ms clock).
             sleep_mode();

@@ -42,12 +42,12 @@ MG_STALE = 0x0400
 # compensation, integrator: about 4,000 cycles of the 16,000 a 1 kHz
 # sample period has) plus the driver's interrupt-driven burst and the
 # pipeline's bookkeeping and fault rules. Measured today: see the printed
-# values (about 49 % at DLPF 1, 48 % at DLPF 4); the bound sits a few points
+# values (about 50 % at DLPF 1, 48 % at DLPF 4); the bound sits a few points
 # above, so that a regression fails. Tighten it as the work gets faster.
 AWAKE_BOUND_PCT = 52.0
 # FIFO mode: two transfers per read (FIFO_COUNT, then the frames), on the
 # TWI interrupt like the burst reads, and more update() calls. Measured
-# about 65 % (68 to 70 % with the 50 and 200 ms blocks; 73 to 78 % while
+# about 66 % (68 to 70 % with the 50 and 200 ms blocks; 73 to 78 % while
 # the reads waited for the bus): see the printed values.
 FIFO_AWAKE_BOUND_PCT = 75.0
 

@@ -9,7 +9,13 @@ sample's acceleration over them), so:
     every row (the queue holds 8 ms: a row's sample is taken up to that
     late), where counting only the samples taken would fall 37 % behind;
   - the displacement is still within 100 mm of the true 1 m, and the
-    velocity mid-way within 10 % of the truth."""
+    velocity mid-way within 10 % of the truth.
+The same in FIFO mode with 250 ms blocks (pipeline_block_fifo.cpp: the FIFO
+overflows at every block, about 125 samples lost, more than the 64 periods
+the integrator bridges, so time alone goes on past them) and a loop that
+also reads result() whenever update() returns false, between an overflow
+and the next frame: t_ms is (samples + dropped) x 2 ms on every row and
+within 2 ms a block of the simulated time."""
 import bisect
 import os
 import sys
@@ -21,6 +27,7 @@ import pipeline_run as pr
 import move_scenario as ms
 
 MG_DROPPED = 0x0100
+PERIOD_MS = 2   # the default configuration: 500 Hz
 path = ms.write("move1m-gaps.csv")
 run = pr.Run("pipeline_block.elf", path, ms.END)
 rows = run.good()
@@ -53,4 +60,24 @@ pairs = [(r["vel_x"], 1000.0 * motion[max(0, bisect.bisect_right(times, r["t_sim
 worst_v = max((abs(v - t) / t for v, t in pairs), default=1.0)
 print("# gaps: vel_x mid-way (mm/s, firmware/truth) %s" % " ".join("%d/%.0f" % p for p in pairs))
 check("gaps: velocity mid-way within 10 % of the truth", pairs and worst_v <= 0.10, "%.3f" % worst_v)
+
+# FIFO mode, overflows, result() read between an overflow and the next frame.
+fifo = pr.Run("pipeline_block_fifo.elf", path, ms.END)
+frows = fifo.good()
+check("fifo gaps: firmware ran", fifo.rc == 0 and len(frows) > 10, "rc=%d, %d rows" % (fifo.rc, len(frows)))
+blocks = sum(1 for a, b in zip(frows, frows[1:]) if b["dropped"] != a["dropped"])
+if frows:
+    last = frows[-1]
+    print("# fifo gaps: %d samples taken, %d lost in %d overflows" % (last["samples"], last["dropped"], blocks))
+check("fifo gaps: the FIFO overflows at the blocks (over 60 lost each)",
+      blocks >= 10 and frows[-1]["dropped"] > 60 * blocks, "%d overflows" % blocks)
+bad = [(r["t_ms"], r["samples"], r["dropped"]) for r in frows if r["t_ms"] != (r["samples"] + r["dropped"]) * PERIOD_MS]
+check("fifo gaps: every row's t_ms is (samples + dropped) x %d ms" % PERIOD_MS, frows and not bad,
+      "first bad (t_ms, samples, dropped) %r" % bad[:3])
+f0 = frows[0]
+off = [((r["t_ms"] - f0["t_ms"]) - 1000.0 * (r["t_sim"] - f0["t_sim"]), r["t_sim"]) for r in frows]
+worst_f = max(off, key=lambda o: abs(o[0]))
+print("# fifo gaps: t_ms off the simulated time by %.1f ms at worst (t_sim %.3f s)" % worst_f)
+check("fifo gaps: t_ms within %d ms a block of the simulated time" % PERIOD_MS,
+      abs(worst_f[0]) <= PERIOD_MS * (blocks + 1), "%.1f ms at t_sim %.3f s, %d blocks" % (worst_f + (blocks,)))
 testlib.finish()

@@ -10,13 +10,13 @@ the pulse:
 - every sample the part made is taken, polled, none twice (no repeat),
   none dropped, no held result;
 - no update() call that returns false lasts longer than 100 us (measured:
-  77 us, and 61 us with the pulse: interrupts that meet the call; the test
+  73 us, and 61 us with the pulse: interrupts that meet the call; the test
   prints both. A blocking poll waits for its 15-byte read: about 410 us
   on a 400 kHz bus);
 - the sketch's work gets at least 30 % of the CPU (measured 34.9 %;
   blocking polls, when they were measured on simavr's own faster bus
   timing, left it 13.3 %), and at least 70 % of what it gets with the
-  pulse (49.7 %): polls cost interrupt cycles, not waits;
+  pulse (49.6 %): polls cost interrupt cycles, not waits;
 - the bus carries at most 2.5 INT_STATUS polls and exactly one burst per
   sample (mpusim --vcd, one simulated second: 1.82 polls measured), the
   figure the README's bus time for boards without the wire rests on.

@@ -1,7 +1,7 @@
 // attachInterrupt() and MPU6050Gravity without MPU6050_ATTACH_INTERRUPT:
 // the link must fail on pin 2's vector, which the core's WInterrupts and
 // the library's pipeline_int_pin.cpp both define
-// (test/arduino/test_attach_interrupt.py reads the message).
+// (test/examples/test_attach_interrupt.py reads the message).
 #include <MPU6050Gravity.h>
 
 MPU6050Gravity imu;

@@ -9,7 +9,7 @@ void setup()
     Serial.begin(115200);
     PipelineConfig config;
     config.mode = GcMode::Paper;
-    imu.begin(config);
+    while (imu.begin(config) != MpuStatus::Ok) delay(100);   // the examples' retry loop
 }
 
 void loop()

@@ -10,7 +10,7 @@ void setup()
     Serial.begin(115200);
     PipelineConfig config;
     Mpu6050SelfTest t;
-    imu.begin(config, t);
+    while (imu.begin(config, t) != MpuStatus::Ok) delay(100);   // the examples' retry loop
     Serial.println(t.passed());
 }
 
