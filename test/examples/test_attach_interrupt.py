@@ -22,7 +22,7 @@ import re
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
-from testlib import check, finish, mpusim, BUILD  # noqa: E402
+from testlib import check, finish, example_kv_rows, BUILD  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ELF = os.path.join(BUILD, "examples", "uno", "WithAttachInterrupt", "WithAttachInterrupt.ino.elf")
@@ -34,17 +34,9 @@ LINE_MS = 100      # the example prints every 100 ms
 
 
 def lines(pin):
-    rc, out, err = mpusim(ELF, "--scenario", os.path.join(HERE, "roll30.csv"), "--seconds", "6",
-                          "--int-pin", pin)
-    out = out[:out.rfind("\n") + 1].replace("\r\n", "\n")
-    check("pin %s: ran and started" % pin, rc == 0 and "ready, INT through attachInterrupt()" in out,
-          "rc=%d out=%r err=%r" % (rc, out[:300], err[-200:]))
-    rows = []
-    for l in out.splitlines():
-        if l.startswith("roll_cdeg="):
-            d = dict(tok.split("=", 1) for tok in l.split())
-            rows.append((int(d["roll_cdeg"]), int(d["pitch_cdeg"]), int(d["edges"]), int(d["flags"], 16)))
-    return rows
+    rows = example_kv_rows("pin %s" % pin, ELF, os.path.join(HERE, "roll30.csv"), "6",
+                           "ready, INT through attachInterrupt()", "roll_cdeg", "--int-pin", pin)
+    return [(int(d["roll_cdeg"]), int(d["pitch_cdeg"]), int(d["edges"]), int(d["flags"], 16)) for d in rows]
 
 
 for pin, want_flags in (("2", 0), ("3", MG_NO_INT)):

@@ -13,7 +13,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "lib"))
-from testlib import check, finish, mpusim, BUILD  # noqa: E402
+from testlib import check, finish, example_kv_rows, BUILD  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ELF = os.path.join(BUILD, "examples", "uno", "IntOnPin3", "IntOnPin3.ino.elf")
@@ -23,17 +23,9 @@ MG_BAD = 0x0001 | 0x0008 | 0x0020 | 0x0040 | 0x0080 | 0x0200 | 0x0400
 
 
 def lines(pin):
-    rc, out, err = mpusim(ELF, "--scenario", os.path.join(HERE, "roll30.csv"), "--seconds", "6",
-                          "--int-pin", pin)
-    out = out[:out.rfind("\n") + 1].replace("\r\n", "\n")
-    check("pin %s: ran and started" % pin, rc == 0 and "ready, INT on pin 3" in out,
-          "rc=%d out=%r err=%r" % (rc, out[:300], err[-200:]))
-    rows = []
-    for l in out.splitlines():
-        if l.startswith("roll_cdeg="):
-            d = dict(tok.split("=", 1) for tok in l.split())
-            rows.append((int(d["roll_cdeg"]), int(d["pitch_cdeg"]), int(d["flags"], 16)))
-    return rows
+    rows = example_kv_rows("pin %s" % pin, ELF, os.path.join(HERE, "roll30.csv"), "6", "ready, INT on pin 3",
+                           "roll_cdeg", "--int-pin", pin)
+    return [(int(d["roll_cdeg"]), int(d["pitch_cdeg"]), int(d["flags"], 16)) for d in rows]
 
 
 # Lines come every 100 ms from the end of begin() (about 1.1 s at the default

@@ -74,3 +74,14 @@ def kv_lines(text):
         if d:
             out.append(d)
     return out
+
+
+def example_kv_rows(name, elf, scenario, seconds, started, first_key, *opts):
+    """Run an example's ELF on a scenario (and mpusim options); check that it
+    ran and printed `started`. Its complete lines that start with
+    `first_key=`, as dicts (kv_lines)."""
+    rc, out, err = mpusim(elf, "--scenario", scenario, "--seconds", seconds, *opts)
+    out = out[:out.rfind("\n") + 1].replace("\r\n", "\n")
+    check("%s: ran and started" % name, rc == 0 and started in out,
+          "rc=%d out=%r err=%r" % (rc, out[:300], err[-200:]))
+    return kv_lines("\n".join(l for l in out.splitlines() if l.startswith(first_key + "=")))
