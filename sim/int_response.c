@@ -2,15 +2,20 @@
 #include "int_response.h"
 
 #define OPCODE_SLEEP 0x9588
+#define SMCR 0x53      /* data address, ATmega328P and 32U4 alike */
+#define SMCR_SE 0x01   /* sleep enable: without it SLEEP is a NOP */
 
 void int_response_step(int_response_t *r)
 {
 	r->step++;
-	/* A SLEEP about to run: with an interrupt pending simavr does not
-	 * sleep and takes the interrupt one instruction later (its latency
-	 * after SEI), where the AVR enters the sleep mode and wakes at once. */
+	/* A SLEEP about to run (sleep enabled): with an interrupt pending
+	 * simavr does not sleep and takes the interrupt one instruction later
+	 * (its latency after SEI), where the AVR enters the sleep mode and
+	 * wakes at once. After a real sleep, too, simavr runs the instruction
+	 * after the SLEEP before the handler (the AVR runs the handler first):
+	 * hence a window of two steps. */
 	const avr_t *avr = r->avr;
-	if (avr->state == cpu_Running && avr->pc + 1 < avr->flashend &&
+	if (avr->state == cpu_Running && avr->pc + 1 <= avr->flashend && (avr->data[SMCR] & SMCR_SE) &&
 	    (uint16_t)(avr->flash[avr->pc] | (avr->flash[avr->pc + 1] << 8)) == OPCODE_SLEEP) {
 		r->sleep_op = 1;
 		r->sleep_op_step = r->step;

@@ -293,7 +293,10 @@ uint32_t MPU6050Gravity::now_us() const
 
 uint32_t MPU6050Gravity::droppedSamples() const
 {
-    return (uint32_t)droppedBase_ + device_.overrunCount() + device_.droppedCount() + fifoDropped_;
+    // While Lost, enterLost() has moved the driver's counts into
+    // droppedBase_; the driver clears them only when it starts again.
+    const uint32_t driver = state_ == PipelineState::Lost ? 0u : (uint32_t)device_.overrunCount() + device_.droppedCount();
+    return (uint32_t)droppedBase_ + driver + fifoDropped_;
 }
 
 // The FIFO became unusable (overflow, or frames out of step): reset it and
@@ -315,8 +318,10 @@ void MPU6050Gravity::fifoOverflow(uint32_t now)
     if (lost == 0) lost = 1;   // an overflow always loses bytes
     fifoTaken_ = d;
     fifoDropped_ += lost;
-    // Lost (the reset failed, busError() above): held results keep the time.
-    if (state_ != PipelineState::Lost) addBridge(lost > 0xFFFFu ? 0xFFFFu : (uint16_t)lost);
+    // Also when the reset failed and busError() entered Lost: the held
+    // results from now on keep the time after the overflow, not before it.
+    addBridge(lost > 0xFFFFu ? 0xFFFFu : (uint16_t)lost);
+    heldSince_ = 0;   // a new start for the rules, as a sample (below)
     pendingFlags_ |= MG_DROPPED;
     // The part answered: not a gap for the fault rules (no probe, no held
     // rows for the samples counted as dropped).
@@ -572,7 +577,12 @@ bool MPU6050Gravity::heldResult(uint32_t now, uint16_t flags)
     if (now - lastSlot_us_ < twoPeriods_us_) return false;
     lastSlot_us_ += period_us_;
     ++faults_.stale;
-    if (heldSince_ != 0xFFFFu) ++heldSince_;   // these periods' time is kept: not bridged again (addBridge())
+    // A period after the last sample taken, whose pulse (a hung burst) may
+    // count as an overrun: its time is kept here, not to be bridged again
+    // (addBridge()). Not the held results that catch up with the time of
+    // a Lost spell after a restore (lastSample_us_ is the restore's time
+    // then): no pulse was counted in it.
+    if ((int32_t)(lastSlot_us_ - lastSample_us_) > 0 && heldSince_ != 0xFFFFu) ++heldSince_;
     pendingFlags_ |= MG_STALE;
     advanceTime();
     return true;
@@ -647,6 +657,7 @@ void MPU6050Gravity::tryRestore(uint32_t now)
     lastSample_us_ = t;
     lastProbe_us_ = t;
     warmStart_us_ = t;
+    heldSince_ = 0;
     if (wasAsleep) state_ = PipelineState::Warmup;
     else if (device_.intWired()) state_ = PipelineState::Running;
     else startPolling();

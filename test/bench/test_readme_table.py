@@ -94,13 +94,16 @@ def main():
         elf = os.path.join(BUILD, "bench-sketch", sketch, sketch + ".ino.elf")
         p = subprocess.run(["avr-nm", "-C", elf], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
         names = p.stdout.decode("latin-1")
+        if p.returncode != 0 or " est_step" not in names:
+            return None   # no ELF, or not the pipeline's: nothing to judge by
         return {"fifo": "MPU6050Gravity::fifoTakeFrame" in names, "paper": "MPU6050Gravity::paperStep" in names}
     got_links = {s: linked(s) for s in ("ConfigPipeline", "FifoPipeline", "PaperPipeline")}
     check("config_links_neither_fifo_nor_paper", got_links["ConfigPipeline"] == {"fifo": False, "paper": False},
           "ConfigPipeline links %r: begin(config) linked code for a configuration that leaves it off"
           % got_links["ConfigPipeline"])
     check("fifo_and_paper_sketches_link_theirs",
-          got_links["FifoPipeline"]["fifo"] and got_links["PaperPipeline"]["paper"], "%r" % got_links)
+          bool(got_links["FifoPipeline"] and got_links["FifoPipeline"]["fifo"] and got_links["PaperPipeline"] and
+               got_links["PaperPipeline"]["paper"]), "%r" % got_links)
     for key, label, sketch in (("config", "`ConfigPipeline`:", "ConfigPipeline"),
                                ("fifo", "`config.useFifo = true`:", "FifoPipeline"),
                                ("paper", "`config.mode = GcMode::Paper`:", "PaperPipeline"),

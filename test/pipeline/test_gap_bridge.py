@@ -15,7 +15,13 @@ overflows at every block, about 125 samples lost, more than the 64 periods
 the integrator bridges, so time alone goes on past them) and a loop that
 also reads result() whenever update() returns false, between an overflow
 and the next frame: t_ms is (samples + dropped) x 2 ms on every row and
-within 2 ms a block of the simulated time."""
+within 2 ms a block of the simulated time.
+And the blocked loop through a fault: the part absent for 0.6 s (lost,
+held results, restored): t_ms is (samples + dropped + stale) x 2 ms on
+every row (up to the queue's 4 samples behind: a row's dropped count may
+hold losses the next sample bridges), so the held results of the Lost
+spell and the losses after it are neither counted twice nor cancelled
+against each other, and droppedSamples() never goes down."""
 import bisect
 import os
 import sys
@@ -80,4 +86,20 @@ worst_f = max(off, key=lambda o: abs(o[0]))
 print("# fifo gaps: t_ms off the simulated time by %.1f ms at worst (t_sim %.3f s)" % worst_f)
 check("fifo gaps: t_ms within %d ms a block of the simulated time" % PERIOD_MS,
       abs(worst_f[0]) <= PERIOD_MS * (blocks + 1), "%.1f ms at t_sim %.3f s, %d blocks" % (worst_f + (blocks,)))
+
+# The blocked loop through a fault: Lost, held results, restore, losses.
+fault = pr.write_scenario("still-absent.csv", ["noise datasheet", "seed 5", "fault 3.2 3.8 absent"],
+                          [(0, 0, 0, 0, 0, 0, 0), (6, 0, 0, 0, 0, 0, 0)])
+frun = pr.Run("pipeline_block.elf", fault, 6)
+rr = frun.rows
+check("fault gaps: firmware ran, lost the part and restored it",
+      frun.rc == 0 and rr and rr[-1]["lost"] >= 1 and rr[-1]["recoveries"] >= 1,
+      "rc=%d, last row %r" % (frun.rc, rr[-1] if rr else None))
+behind = [((r["samples"] + r["dropped"] + r["stale"]) * PERIOD_MS - r["t_ms"], r["t_ms"]) for r in rr]
+bad = [b for b in behind if not 0 <= b[0] <= 4 * PERIOD_MS]
+check("fault gaps: every row's t_ms is (samples + dropped + stale) x %d ms, up to 4 samples behind" % PERIOD_MS,
+      rr and not bad, "first bad (ms behind, t_ms) %r" % bad[:3])
+down = [(a["dropped"], b["dropped"], b["t_ms"]) for a, b in zip(rr, rr[1:]) if b["dropped"] < a["dropped"]]
+check("fault gaps: droppedSamples() never goes down (also while Lost)", rr and not down,
+      "first (before, after, t_ms) %r" % down[:3])
 testlib.finish()

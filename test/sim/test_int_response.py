@@ -14,7 +14,8 @@ same firmware only the response differs.
 
 Checked:
   - the awake interrupts take 4 cycles more than with --no-int-response
-    (the one after a wake-up too: the wake is not carried over), the one
+    (the one after a wake-up too: a model that kept the wake for the next
+    interrupt would charge it 8), the one
     that wakes the core from idle and the one pending at a SLEEP 8 more
     (ATmega328P datasheet 6.7: 4 cycles to respond, 4 more from a sleep
     mode; idle mode adds no start-up time);
