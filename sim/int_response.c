@@ -10,10 +10,8 @@ void int_response_step(int_response_t *r)
 	r->step++;
 	/* A SLEEP about to run (sleep enabled): with an interrupt pending
 	 * simavr does not sleep and takes the interrupt one instruction later
-	 * (its latency after SEI), where the AVR enters the sleep mode and
-	 * wakes at once. After a real sleep, too, simavr runs the instruction
-	 * after the SLEEP before the handler (the AVR runs the handler first):
-	 * hence a window of two steps. */
+	 * (its latency after SEI), two steps after this one, where the AVR
+	 * enters the sleep mode and wakes at once. */
 	const avr_t *avr = r->avr;
 	if (avr->state == cpu_Running && avr->pc + 1 <= avr->flashend && (avr->data[SMCR] & SMCR_SE) &&
 	    (uint16_t)(avr->flash[avr->pc] | (avr->flash[avr->pc + 1] << 8)) == OPCODE_SLEEP) {
@@ -44,6 +42,16 @@ static void on_running(struct avr_irq_t *irq, uint32_t value, void *param)
 		r->avr->cycle += WAKE_EXTRA_CYCLES;
 		r->woken++;
 	}
+}
+
+void int_response_slept(int_response_t *r)
+{
+	/* simavr sleeps on a SLEEP whatever SMCR.SE says; the AVR only with it
+	 * set (without, SLEEP is a NOP and nothing wakes). */
+	if (!r->avr || !(r->avr->data[SMCR] & SMCR_SE))
+		return;
+	r->slept = 1;
+	r->slept_step = r->step;
 }
 
 int int_response_init(int_response_t *r, avr_t *avr)

@@ -41,10 +41,6 @@ void int_response_step(int_response_t *r);
  * with an interrupt already pending does not sleep in simavr, where the
  * AVR enters the sleep mode and wakes at once: an interrupt taken within
  * two steps of a SLEEP is a wake-up too (int_response_step()). */
-static inline void int_response_slept(int_response_t *r)
-{
-	r->slept = 1;
-	r->slept_step = r->step;
-}
+void int_response_slept(int_response_t *r);
 
 #endif

@@ -581,7 +581,8 @@ bool MPU6050Gravity::heldResult(uint32_t now, uint16_t flags)
     // count as an overrun: its time is kept here, not to be bridged again
     // (addBridge()). Not the held results that catch up with the time of
     // a Lost spell after a restore (lastSample_us_ is the restore's time
-    // then): no pulse was counted in it.
+    // then): no pulse was counted in it. The held results during the spell
+    // itself count here too, and tryRestore() clears them.
     if ((int32_t)(lastSlot_us_ - lastSample_us_) > 0 && heldSince_ != 0xFFFFu) ++heldSince_;
     pendingFlags_ |= MG_STALE;
     advanceTime();

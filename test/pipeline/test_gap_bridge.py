@@ -18,8 +18,8 @@ and the next frame: t_ms is (samples + dropped) x 2 ms on every row and
 within 2 ms a block of the simulated time.
 And the blocked loop through a fault: the part absent for 0.6 s (lost,
 held results, restored): t_ms is (samples + dropped + stale) x 2 ms on
-every row (up to the queue's 4 samples behind: a row's dropped count may
-hold losses the next sample bridges), so the held results of the Lost
+every row (up to one sample behind: a row's dropped count may hold a loss
+the next sample bridges), so the held results of the Lost
 spell and the losses after it are neither counted twice nor cancelled
 against each other, and droppedSamples() never goes down."""
 import bisect
@@ -96,8 +96,8 @@ check("fault gaps: firmware ran, lost the part and restored it",
       frun.rc == 0 and rr and rr[-1]["lost"] >= 1 and rr[-1]["recoveries"] >= 1,
       "rc=%d, last row %r" % (frun.rc, rr[-1] if rr else None))
 behind = [((r["samples"] + r["dropped"] + r["stale"]) * PERIOD_MS - r["t_ms"], r["t_ms"]) for r in rr]
-bad = [b for b in behind if not 0 <= b[0] <= 4 * PERIOD_MS]
-check("fault gaps: every row's t_ms is (samples + dropped + stale) x %d ms, up to 4 samples behind" % PERIOD_MS,
+bad = [b for b in behind if not 0 <= b[0] <= PERIOD_MS]
+check("fault gaps: every row's t_ms is (samples + dropped + stale) x %d ms, up to 1 sample behind" % PERIOD_MS,
       rr and not bad, "first bad (ms behind, t_ms) %r" % bad[:3])
 down = [(a["dropped"], b["dropped"], b["t_ms"]) for a, b in zip(rr, rr[1:]) if b["dropped"] < a["dropped"]]
 check("fault gaps: droppedSamples() never goes down (also while Lost)", rr and not down,
