@@ -34,14 +34,11 @@ static void on_running(struct avr_irq_t *irq, uint32_t value, void *param)
 	if (!value)
 		return;   /* RETI: its 4 cycles are simavr's own */
 	r->avr->cycle += RESPONSE_CYCLES;
-	r->taken++;
 	const int woke = (r->slept && r->step - r->slept_step <= 1) ||
 			 (r->sleep_op && r->step - r->sleep_op_step <= 2);
 	r->slept = r->sleep_op = 0;
-	if (woke) {
+	if (woke)
 		r->avr->cycle += WAKE_EXTRA_CYCLES;
-		r->woken++;
-	}
 }
 
 void int_response_slept(int_response_t *r)
@@ -60,7 +57,6 @@ int int_response_init(int_response_t *r, avr_t *avr)
 	r->slept = 0;
 	r->step = r->slept_step = r->sleep_op_step = 0;
 	r->sleep_op = 0;
-	r->taken = r->woken = 0;
 	avr_int_table_p table = &avr->interrupts;
 	for (int i = 0; i < table->vector_count; i++) {
 		avr_int_vector_t *v = table->vector[i];

@@ -25,8 +25,6 @@ typedef struct int_response {
 	int slept;
 	uint64_t sleep_op_step; /* the last step that ran a SLEEP, if sleep_op */
 	int sleep_op;
-	uint64_t taken;      /* interrupts taken, and of those, how many woke the core */
-	uint64_t woken;
 } int_response_t;
 
 /* Hook every interrupt vector the MCU's modules registered. Call after
